@@ -1,0 +1,26 @@
+#pragma once
+// The component plugin interface. A component is created from validated parameters, may create
+// its own nodes, and contributes stiffness and mass entries through an AssemblySink.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "chladni/assembly_sink.hpp"
+#include "chladni/node_model.hpp"
+#include "chladni/parameter.hpp"
+
+namespace chladni {
+
+class Component {
+ public:
+  virtual ~Component() = default;
+  /// Creates nodes the component owns (a chain, a ring), named after the component. Called for
+  /// every component, in scenario order, before any selection is resolved.
+  virtual void declare_nodes(NodeModel& /*model*/) {}
+  /// Adds this component's K and M entries. Selections are resolved with model.resolve().
+  virtual void assemble(const NodeModel& model, AssemblySink& sink) const = 0;
+};
+
+using ComponentFactory = std::function<std::unique_ptr<Component>(const ParamSet&)>;
+
+}  // namespace chladni

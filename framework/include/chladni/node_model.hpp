@@ -1,0 +1,77 @@
+#pragma once
+// The node model: every degree of freedom is the transverse displacement of one node. Nodes
+// belong to groups (a lattice, a chain, a ring) that carry geometry for figures and named node
+// sets for scenarios.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "chladni/node_selection.hpp"
+
+namespace chladni {
+
+using NodeId = std::int64_t;
+
+enum class GroupKind { Lattice, Chain, Ring };
+
+struct Node {
+  double x = 0, y = 0;
+  int group = 0;
+  long long i = 0, j = 0;  ///< 1-based lattice column/row, or position along a chain/ring (j = 1)
+};
+
+/// A group of nodes created by one node source (a lattice) or by one component (a chain, a ring).
+struct NodeGroup {
+  std::string name;
+  GroupKind kind = GroupKind::Lattice;
+  long long nx = 0, ny = 1;  ///< lattice columns and rows; chains and rings have ny = 1
+  double spacing = 1.0;
+  std::vector<NodeId> nodes;                          ///< in natural order
+  std::map<std::string, std::vector<NodeId>> sets;    ///< named, ordered node sets
+};
+
+/// Where v springs sit on an edge of n nodes (1-based positions).
+/// "seed": floor(s(n-1)/(v+1)) + 1, s = 1..v, as the seed's §6.3 code places them.
+/// "symmetric": the same spacing rounded to the nearest node from both ends, so the placement is
+/// mirror-symmetric about the edge's midpoint.
+std::vector<long long> edge_positions(long long n, long long v, const std::string& placement);
+
+class NodeModel {
+ public:
+  /// nx columns by ny rows, node (i, j) at origin + ((i-1)·spacing, (j-1)·spacing).
+  /// Numbering is the seed's natural ordering: (j-1)·nx + i, bottom-left to top-right.
+  /// Sets: all, interior, boundary (counter-clockwise from the bottom-left corner), bottom, top,
+  /// left, right (each in increasing coordinate) and corners (BL, BR, TR, TL).
+  int add_lattice(const std::string& name, long long nx, long long ny, double spacing,
+                  double x0 = 0, double y0 = 0);
+  /// n nodes in a straight line; sets: all, first, last.
+  int add_chain(const std::string& name, long long n, double spacing);
+  /// n nodes equally spaced on a circle of the given circumference; sets: all.
+  int add_ring(const std::string& name, long long n, double circumference);
+
+  std::size_t size() const { return nodes_.size(); }
+  const Node& node(NodeId id) const { return nodes_.at(static_cast<std::size_t>(id)); }
+  const std::vector<NodeGroup>& groups() const { return groups_; }
+  const NodeGroup& group_of(NodeId id) const { return groups_.at(node(id).group); }
+  const NodeGroup* find_group(const std::string& name) const;
+
+  /// Names usable in selections: every group name and every "group.set".
+  std::vector<std::string> selection_names() const;
+
+  /// Resolves a selection; throws InputError naming the selection's file position.
+  std::vector<NodeId> resolve(const NodeSelection& selection) const;
+
+  /// "sheet(3,5)" or "wire[17]", for messages.
+  std::string describe(NodeId id) const;
+
+ private:
+  int add_group(NodeGroup g);
+  const std::vector<NodeId>& named_set(const NodeSelectionTerm& term) const;
+  std::vector<NodeId> per_edge(const NodeSelectionTerm& term) const;
+
+  std::vector<Node> nodes_;
+  std::vector<NodeGroup> groups_;
+};
+
+}  // namespace chladni

@@ -1,0 +1,119 @@
+#pragma once
+// Typed parameter schemas (declared by each component and backend) and the validated values a
+// scenario gives them.
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "chladni/diagnostics.hpp"
+#include "chladni/node_selection.hpp"
+
+namespace chladni {
+
+enum class ParamType { Real, Integer, Bool, Choice, String, NodeSet };
+
+std::string_view type_name(ParamType t);
+
+using ParamValue = std::variant<double, long long, bool, std::string, NodeSelection>;
+
+/// One declared parameter.
+struct ParamSpec {
+  std::string name;
+  ParamType type = ParamType::Real;
+  std::string doc;
+  bool required = false;
+  std::optional<ParamValue> default_value;
+  std::optional<double> min, max;  ///< range for Real and Integer
+  bool min_exclusive = false, max_exclusive = false;
+  std::vector<std::string> choices;  ///< for Choice
+
+  /// "> 0", "[0, 2]", "one of fixed|free", or "" when unconstrained.
+  std::string range_text() const;
+  /// Checks the range or choice; returns an error message or "" when the value is fine.
+  std::string check(const ParamValue& v) const;
+};
+
+/// The schema of a component or backend, built by chained declarations:
+///   schema.real("Fs", "spring force [N]").positive().otherwise(1.0);
+class ParamSchema {
+ public:
+  class Builder {
+   public:
+    explicit Builder(ParamSpec& spec) : spec_(spec) {}
+    Builder& otherwise(ParamValue v);  ///< default value; makes the parameter optional
+    Builder& optional();               ///< neither required nor defaulted
+    Builder& positive();
+    Builder& non_negative();
+    Builder& at_least(double v);
+    Builder& at_most(double v);
+    Builder& between(double lo, double hi);
+
+   private:
+    ParamSpec& spec_;
+  };
+
+  Builder real(std::string name, std::string doc);
+  Builder integer(std::string name, std::string doc);
+  Builder boolean(std::string name, std::string doc);
+  Builder choice(std::string name, std::vector<std::string> choices, std::string doc);
+  Builder string(std::string name, std::string doc);
+  Builder node_set(std::string name, std::string doc);
+
+  /// Accept keys that are not declared (passed through as strings), e.g. PETSc options.
+  void allow_extra_keys() { allow_extra_ = true; }
+  bool allows_extra_keys() const { return allow_extra_; }
+
+  const std::vector<ParamSpec>& specs() const { return specs_; }
+  const ParamSpec* find(std::string_view name) const;
+  std::vector<std::string> names() const;
+
+ private:
+  Builder add(std::string name, ParamType type, std::string doc);
+  std::vector<ParamSpec> specs_;
+  bool allow_extra_ = false;
+};
+
+/// Validated parameter values of one component or backend instance.
+class ParamSet {
+ public:
+  ParamSet() = default;
+  ParamSet(std::string owner, SourceMark mark, std::string key_path)
+      : owner_(std::move(owner)), mark_(std::move(mark)), key_path_(std::move(key_path)) {}
+
+  void set(std::string name, ParamValue value, SourceMark mark, bool given);
+  void set_extra(std::string name, std::string value, SourceMark mark);
+
+  double real(std::string_view name) const;
+  long long integer(std::string_view name) const;
+  bool boolean(std::string_view name) const;
+  const std::string& string(std::string_view name) const;  ///< String and Choice
+  const NodeSelection& node_set(std::string_view name) const;
+  bool has(std::string_view name) const;    ///< given or defaulted
+  bool given(std::string_view name) const;  ///< written in the scenario
+  const std::map<std::string, std::string>& extras() const { return extras_; }
+
+  /// Name of the instance these values belong to (e.g. the component's name).
+  const std::string& owner() const { return owner_; }
+  const std::string& key_path() const { return key_path_; }
+  /// Throws an InputError pointing at the parameter (or at the instance when it was not given).
+  [[noreturn]] void fail(std::string_view name, std::string message) const;
+
+ private:
+  struct Entry {
+    ParamValue value;
+    SourceMark mark;
+    bool given = false;
+  };
+  const Entry& entry(std::string_view name) const;
+  std::string owner_;
+  SourceMark mark_;
+  std::string key_path_;
+  std::map<std::string, Entry, std::less<>> values_;
+  std::map<std::string, std::string> extras_;
+  std::map<std::string, SourceMark> extra_marks_;
+};
+
+}  // namespace chladni

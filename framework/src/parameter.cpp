@@ -1,0 +1,163 @@
+#include "chladni/parameter.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace chladni {
+
+std::string_view type_name(ParamType t) {
+  switch (t) {
+    case ParamType::Real: return "real";
+    case ParamType::Integer: return "integer";
+    case ParamType::Bool: return "bool";
+    case ParamType::Choice: return "choice";
+    case ParamType::String: return "string";
+    case ParamType::NodeSet: return "node set";
+  }
+  return "?";
+}
+
+std::string ParamSpec::range_text() const {
+  if (type == ParamType::Choice) return fmt::format("one of {}", fmt::join(choices, "|"));
+  if (min && max)
+    return fmt::format("{}{}, {}{}", min_exclusive ? "(" : "[", *min, *max, max_exclusive ? ")" : "]");
+  if (min) return fmt::format("{} {}", min_exclusive ? ">" : ">=", *min);
+  if (max) return fmt::format("{} {}", max_exclusive ? "<" : "<=", *max);
+  return "";
+}
+
+std::string ParamSpec::check(const ParamValue& v) const {
+  if (type == ParamType::Choice) {
+    const auto& s = std::get<std::string>(v);
+    for (const auto& c : choices)
+      if (c == s) return "";
+    return fmt::format("must be {} (got '{}')", range_text(), s);
+  }
+  double x = 0;
+  if (type == ParamType::Real) x = std::get<double>(v);
+  else if (type == ParamType::Integer) x = static_cast<double>(std::get<long long>(v));
+  else return "";
+  if (!std::isfinite(x)) return fmt::format("must be a finite number (got {})", x);
+  const bool low = min && (min_exclusive ? x <= *min : x < *min);
+  const bool high = max && (max_exclusive ? x >= *max : x > *max);
+  if (low || high) return fmt::format("must be {} (got {})", range_text(), x);
+  return "";
+}
+
+ParamSchema::Builder& ParamSchema::Builder::otherwise(ParamValue v) {
+  spec_.default_value = std::move(v);
+  spec_.required = false;
+  return *this;
+}
+ParamSchema::Builder& ParamSchema::Builder::optional() {
+  spec_.required = false;
+  return *this;
+}
+ParamSchema::Builder& ParamSchema::Builder::positive() {
+  spec_.min = 0.0;
+  spec_.min_exclusive = true;
+  return *this;
+}
+ParamSchema::Builder& ParamSchema::Builder::non_negative() { return at_least(0.0); }
+ParamSchema::Builder& ParamSchema::Builder::at_least(double v) {
+  spec_.min = v;
+  spec_.min_exclusive = false;
+  return *this;
+}
+ParamSchema::Builder& ParamSchema::Builder::at_most(double v) {
+  spec_.max = v;
+  spec_.max_exclusive = false;
+  return *this;
+}
+ParamSchema::Builder& ParamSchema::Builder::between(double lo, double hi) {
+  at_least(lo);
+  return at_most(hi);
+}
+
+ParamSchema::Builder ParamSchema::add(std::string name, ParamType type, std::string doc) {
+  if (find(name)) throw std::logic_error("parameter '" + name + "' declared twice");
+  ParamSpec spec;
+  spec.name = std::move(name);
+  spec.type = type;
+  spec.doc = std::move(doc);
+  spec.required = true;
+  specs_.push_back(std::move(spec));
+  return Builder(specs_.back());
+}
+
+ParamSchema::Builder ParamSchema::real(std::string n, std::string d) {
+  return add(std::move(n), ParamType::Real, std::move(d));
+}
+ParamSchema::Builder ParamSchema::integer(std::string n, std::string d) {
+  return add(std::move(n), ParamType::Integer, std::move(d));
+}
+ParamSchema::Builder ParamSchema::boolean(std::string n, std::string d) {
+  return add(std::move(n), ParamType::Bool, std::move(d));
+}
+ParamSchema::Builder ParamSchema::choice(std::string n, std::vector<std::string> c, std::string d) {
+  auto b = add(std::move(n), ParamType::Choice, std::move(d));
+  specs_.back().choices = std::move(c);
+  return b;
+}
+ParamSchema::Builder ParamSchema::string(std::string n, std::string d) {
+  return add(std::move(n), ParamType::String, std::move(d));
+}
+ParamSchema::Builder ParamSchema::node_set(std::string n, std::string d) {
+  return add(std::move(n), ParamType::NodeSet, std::move(d));
+}
+
+const ParamSpec* ParamSchema::find(std::string_view name) const {
+  for (const auto& s : specs_)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::vector<std::string> ParamSchema::names() const {
+  std::vector<std::string> out;
+  for (const auto& s : specs_) out.push_back(s.name);
+  return out;
+}
+
+void ParamSet::set(std::string name, ParamValue value, SourceMark mark, bool given) {
+  values_[std::move(name)] = Entry{std::move(value), std::move(mark), given};
+}
+
+void ParamSet::set_extra(std::string name, std::string value, SourceMark mark) {
+  extra_marks_[name] = std::move(mark);
+  extras_[std::move(name)] = std::move(value);
+}
+
+const ParamSet::Entry& ParamSet::entry(std::string_view name) const {
+  auto it = values_.find(name);
+  if (it == values_.end())
+    throw std::logic_error(fmt::format("{}: parameter '{}' has no value", owner_, name));
+  return it->second;
+}
+
+double ParamSet::real(std::string_view n) const { return std::get<double>(entry(n).value); }
+long long ParamSet::integer(std::string_view n) const {
+  return std::get<long long>(entry(n).value);
+}
+bool ParamSet::boolean(std::string_view n) const { return std::get<bool>(entry(n).value); }
+const std::string& ParamSet::string(std::string_view n) const {
+  return std::get<std::string>(entry(n).value);
+}
+const NodeSelection& ParamSet::node_set(std::string_view n) const {
+  return std::get<NodeSelection>(entry(n).value);
+}
+bool ParamSet::has(std::string_view n) const { return values_.find(n) != values_.end(); }
+bool ParamSet::given(std::string_view n) const {
+  auto it = values_.find(n);
+  return it != values_.end() && it->second.given;
+}
+
+void ParamSet::fail(std::string_view name, std::string message) const {
+  auto it = values_.find(name);
+  if (it != values_.end() && it->second.given)
+    throw InputError(it->second.mark, fmt::format("{}.{}", key_path_, name), std::move(message));
+  throw InputError(mark_, key_path_, std::move(message));
+}
+
+}  // namespace chladni

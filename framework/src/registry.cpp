@@ -1,0 +1,61 @@
+#include "chladni/registry.hpp"
+
+#include <fmt/format.h>
+
+#include "chladni/suggest.hpp"
+
+namespace chladni {
+namespace {
+
+template <class Entry>
+const Entry* find_entry(const std::vector<Entry>& entries, std::string_view name) {
+  for (const auto& e : entries)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+template <class Entry>
+std::vector<std::string> entry_names(const std::vector<Entry>& entries) {
+  std::vector<std::string> names;
+  for (const auto& e : entries) names.push_back(e.name);
+  return names;
+}
+
+template <class Entry>
+void add_entry(std::vector<Entry>& entries, Entry entry, std::string_view what) {
+  if (entry.name.empty()) throw RegistryError(fmt::format("a {} needs a name", what));
+  if (const Entry* old = find_entry(entries, entry.name))
+    throw RegistryError(fmt::format("duplicate {} name '{}' (from {}; already registered by {})",
+                                    what, entry.name, entry.origin, old->origin));
+  entries.push_back(std::move(entry));
+}
+
+}  // namespace
+
+void Registry::add_component(ComponentEntry entry) {
+  add_entry(components_, std::move(entry), "component");
+}
+void Registry::add_backend(BackendEntry entry) {
+  add_entry(backends_, std::move(entry), "backend");
+}
+
+const ComponentEntry* Registry::find_component(std::string_view name) const {
+  return find_entry(components_, name);
+}
+const BackendEntry* Registry::find_backend(std::string_view name) const {
+  return find_entry(backends_, name);
+}
+
+const ComponentEntry& Registry::component(std::string_view name) const {
+  if (const auto* e = find_component(name)) return *e;
+  throw RegistryError(unknown_name_message("component", name, component_names()));
+}
+const BackendEntry& Registry::backend(std::string_view name) const {
+  if (const auto* e = find_backend(name)) return *e;
+  throw RegistryError(unknown_name_message("backend", name, backend_names()));
+}
+
+std::vector<std::string> Registry::component_names() const { return entry_names(components_); }
+std::vector<std::string> Registry::backend_names() const { return entry_names(backends_); }
+
+}  // namespace chladni

@@ -1,0 +1,32 @@
+#include "chladni/solver_backend.hpp"
+
+#include <random>
+
+namespace chladni {
+
+Eigen::VectorXd make_start_vector(Eigen::Index n, const SolverRequest& request) {
+  Eigen::VectorXd v(n);
+  if (request.start_vector == "ones") {
+    v.setOnes();
+  } else {
+    // mt19937_64's output sequence is fixed by the standard, so a seed gives the same vector on
+    // every platform (std::uniform_real_distribution would not).
+    std::mt19937_64 engine(request.seed);
+    for (Eigen::Index i = 0; i < n; ++i)
+      v[i] = static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5;
+  }
+  return v * request.start_scale;
+}
+
+double automatic_shift(const GeneralizedProblem& problem) {
+  const Eigen::VectorXd k = problem.K.diagonal();
+  const Eigen::VectorXd m = problem.M.diagonal();
+  double mean_ratio = 0;
+  for (Eigen::Index i = 0; i < k.size(); ++i) mean_ratio += k[i] / m[i];
+  mean_ratio /= static_cast<double>(std::max<Eigen::Index>(k.size(), 1));
+  // mean(K_ii/M_ii) is of the order of the middle of the spectrum; a tiny negative multiple lies
+  // below every eigenvalue of a semi-definite pencil yet keeps K - σM well conditioned.
+  return -1e-7 * (mean_ratio > 0 ? mean_ratio : 1.0);
+}
+
+}  // namespace chladni

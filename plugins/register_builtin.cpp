@@ -1,0 +1,18 @@
+// The one list of built-in components and backends. Adding a built-in means adding its folder
+// to plugins/CMakeLists.txt and one line here; nothing registers itself behind your back.
+#include "anchor_spring/anchor_spring.hpp"
+#include "backend_dense/dense_backend.hpp"
+#include "backend_eigen/eigen_backend.hpp"
+#include "chladni/registry.hpp"
+#include "membrane_patch/membrane_patch.hpp"
+
+namespace chladni {
+
+void register_builtin(Registry& registry) {
+  registry.add_component(membrane_patch_entry());
+  registry.add_component(anchor_spring_entry());
+  registry.add_backend(eigen_backend_entry());
+  registry.add_backend(dense_backend_entry());
+}
+
+}  // namespace chladni
