@@ -36,6 +36,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 
 add_subdirectory(framework)
+add_subdirectory(framework/src/figures)
 add_subdirectory(plugins)
 add_subdirectory(framework/cli)
 

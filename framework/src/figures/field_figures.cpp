@@ -1,0 +1,172 @@
+// The two flat renderings of a lattice field: the seed's |mode| gray map and the sand figure.
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "figure_internal.hpp"
+
+namespace chladni::figures {
+namespace {
+
+using detail::Canvas;
+
+constexpr Rgb kInk{0.12, 0.12, 0.14};
+constexpr Rgb kSandBackground{0.085, 0.09, 0.105};
+constexpr Rgb kSandPlate{0.19, 0.20, 0.22};
+constexpr Rgb kSand{0.97, 0.91, 0.78};
+constexpr Rgb kSandText{0.93, 0.90, 0.84};
+
+long long span(long long n) { return std::max(1LL, n - 1); }
+
+// Pixel centre of lattice node (i, j), 1-based, inside the plot area.
+double node_x(const PlotArea& a, long long nx, double i) {
+  return a.x + (i - 1.0) / span(nx) * a.width;
+}
+double node_y(const PlotArea& a, long long ny, double j) {
+  return a.y + a.height - (j - 1.0) / span(ny) * a.height;
+}
+
+// Fills the plot area pixel by pixel: colour(|u|/max|u|, u) for the bilinear value at each pixel
+// centre. Per-pixel evaluation (not a scaled bitmap) keeps nodal lines exactly where they are.
+template <class ColourOf>
+void paint_field(cairo_t* cr, const LatticeField& f, const PlotArea& a, ColourOf colour_of) {
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, a.width, a.height);
+  unsigned char* data = cairo_image_surface_get_data(img);
+  const int stride = cairo_image_surface_get_stride(img);
+  const double m = detail::max_abs(f.values);
+  const double inv = m > 0.0 ? 1.0 / m : 0.0;  // an all-zero field is "still" everywhere
+  for (int r = 0; r < a.height; ++r) {
+    const double t = (a.height - r - 0.5) / a.height * static_cast<double>(f.ny - 1);
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(r) * stride);
+    for (int c = 0; c < a.width; ++c) {
+      const double s = (c + 0.5) / a.width * static_cast<double>(f.nx - 1);
+      const double u = detail::sample_bilinear(f, s, t) * inv;
+      const Rgb col = colour_of(std::isfinite(u) ? std::abs(u) : 0.0);
+      auto byte = [](double v) { return static_cast<std::uint32_t>(std::lround(255.0 * v)); };
+      row[c] = (byte(col.r) << 16) | (byte(col.g) << 8) | byte(col.b);
+    }
+  }
+  cairo_surface_mark_dirty(img);
+  cairo_set_source_surface(cr, img, a.x, a.y);
+  cairo_rectangle(cr, a.x, a.y, a.width, a.height);
+  cairo_fill(cr);
+  cairo_surface_destroy(img);
+}
+
+// A one-pixel frame just outside the plot area, so it never hides data pixels.
+void draw_frame(cairo_t* cr, const PlotArea& a, Rgb colour) {
+  cairo_save(cr);
+  detail::set_colour(cr, colour);
+  cairo_set_line_width(cr, 1.0);
+  cairo_rectangle(cr, a.x - 0.5, a.y - 0.5, a.width + 1.0, a.height + 1.0);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
+void draw_markers(cairo_t* cr, const LatticeField& f, const PlotArea& a, double scale) {
+  for (const auto& [i, j] : f.marked) {
+    if (i < 1 || i > f.nx || j < 1 || j > f.ny) continue;  // stale selections are not fatal
+    detail::draw_spring_marker(cr, node_x(a, f.nx, double(i)), node_y(a, f.ny, double(j)), scale);
+  }
+}
+
+// The zero contour as one Cairo path (one stroke = union coverage, so overlaps do not darken).
+void stroke_nodal_lines(cairo_t* cr, const LatticeField& f, const PlotArea& a, double scale) {
+  const auto segments = detail::zero_contour(f);
+  auto px = [&](double s) { return a.x + s / span(f.nx) * a.width; };
+  auto py = [&](double t) { return a.y + a.height - t / span(f.ny) * a.height; };
+  cairo_save(cr);
+  cairo_rectangle(cr, a.x, a.y, a.width, a.height);
+  cairo_clip(cr);
+  cairo_new_path(cr);
+  for (const auto& g : segments) {
+    cairo_move_to(cr, px(g.s0), py(g.t0));
+    cairo_line_to(cr, px(g.s1), py(g.t1));
+  }
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  // A soft halo under a crisp core reads as a heap of sand rather than a drawn line.
+  detail::set_colour(cr, kSand, 0.16);
+  cairo_set_line_width(cr, std::max(3.0, 7.0 * scale));
+  cairo_stroke_preserve(cr);
+  detail::set_colour(cr, kSand, 0.35);
+  cairo_set_line_width(cr, std::max(2.0, 3.6 * scale));
+  cairo_stroke_preserve(cr);
+  detail::set_colour(cr, kSand);
+  cairo_set_line_width(cr, std::max(1.2, 1.8 * scale));
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
+}  // namespace
+
+PlotArea field_plot_area(FieldStyle style, const FigureOptions& options, long long nx,
+                         long long ny) {
+  const double s = detail::layout_scale(options.width, options.height);
+  const int top = static_cast<int>(std::lround(56 * s));
+  const int margin = static_cast<int>(std::lround(28 * s));
+  const int right =
+      style == FieldStyle::seed_gray ? static_cast<int>(std::lround(104 * s)) : margin;
+  const int avail_w = std::max(1, options.width - margin - right);
+  const int avail_h = std::max(1, options.height - top - margin);
+  // Square lattice cells: the plot keeps the aspect (nx-1):(ny-1) of the node grid.
+  const double aspect = static_cast<double>(span(nx)) / static_cast<double>(span(ny));
+  int w = avail_w;
+  int h = static_cast<int>(std::lround(w / aspect));
+  if (h > avail_h) {
+    h = avail_h;
+    w = static_cast<int>(std::lround(h * aspect));
+  }
+  w = std::clamp(w, 1, avail_w);
+  h = std::clamp(h, 1, avail_h);
+  return {margin + (avail_w - w) / 2, top + (avail_h - h) / 2, w, h};
+}
+
+void render_seed_gray(const LatticeField& field, const FigureOptions& options,
+                      const std::string& png_path) {
+  detail::validate(field);
+  Canvas canvas(options.width, options.height);
+  cairo_t* cr = canvas.cr();
+  const double s = detail::layout_scale(options.width, options.height);
+  const PlotArea a = field_plot_area(FieldStyle::seed_gray, options, field.nx, field.ny);
+  canvas.clear({1.0, 1.0, 1.0});
+  paint_field(cr, field, a, [](double amp) { return gray_reversed(amp); });
+  draw_frame(cr, a, kInk);
+  draw_markers(cr, field, a, s);
+  detail::draw_title(cr, field.title, options.width / 2.0, 28 * s, 17 * s + 3, kInk);
+  const double bar_h = std::min<double>(a.height, 420 * s);
+  detail::ColourBar bar{a.x + a.width + 20 * s,
+                        a.y + (a.height - bar_h) / 2.0,
+                        16 * s,
+                        bar_h,
+                        &gray_reversed,
+                        {{0.0, "0"}, {0.25, "0.25"}, {0.5, "0.5"}, {0.75, "0.75"}, {1.0, "1"}},
+                        "|u| / max",
+                        kInk};
+  detail::draw_colour_bar(cr, bar, s);
+  canvas.write_png(png_path);
+}
+
+void render_sand(const LatticeField& field, const FigureOptions& options,
+                 const std::string& png_path) {
+  detail::validate(field);
+  Canvas canvas(options.width, options.height);
+  cairo_t* cr = canvas.cr();
+  const double s = detail::layout_scale(options.width, options.height);
+  const PlotArea a = field_plot_area(FieldStyle::sand, options, field.nx, field.ny);
+  canvas.clear(kSandBackground);
+  // The plate darkens slightly where it moves most, which hints at the antinodes' relief.
+  paint_field(cr, field, a, [](double amp) {
+    const double k = 1.0 - 0.4 * amp;
+    return Rgb{kSandPlate.r * k, kSandPlate.g * k, kSandPlate.b * k};
+  });
+  stroke_nodal_lines(cr, field, a, s);
+  draw_frame(cr, a, {0.42, 0.43, 0.46});
+  draw_markers(cr, field, a, s);
+  detail::draw_title(cr, field.title, options.width / 2.0, 28 * s, 17 * s + 3, kSandText);
+  canvas.write_png(png_path);
+}
+
+}  // namespace chladni::figures

@@ -1,0 +1,104 @@
+// A static, self-contained HTML gallery of the computed modes (inline CSS, no scripts).
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "chladni/figures.hpp"
+
+namespace chladni::figures {
+namespace {
+
+// Escapes text for element content and for double- or single-quoted attribute values.
+std::string escape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+constexpr const char* kStyle = R"css(
+body { font-family: system-ui, -apple-system, "Segoe UI", Helvetica, Arial, sans-serif;
+       margin: 2rem auto; max-width: 1200px; padding: 0 1rem; color: #1e1e24; background: #fafafa; }
+h1 { font-size: 1.6rem; margin-bottom: 0.2rem; }
+p.subtitle { color: #555; margin-top: 0; }
+ul.links { padding-left: 1.2rem; }
+table { border-collapse: collapse; width: 100%; background: #fff; box-shadow: 0 1px 3px #0002; }
+th, td { border-bottom: 1px solid #e3e3e8; padding: 0.45rem 0.6rem; text-align: left;
+         vertical-align: middle; }
+th { background: #f0f1f4; font-weight: 600; position: sticky; top: 0; }
+td.num { font-variant-numeric: tabular-nums; text-align: right; white-space: nowrap; }
+tr:hover td { background: #f7f9fc; }
+figure { display: inline-block; margin: 0.2rem 0.4rem; text-align: center; }
+figure img { width: 140px; height: auto; border: 1px solid #ccc; display: block; }
+figcaption { font-size: 0.75rem; color: #555; margin-top: 0.15rem; }
+)css";
+
+void write_row(std::ostream& os, const GalleryMode& m) {
+  os << "<tr><td class=\"num\">" << m.mode << "</td>"
+     << "<td class=\"num\">" << escape(fmt::format("{:.6g}", m.eigenvalue)) << "</td>"
+     << "<td class=\"num\">" << escape(fmt::format("{:.6g}", m.frequency_hz)) << "</td>"
+     << "<td class=\"num\">" << m.cluster << "</td>"
+     << "<td class=\"num\">" << m.multiplicity << "</td><td>";
+  for (const auto& [caption, file] : m.images) {
+    const std::string f = escape(file), c = escape(caption);
+    os << "<figure><a href=\"" << f << "\"><img src=\"" << f << "\" alt=\"" << c
+       << "\" loading=\"lazy\"></a><figcaption>" << c << "</figcaption></figure>";
+  }
+  os << "</td></tr>\n";
+}
+
+std::string render(const GalleryPage& page) {
+  std::ostringstream os;
+  os << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+     << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+     << "<title>" << escape(page.title) << "</title>\n<style>" << kStyle << "</style>\n"
+     << "</head>\n<body>\n<h1>" << escape(page.title) << "</h1>\n";
+  if (!page.subtitle.empty()) os << "<p class=\"subtitle\">" << escape(page.subtitle) << "</p>\n";
+  if (!page.links.empty()) {
+    os << "<ul class=\"links\">\n";
+    for (const auto& [text, url] : page.links) {
+      os << "<li><a href=\"" << escape(url) << "\">" << escape(text) << "</a></li>\n";
+    }
+    os << "</ul>\n";
+  }
+  os << "<table>\n<thead><tr><th>mode</th><th>&lambda;</th><th>f [Hz]</th><th>cluster</th>"
+     << "<th>multiplicity</th><th>figures</th></tr></thead>\n<tbody>\n";
+  for (const GalleryMode& m : page.modes) write_row(os, m);
+  os << "</tbody>\n</table>\n</body>\n</html>\n";
+  return os.str();
+}
+
+}  // namespace
+
+void write_gallery_html(const GalleryPage& page, const std::string& html_path) {
+  const std::string html = render(page);
+  std::ofstream out(html_path, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error("chladni::figures: cannot write HTML '" + html_path + "'");
+  out.write(html.data(), static_cast<std::streamsize>(html.size()));
+  out.close();
+  if (!out) throw std::runtime_error("chladni::figures: error writing HTML '" + html_path + "'");
+}
+
+}  // namespace chladni::figures
