@@ -10,6 +10,7 @@ add_library(chladni_framework STATIC
   src/solver_backend.cpp
   src/yaml_values.cpp
   src/scenario_loader.cpp
+  src/model.cpp
   src/assembler.cpp
   src/modal_analysis.cpp
   src/clusters.cpp

@@ -19,6 +19,26 @@ std::string_view type_name(ParamType t) {
   return "?";
 }
 
+std::string format_value(const ParamValue& v) {
+  struct Formatter {
+    std::string operator()(double x) const { return fmt::format("{}", x); }
+    std::string operator()(long long x) const { return fmt::format("{}", x); }
+    std::string operator()(bool x) const { return x ? "true" : "false"; }
+    std::string operator()(const std::string& x) const { return x; }
+    std::string operator()(const NodeSelection& s) const {
+      std::vector<std::string> terms;
+      for (const auto& t : s.terms) {
+        if (t.kind == NodeSelectionTerm::Kind::Set) terms.push_back(t.set);
+        else if (t.kind == NodeSelectionTerm::Kind::Indices)
+          terms.push_back(fmt::format("{}[{}]", t.set, fmt::join(t.indices, ",")));
+        else terms.push_back(fmt::format("{} per_edge {} ({})", t.set, t.per_edge, t.placement));
+      }
+      return fmt::format("{}", fmt::join(terms, " + "));
+    }
+  };
+  return std::visit(Formatter{}, v);
+}
+
 std::string ParamSpec::range_text() const {
   if (type == ParamType::Choice) return fmt::format("one of {}", fmt::join(choices, "|"));
   if (min && max)
@@ -151,6 +171,12 @@ bool ParamSet::has(std::string_view n) const { return values_.find(n) != values_
 bool ParamSet::given(std::string_view n) const {
   auto it = values_.find(n);
   return it != values_.end() && it->second.given;
+}
+
+std::map<std::string, std::string> ParamSet::as_strings() const {
+  std::map<std::string, std::string> out(extras_.begin(), extras_.end());
+  for (const auto& [name, e] : values_) out[name] = format_value(e.value);
+  return out;
 }
 
 void ParamSet::fail(std::string_view name, std::string message) const {

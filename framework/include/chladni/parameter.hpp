@@ -19,6 +19,9 @@ std::string_view type_name(ParamType t);
 
 using ParamValue = std::variant<double, long long, bool, std::string, NodeSelection>;
 
+/// A value as a user would write it ("1.5", "true", "fixed", "sheet.corners").
+std::string format_value(const ParamValue& v);
+
 /// One declared parameter.
 struct ParamSpec {
   std::string name;
@@ -94,6 +97,8 @@ class ParamSet {
   bool has(std::string_view name) const;    ///< given or defaulted
   bool given(std::string_view name) const;  ///< written in the scenario
   const std::map<std::string, std::string>& extras() const { return extras_; }
+  /// Every value (declared and extra) formatted as text, for summaries.
+  std::map<std::string, std::string> as_strings() const;
 
   /// Name of the instance these values belong to (e.g. the component's name).
   const std::string& owner() const { return owner_; }

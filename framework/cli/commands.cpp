@@ -1,0 +1,158 @@
+#include "commands.hpp"
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "chladni/assembler.hpp"
+#include "chladni/model.hpp"
+#include "chladni/run_pipeline.hpp"
+#include "chladni/scenario_loader.hpp"
+
+namespace chladni::cli {
+namespace {
+
+void print_errors(const InputError& e) {
+  fmt::print(stderr, "{}", e.diagnostics().format());
+  const auto n = e.diagnostics().size();
+  fmt::print(stderr, "{} error{}; nothing was run.\n", n, n == 1 ? "" : "s");
+}
+
+Scenario load(const Registry& registry, const ScenarioArgs& args) {
+  LoadOptions opts;
+  for (const auto& s : args.set) opts.set.push_back(parse_set_option(s));
+  opts.backend = args.backend;
+  opts.modes = args.modes;
+  return load_scenario(args.scenario, registry, opts);
+}
+
+void print_table(const RunOutcome& out) {
+  fmt::print("{:>5} {:>22} {:>16} {:>8} {:>5} {:>10}\n", "mode", "eigenvalue", "frequency_hz",
+             "cluster", "mult", "residual");
+  for (std::size_t k = 0; k < out.modal.modes.size(); ++k) {
+    const ModeInfo& m = out.modal.modes[k];
+    fmt::print("{:>5} {:>22.15g} {:>16.8g} {:>8} {:>5} {:>10.2e}{}\n", k + 1, m.eigenvalue,
+               m.frequency_hz, m.cluster, m.multiplicity, m.residual,
+               m.zero_mode ? "  zero mode" : "");
+  }
+}
+
+void print_times(const RunOutcome& out) {
+  const auto& t = out.times;
+  fmt::print(
+      "time [s]: build {:.3f}, assembly {:.3f}, factorization {:.3f}, iteration {:.3f}, "
+      "output {:.3f}, figures {:.3f}, total {:.3f}\n",
+      t.build, t.assembly, t.factorization, t.iteration, t.output, t.figures, t.total);
+}
+
+}  // namespace
+
+int run_command(const Registry& registry, const RunArgs& args) {
+  try {
+    Scenario scenario = load(registry, args);
+    if (args.figures) scenario.output.figures = *args.figures;
+    if (args.figure_size) scenario.output.figure_size = *args.figure_size;
+    RunOptions opts;
+    opts.out_dir = args.out.empty() ? "out/" + scenario.name : args.out;
+    const RunOutcome out = run_scenario(scenario, registry, opts, std::cout);
+    if (!args.quiet) print_table(out);
+    print_times(out);
+    if (out.modal.cluster_cut)
+      fmt::print("note: the last cluster may continue beyond mode {}; ask for more modes to see "
+                 "its full multiplicity\n", out.modal.modes.size());
+    fmt::print("results: {}\n", opts.out_dir);
+    if (!out.converged) {
+      fmt::print(stderr, "chladni: the solver did not converge: {} (results are marked "
+                 "'{}' in summary.json)\n", out.modal.solver.message,
+                 out.modal.solver.status == SolveStatus::Failed ? "failed" : "not_converged");
+      return kNotConverged;
+    }
+    return kOk;
+  } catch (const InputError& e) {
+    print_errors(e);
+    return kInputError;
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "chladni: {}\n", e.what());
+    return kOutputError;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "chladni: internal error: {}\n", e.what());
+    return kInternalError;
+  }
+}
+
+int check_command(const Registry& registry, const ScenarioArgs& args) {
+  try {
+    const Scenario scenario = load(registry, args);
+    const Model model = build_model(scenario, registry);
+    const AssembledSystem system = assemble(model);
+    const auto n = system.problem.unknowns();
+    if (scenario.solver.request.modes > n)
+      throw InputError(SourceMark{scenario.file, 0, 0}, "solver.modes",
+                       fmt::format("{} modes asked, but the problem has only {} unknowns",
+                                   scenario.solver.request.modes, n));
+    fmt::print("{}: OK: {} components, {} nodes, {} unknowns, {} modes with backend '{}'\n",
+               args.scenario, scenario.components.size(), model.nodes.size(), n,
+               scenario.solver.request.modes, scenario.solver.backend);
+    return kOk;
+  } catch (const InputError& e) {
+    print_errors(e);
+    return kInputError;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "chladni: internal error: {}\n", e.what());
+    return kInternalError;
+  }
+}
+
+namespace {
+
+nlohmann::json schema_json(const ParamSchema& schema) {
+  nlohmann::json params = nlohmann::json::array();
+  for (const auto& p : schema.specs())
+    params.push_back({{"name", p.name}, {"type", std::string(type_name(p.type))},
+                      {"required", p.required},
+                      {"default", p.default_value ? format_value(*p.default_value) : ""},
+                      {"range", p.range_text()}, {"doc", p.doc}});
+  return params;
+}
+
+void print_schema(const ParamSchema& schema) {
+  for (const auto& p : schema.specs()) {
+    const std::string def = p.default_value ? "default " + format_value(*p.default_value)
+                            : p.required   ? "required"
+                                           : "optional";
+    const std::string range = p.range_text();
+    fmt::print("    {:<14} {:<9} {:<22} {:<18} {}\n", p.name, type_name(p.type), def, range, p.doc);
+  }
+  if (schema.allows_extra_keys()) fmt::print("    (other keys are passed through to the backend)\n");
+}
+
+}  // namespace
+
+int list_command(const Registry& registry, bool json) {
+  if (json) {
+    nlohmann::json out{{"components", nlohmann::json::array()}, {"backends", nlohmann::json::array()}};
+    for (const auto& c : registry.components())
+      out["components"].push_back({{"name", c.name}, {"description", c.description},
+                                   {"origin", c.origin}, {"parameters", schema_json(c.schema)}});
+    for (const auto& b : registry.backends())
+      out["backends"].push_back({{"name", b.name}, {"description", b.description},
+                                 {"origin", b.origin}, {"options", schema_json(b.schema)}});
+    fmt::print("{}\n", out.dump(2));
+    return kOk;
+  }
+  fmt::print("Components:\n");
+  for (const auto& c : registry.components()) {
+    fmt::print("  {} [{}]\n    {}\n", c.name, c.origin, c.description);
+    print_schema(c.schema);
+  }
+  fmt::print("\nBackends (solver.backend or --backend; options under solver.options):\n");
+  for (const auto& b : registry.backends()) {
+    fmt::print("  {} [{}]{}\n    {}\n", b.name, b.origin, b.name == "eigen" ? " (default)" : "",
+               b.description);
+    print_schema(b.schema);
+  }
+  return kOk;
+}
+
+}  // namespace chladni::cli

@@ -1,0 +1,38 @@
+#pragma once
+// The chladni command-line commands. Each returns the process exit code.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "chladni/registry.hpp"
+
+namespace chladni::cli {
+
+/// Exit codes, documented in docs/reliability.md and README.md.
+enum ExitCode : int {
+  kOk = 0,
+  kInternalError = 1,
+  kInputError = 2,
+  kNotConverged = 3,
+  kOutputError = 4,
+};
+
+struct ScenarioArgs {
+  std::string scenario;
+  std::vector<std::string> set;  ///< NAME=VALUE
+  std::optional<std::string> backend;
+  std::optional<int> modes;
+};
+
+struct RunArgs : ScenarioArgs {
+  std::string out;  ///< empty: out/<scenario name>
+  std::optional<std::string> figures;
+  std::optional<int> figure_size;
+  bool quiet = false;
+};
+
+int run_command(const Registry& registry, const RunArgs& args);
+int check_command(const Registry& registry, const ScenarioArgs& args);
+int list_command(const Registry& registry, bool json);
+
+}  // namespace chladni::cli

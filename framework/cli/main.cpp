@@ -1,0 +1,59 @@
+// chladni: vibration modes and Chladni figures of fabric, wire, beams and springs.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "chladni/registry.hpp"
+#include "commands.hpp"
+
+namespace {
+
+void add_scenario_options(CLI::App* cmd, chladni::cli::ScenarioArgs& a) {
+  cmd->add_option("scenario", a.scenario, "Scenario file (YAML)")->required();
+  cmd->add_option("--set", a.set, "Override a named scenario parameter: NAME=VALUE (repeatable)");
+  cmd->add_option("--backend", a.backend, "Solver backend (see `chladni list`)");
+  cmd->add_option("--modes", a.modes, "Number of lowest modes to compute");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace chladni;
+  Registry registry;
+  try {
+    register_builtin(registry);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "chladni: internal error while registering built-ins: {}\n", e.what());
+    return cli::kInternalError;
+  }
+
+  CLI::App app{"chladni: vibration modes and Chladni figures of fabric, wire, beams and springs"};
+  app.set_version_flag("--version", std::string("chladni ") + CHLADNI_VERSION);
+  app.require_subcommand(1);
+
+  cli::RunArgs run;
+  auto* run_cmd = app.add_subcommand("run", "Solve a scenario and write its results");
+  add_scenario_options(run_cmd, run);
+  run_cmd->add_option("--out", run.out, "Output directory (default: out/<scenario name>)");
+  run_cmd->add_option("--figures", run.figures, "Figures to draw: none, chladni or all")
+      ->check(CLI::IsMember({"none", "chladni", "all"}));
+  run_cmd->add_option("--figure-size", run.figure_size, "Figure size in pixels")
+      ->check(CLI::Range(64, 4096));
+  run_cmd->add_flag("--quiet,-q", run.quiet, "Do not print the table of modes");
+
+  cli::ScenarioArgs check;
+  auto* check_cmd = app.add_subcommand("check", "Validate a scenario and report every error");
+  add_scenario_options(check_cmd, check);
+
+  bool list_json = false;
+  auto* list_cmd = app.add_subcommand("list", "List components and backends with their parameters");
+  list_cmd->add_flag("--json", list_json, "Machine-readable output");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : cli::kInputError;
+  }
+  if (*run_cmd) return cli::run_command(registry, run);
+  if (*check_cmd) return cli::check_command(registry, check);
+  return cli::list_command(registry, list_json);
+}

@@ -1,0 +1,40 @@
+#pragma once
+// Backend-independent post-processing of a solve: deterministic signs, residuals, zero modes
+// and clusters of repeated eigenvalues.
+#include <Eigen/Dense>
+#include <vector>
+
+#include "chladni/generalized_problem.hpp"
+#include "chladni/scenario.hpp"
+#include "chladni/solver_backend.hpp"
+
+namespace chladni {
+
+struct ModeInfo {
+  double eigenvalue = 0;    ///< λ = ω² (0 for a zero mode)
+  double omega = 0;         ///< rad/s
+  double frequency_hz = 0;  ///< ω / 2π
+  int cluster = 0;
+  int multiplicity = 1;
+  double residual = 0;      ///< ‖Kx − λMx‖₂ / (‖K‖₁ ‖x‖₂)
+  bool zero_mode = false;
+};
+
+struct ModalResult {
+  std::vector<ModeInfo> modes;
+  Eigen::MatrixXd vectors;  ///< unknowns × modes, M-orthonormal, largest entry positive
+  SolverResult solver;      ///< status, iterations, timings (vectors moved out)
+  double k_norm = 0;        ///< ‖K‖₁
+  int zero_modes = 0;
+  bool cluster_cut = false;  ///< the last reported cluster may continue past the computed modes
+};
+
+/// `wanted` modes are reported; any extra modes the solver returned only serve to tell whether
+/// the last cluster is complete.
+ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved,
+                          const SolverSpec& spec, int wanted);
+
+/// ‖K‖₁: the largest column sum of |K|.
+double one_norm(const SparseMatrix& A);
+
+}  // namespace chladni

@@ -1,0 +1,25 @@
+#pragma once
+// A built model: the node model, the component instances and the fixed nodes of a scenario.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "chladni/component.hpp"
+#include "chladni/node_model.hpp"
+#include "chladni/registry.hpp"
+#include "chladni/scenario.hpp"
+
+namespace chladni {
+
+struct Model {
+  NodeModel nodes;
+  std::vector<std::unique_ptr<Component>> components;
+  std::vector<std::string> component_paths;  ///< "components[2] (anchor_spring 'corners')"
+  std::vector<NodeId> fixed;
+};
+
+/// Creates lattices, instantiates components, lets them declare their nodes, and checks every
+/// node selection. Throws InputError with every problem found.
+Model build_model(const Scenario& scenario, const Registry& registry);
+
+}  // namespace chladni

@@ -1,0 +1,29 @@
+#pragma once
+// Result files: eigenvalues.csv, mode shapes for ParaView (.vtu) and for scripts (CSV).
+#include <string>
+#include <vector>
+
+#include "chladni/generalized_problem.hpp"
+#include "chladni/modal_analysis.hpp"
+#include "chladni/node_model.hpp"
+
+namespace chladni {
+
+/// A mode expanded from unknowns to every node; fixed nodes are 0.
+std::vector<double> node_field(const GeneralizedProblem& problem, const Eigen::VectorXd& x,
+                               std::size_t node_count);
+
+/// Columns: mode,eigenvalue,omega,frequency_hz,cluster,multiplicity,residual.
+void write_eigenvalues_csv(const ModalResult& result, const std::string& path);
+
+/// One VTK XML unstructured grid holding every node, the lattice quads and chain/ring segments,
+/// and one point array per mode (mode_001, ...). Binary appended data, so it stays small.
+void write_modes_vtu(const NodeModel& nodes, const GeneralizedProblem& problem,
+                     const ModalResult& result, const std::string& path);
+
+/// modes/mode_NNN_<group>.csv for each mode and node group: a lattice as a grid of ny rows
+/// (bottom row first) by nx columns; a chain or ring as rows "index,x,y,value".
+void write_mode_csvs(const NodeModel& nodes, const GeneralizedProblem& problem,
+                     const ModalResult& result, const std::string& dir);
+
+}  // namespace chladni

@@ -1,0 +1,52 @@
+#pragma once
+// One run: build the model, assemble, solve, analyse, write results into one directory.
+#include <functional>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "chladni/assembler.hpp"
+#include "chladni/modal_analysis.hpp"
+#include "chladni/model.hpp"
+#include "chladni/registry.hpp"
+#include "chladni/scenario.hpp"
+
+namespace chladni {
+
+struct PhaseTimes {
+  double build = 0, assembly = 0, factorization = 0, iteration = 0, output = 0, figures = 0,
+         total = 0;
+};
+
+/// Everything a finished solve produced, for writers and figure makers.
+struct RunData {
+  const Scenario& scenario;
+  const Model& model;
+  const AssembledSystem& system;
+  const ModalResult& modal;
+};
+
+/// Draws figures into a directory and returns the files it wrote (relative names).
+using FigureMaker = std::function<void(const RunData&, const std::string& dir)>;
+
+struct RunOptions {
+  std::string out_dir;      ///< empty: solve only, write nothing
+  FigureMaker figures;      ///< optional; called when scenario.output.figures != "none"
+};
+
+struct RunOutcome {
+  ModalResult modal;
+  long long unknowns = 0, nodes = 0, nonzeros = 0;
+  PhaseTimes times;
+  bool converged = false;
+};
+
+/// Throws InputError for input problems found on the way (e.g. more modes than unknowns).
+RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
+                        const RunOptions& options, std::ostream& log);
+
+/// Solves an already assembled system with the scenario's backend and request.
+ModalResult solve_system(const AssembledSystem& system, const Scenario& scenario,
+                         const Registry& registry);
+
+}  // namespace chladni

@@ -1,0 +1,66 @@
+#pragma once
+// A scenario as loaded and validated from YAML: everything needed to build and solve a model.
+#include <string>
+#include <vector>
+
+#include "chladni/node_selection.hpp"
+#include "chladni/parameter.hpp"
+#include "chladni/solver_backend.hpp"
+
+namespace chladni {
+
+/// A named scenario parameter (`parameters: {Fs: 1}`), possibly overridden by `--set`.
+struct NamedParameter {
+  std::string name;
+  double value = 0;
+  std::string written;  ///< as written in the file (a number or a $-expression)
+  bool overridden = false;
+  SourceMark mark;
+};
+
+/// A structured lattice node source (`nodes: {sheet: {type: lattice, nx: 150, ny: 150}}`).
+struct LatticeSpec {
+  std::string name;
+  long long nx = 0, ny = 0;
+  double spacing = 1, x0 = 0, y0 = 0;
+  SourceMark mark;
+  std::string key_path;
+};
+
+/// One entry of `components:`, with parameters validated against the component's schema.
+struct ComponentSpec {
+  std::string type;
+  std::string name;
+  ParamSet params;
+  SourceMark mark;
+  std::string key_path;
+};
+
+struct SolverSpec {
+  std::string backend = "eigen";
+  SolverRequest request;
+  double cluster_tolerance = 1e-8;  ///< relative gap below which eigenvalues form one cluster
+  double zero_tolerance = 1e-11;    ///< |λ| ≤ this · ‖K‖₁/‖M‖₁ is a zero (rigid-body) mode
+};
+
+struct OutputSpec {
+  std::string figures = "chladni";  ///< none | chladni | all
+  int figure_size = 640;
+  bool vtk = true;
+  bool mode_csv = true;
+};
+
+struct Scenario {
+  std::string file;          ///< path as given
+  std::string name;          ///< `name:` or the file's stem
+  std::string description;
+  std::string content_hash;  ///< FNV-1a 64 of the file's bytes, hex
+  std::vector<NamedParameter> parameters;
+  std::vector<LatticeSpec> lattices;
+  std::vector<ComponentSpec> components;
+  std::vector<NodeSelection> fixed;
+  SolverSpec solver;
+  OutputSpec output;
+};
+
+}  // namespace chladni

@@ -1,0 +1,77 @@
+#include "chladni/modal_analysis.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "chladni/clusters.hpp"
+
+namespace chladni {
+
+double one_norm(const SparseMatrix& A) {
+  double best = 0;
+  for (int c = 0; c < A.outerSize(); ++c) {
+    double sum = 0;
+    for (SparseMatrix::InnerIterator it(A, c); it; ++it) sum += std::fabs(it.value());
+    best = std::max(best, sum);
+  }
+  return best;
+}
+
+namespace {
+
+// The sign of an eigenvector is arbitrary; fix it so the entry of largest magnitude (the first
+// such, on ties) is positive, which makes output reproducible across backends.
+void fix_sign(Eigen::Ref<Eigen::VectorXd> v) {
+  Eigen::Index at = 0;
+  for (Eigen::Index i = 1; i < v.size(); ++i)
+    if (std::fabs(v[i]) > std::fabs(v[at]) * (1 + 1e-12)) at = i;
+  if (v[at] < 0) v = -v;
+}
+
+double residual(const GeneralizedProblem& p, const Eigen::VectorXd& x, double lambda, double knorm) {
+  const Eigen::VectorXd r = p.K * x - lambda * (p.M * x);
+  const double denom = knorm * x.norm();
+  return denom > 0 ? r.norm() / denom : r.norm();
+}
+
+}  // namespace
+
+ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved,
+                          const SolverSpec& spec, int wanted) {
+  ModalResult out;
+  out.k_norm = one_norm(problem.K);
+  const double m_norm = one_norm(problem.M);
+  const double zero_level = spec.zero_tolerance * out.k_norm / (m_norm > 0 ? m_norm : 1.0);
+  const int got = static_cast<int>(solved.eigenvalues.size());
+  std::vector<double> lambda(got);
+  std::vector<bool> zero(got);
+  for (int i = 0; i < got; ++i) {
+    lambda[i] = solved.eigenvalues[i];
+    zero[i] = std::fabs(lambda[i]) <= zero_level;
+  }
+  const auto clusters = cluster_ids(lambda, zero, spec.cluster_tolerance);
+  const auto mult = multiplicities(clusters);
+  const int shown = std::min(wanted, got);
+  out.vectors = solved.vectors.leftCols(shown);
+  for (int i = 0; i < shown; ++i) {
+    fix_sign(out.vectors.col(i));
+    ModeInfo m;
+    m.zero_mode = zero[i];
+    m.residual = residual(problem, out.vectors.col(i), lambda[i], out.k_norm);
+    m.eigenvalue = m.zero_mode ? 0.0 : lambda[i];
+    m.omega = std::sqrt(std::max(m.eigenvalue, 0.0));
+    m.frequency_hz = m.omega / (2 * std::numbers::pi);
+    m.cluster = clusters[i];
+    m.multiplicity = mult[i];
+    out.zero_modes += m.zero_mode ? 1 : 0;
+    out.modes.push_back(m);
+  }
+  // If every computed mode after the last shown one is in the same cluster, that cluster may
+  // continue beyond what was computed, so its multiplicity is a lower bound.
+  out.cluster_cut = shown > 0 && got > shown && clusters[got - 1] == clusters[shown - 1];
+  solved.vectors.resize(0, 0);
+  out.solver = std::move(solved);
+  return out;
+}
+
+}  // namespace chladni

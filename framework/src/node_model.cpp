@@ -1,0 +1,178 @@
+#include "chladni/node_model.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "chladni/suggest.hpp"
+
+namespace chladni {
+
+std::vector<long long> edge_positions(long long n, long long v, const std::string& placement) {
+  std::vector<long long> out;
+  for (long long s = 1; s <= v; ++s) {
+    if (placement == "seed") {
+      out.push_back(s * (n - 1) / (v + 1) + 1);  // integer division is the seed's floor
+    } else {
+      // Round the ideal position u = s(n-1)/(v+1) from the nearer end, so that the positions
+      // of s and v+1-s mirror each other about the edge's midpoint.
+      const double u = static_cast<double>(s) * static_cast<double>(n - 1) / static_cast<double>(v + 1);
+      const double from_end = static_cast<double>(n - 1) - u;
+      out.push_back(u <= from_end ? 1 + static_cast<long long>(std::floor(u + 0.5))
+                                  : n - static_cast<long long>(std::floor(from_end + 0.5)));
+    }
+  }
+  return out;
+}
+
+int NodeModel::add_group(NodeGroup g) {
+  const int index = static_cast<int>(groups_.size());
+  groups_.push_back(std::move(g));
+  return index;
+}
+
+int NodeModel::add_lattice(const std::string& name, long long nx, long long ny, double spacing,
+                           double x0, double y0) {
+  NodeGroup g{name, GroupKind::Lattice, nx, ny, spacing, {}, {}};
+  const int gi = static_cast<int>(groups_.size());
+  auto id = [&](long long i, long long j) {
+    return static_cast<NodeId>(nodes_.size() - static_cast<std::size_t>(nx * ny)) + (j - 1) * nx +
+           (i - 1);
+  };
+  for (long long j = 1; j <= ny; ++j)
+    for (long long i = 1; i <= nx; ++i) {
+      g.nodes.push_back(static_cast<NodeId>(nodes_.size()));
+      nodes_.push_back({x0 + (i - 1) * spacing, y0 + (j - 1) * spacing, gi, i, j});
+    }
+  auto& s = g.sets;
+  s["all"] = g.nodes;
+  for (long long i = 1; i <= nx; ++i) s["bottom"].push_back(id(i, 1)), s["top"].push_back(id(i, ny));
+  for (long long j = 1; j <= ny; ++j) s["left"].push_back(id(1, j)), s["right"].push_back(id(nx, j));
+  for (long long j = 2; j < ny; ++j)
+    for (long long i = 2; i < nx; ++i) s["interior"].push_back(id(i, j));
+  // The boundary ring, counter-clockwise from the bottom-left corner, each node once.
+  std::vector<NodeId> ring;
+  for (long long i = 1; i <= nx; ++i) ring.push_back(id(i, 1));
+  for (long long j = 2; j <= ny; ++j) ring.push_back(id(nx, j));
+  for (long long i = nx - 1; i >= 1 && ny > 1; --i) ring.push_back(id(i, ny));
+  for (long long j = ny - 1; j >= 2 && nx > 1; --j) ring.push_back(id(1, j));
+  s["boundary"] = ring;
+  s["corners"] = {id(1, 1), id(nx, 1), id(nx, ny), id(1, ny)};
+  return add_group(std::move(g));
+}
+
+int NodeModel::add_chain(const std::string& name, long long n, double spacing) {
+  NodeGroup g{name, GroupKind::Chain, n, 1, spacing, {}, {}};
+  const int gi = static_cast<int>(groups_.size());
+  for (long long i = 1; i <= n; ++i) {
+    g.nodes.push_back(static_cast<NodeId>(nodes_.size()));
+    nodes_.push_back({(i - 1) * spacing, 0.0, gi, i, 1});
+  }
+  g.sets["all"] = g.nodes;
+  g.sets["first"] = {g.nodes.front()};
+  g.sets["last"] = {g.nodes.back()};
+  return add_group(std::move(g));
+}
+
+int NodeModel::add_ring(const std::string& name, long long n, double circumference) {
+  NodeGroup g{name, GroupKind::Ring, n, 1, circumference / static_cast<double>(n), {}, {}};
+  const int gi = static_cast<int>(groups_.size());
+  const double radius = circumference / (2 * std::numbers::pi);
+  for (long long i = 1; i <= n; ++i) {
+    const double angle = 2 * std::numbers::pi * static_cast<double>(i - 1) / static_cast<double>(n);
+    g.nodes.push_back(static_cast<NodeId>(nodes_.size()));
+    nodes_.push_back({radius * std::cos(angle), radius * std::sin(angle), gi, i, 1});
+  }
+  g.sets["all"] = g.nodes;
+  return add_group(std::move(g));
+}
+
+const NodeGroup* NodeModel::find_group(const std::string& name) const {
+  for (const auto& g : groups_)
+    if (g.name == name) return &g;
+  return nullptr;
+}
+
+std::vector<std::string> NodeModel::selection_names() const {
+  std::vector<std::string> names;
+  for (const auto& g : groups_) {
+    names.push_back(g.name);
+    for (const auto& [set, nodes] : g.sets) names.push_back(g.name + "." + set);
+  }
+  return names;
+}
+
+const std::vector<NodeId>& NodeModel::named_set(const NodeSelectionTerm& term) const {
+  const auto dot = term.set.find('.');
+  const std::string group_name = term.set.substr(0, dot);
+  const std::string set_name = dot == std::string::npos ? "all" : term.set.substr(dot + 1);
+  const NodeGroup* g = find_group(group_name);
+  if (g) {
+    auto it = g->sets.find(set_name);
+    if (it != g->sets.end()) return it->second;
+  }
+  throw InputError(term.mark, term.key_path,
+                   unknown_name_message("node set", term.set, selection_names()));
+}
+
+std::vector<NodeId> NodeModel::per_edge(const NodeSelectionTerm& term) const {
+  const NodeGroup* g = find_group(term.set);
+  if (!g || g->kind != GroupKind::Lattice) {
+    std::vector<std::string> lattices;
+    for (const auto& grp : groups_)
+      if (grp.kind == GroupKind::Lattice) lattices.push_back(grp.name);
+    throw InputError(term.mark, term.key_path, unknown_name_message("lattice", term.set, lattices));
+  }
+  const long long shortest = std::min(g->nx, g->ny);
+  if (term.per_edge < 0 || term.per_edge > shortest - 2)
+    throw InputError(term.mark, term.key_path,
+                     fmt::format("per_edge must be between 0 and {} (the nodes between the corners "
+                                 "of the shortest edge of '{}'), got {}",
+                                 shortest - 2, g->name, term.per_edge));
+  std::vector<NodeId> out;
+  const auto at = [&](long long i, long long j) { return g->nodes[(j - 1) * g->nx + (i - 1)]; };
+  for (long long p : edge_positions(g->nx, term.per_edge, term.placement)) out.push_back(at(p, 1));
+  for (long long p : edge_positions(g->nx, term.per_edge, term.placement)) out.push_back(at(p, g->ny));
+  for (long long p : edge_positions(g->ny, term.per_edge, term.placement)) out.push_back(at(1, p));
+  for (long long p : edge_positions(g->ny, term.per_edge, term.placement)) out.push_back(at(g->nx, p));
+  return out;
+}
+
+std::vector<NodeId> NodeModel::resolve(const NodeSelection& selection) const {
+  std::vector<NodeId> out;
+  std::set<NodeId> seen;
+  auto keep = [&](NodeId id) {
+    if (seen.insert(id).second) out.push_back(id);
+  };
+  for (const auto& term : selection.terms) {
+    if (term.kind == NodeSelectionTerm::Kind::PerEdge) {
+      for (NodeId id : per_edge(term)) keep(id);
+      continue;
+    }
+    const auto& set = named_set(term);
+    if (term.kind == NodeSelectionTerm::Kind::Set) {
+      for (NodeId id : set) keep(id);
+      continue;
+    }
+    for (long long index : term.indices) {
+      if (index < 1 || index > static_cast<long long>(set.size()))
+        throw InputError(term.mark, term.key_path,
+                         fmt::format("index {} is outside '{}', which has nodes 1..{}", index,
+                                     term.set, set.size()));
+      keep(set[static_cast<std::size_t>(index - 1)]);
+    }
+  }
+  return out;
+}
+
+std::string NodeModel::describe(NodeId id) const {
+  const Node& n = node(id);
+  const NodeGroup& g = groups_.at(n.group);
+  if (g.kind == GroupKind::Lattice) return fmt::format("{}({},{})", g.name, n.i, n.j);
+  return fmt::format("{}[{}]", g.name, n.i);
+}
+
+}  // namespace chladni

@@ -1,0 +1,56 @@
+#include "chladni/output_directory.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <stdexcept>
+#include <system_error>
+
+namespace chladni {
+namespace fs = std::filesystem;
+
+namespace {
+bool replaceable(const fs::path& p) {
+  if (!fs::exists(p)) return true;
+  if (!fs::is_directory(p)) return false;
+  return fs::exists(p / "summary.json") || fs::is_empty(p);
+}
+}  // namespace
+
+OutputDirectory::OutputDirectory(fs::path target) : target_(std::move(target)) {
+  if (target_.empty()) throw std::runtime_error("the output directory name is empty");
+  if (target_.filename().empty()) target_ = target_.parent_path();
+  if (!replaceable(target_))
+    throw std::runtime_error(fmt::format(
+        "output directory '{}' exists and is not a chladni result; refusing to overwrite it",
+        target_.string()));
+  const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  staging_ = parent / fmt::format(".{}.tmp-{}", target_.filename().string(), ::getpid());
+  fs::remove_all(staging_, ec);
+  if (!fs::create_directory(staging_, ec))
+    throw std::runtime_error(fmt::format("cannot create output directory in '{}': {}",
+                                         parent.string(), ec ? ec.message() : "unknown error"));
+}
+
+OutputDirectory::~OutputDirectory() {
+  if (committed_) return;
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+}
+
+void OutputDirectory::commit() {
+  std::error_code ec;
+  const fs::path old = staging_.string() + ".old";
+  if (fs::exists(target_)) {
+    fs::rename(target_, old, ec);
+    if (ec) throw std::runtime_error(fmt::format("cannot replace '{}': {}", target_.string(), ec.message()));
+  }
+  fs::rename(staging_, target_, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot create '{}': {}", target_.string(), ec.message()));
+  committed_ = true;
+  fs::remove_all(old, ec);
+}
+
+}  // namespace chladni

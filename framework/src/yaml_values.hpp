@@ -1,0 +1,58 @@
+#pragma once
+// Reading typed values out of yaml-cpp nodes, turning every problem into a Diagnostic with the
+// node's file position and key path. Private to the scenario loader.
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "chladni/diagnostics.hpp"
+#include "chladni/expression.hpp"
+#include "chladni/node_selection.hpp"
+#include "chladni/parameter.hpp"
+
+namespace chladni {
+
+class YamlReader {
+ public:
+  YamlReader(std::string file, DiagnosticList& diagnostics)
+      : file_(std::move(file)), diagnostics_(diagnostics) {}
+
+  void set_lookup(ParameterLookup lookup) { lookup_ = std::move(lookup); }
+  const std::string& file() const { return file_; }
+  SourceMark mark(const YAML::Node& node) const;
+  void error(const YAML::Node& node, const std::string& path, std::string message);
+
+  /// Reports every key of `map` not in `known` (with a did-you-mean). Returns false if `map` is
+  /// not a map at all.
+  bool check_keys(const YAML::Node& map, const std::string& path,
+                  const std::vector<std::string>& known, std::string_view what = "key");
+  bool expect_map(const YAML::Node& node, const std::string& path);
+
+  std::optional<double> real(const YAML::Node& node, const std::string& path);
+  std::optional<long long> integer(const YAML::Node& node, const std::string& path);
+  std::optional<bool> boolean(const YAML::Node& node, const std::string& path);
+  std::optional<std::string> string(const YAML::Node& node, const std::string& path);
+  std::optional<NodeSelection> node_selection(const YAML::Node& node, const std::string& path);
+
+  /// Reads and checks one value against its spec.
+  std::optional<ParamValue> value(const YAML::Node& node, const ParamSpec& spec,
+                                  const std::string& path);
+  /// Binds a YAML map to a schema; `skip` keys belong to the caller (e.g. "type", "name").
+  ParamSet bind(const YAML::Node& map, const ParamSchema& schema, const std::string& owner,
+                const std::string& path, const std::vector<std::string>& skip = {});
+
+ private:
+  std::optional<double> number_text(const YAML::Node& node, const std::string& path,
+                                    const std::string& text);
+  std::optional<NodeSelectionTerm> selection_term(const YAML::Node& node, const std::string& path);
+
+  std::string file_;
+  DiagnosticList& diagnostics_;
+  ParameterLookup lookup_;
+};
+
+std::string describe_node_kind(const YAML::Node& node);
+
+}  // namespace chladni

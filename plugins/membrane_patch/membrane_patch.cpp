@@ -1,0 +1,118 @@
+// Each lattice node is a mass m joined to its four neighbours by springs under tension Fs and
+// of length d, so each spring has stiffness Fs/d (seed §3.1). A fixed edge ties its nodes to
+// fixed points one spacing beyond the edge; a free edge has no such springs.
+#include "membrane_patch/membrane_patch.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+
+#include "chladni/suggest.hpp"
+
+namespace chladni {
+namespace {
+
+enum Side { kLeft, kRight, kBottom, kTop };
+
+class MembranePatch final : public Component {
+ public:
+  explicit MembranePatch(const ParamSet& p) : params_(p) {
+    lattice_ = p.string("on");
+    fs_ = p.real("Fs");
+    mass_ = p.real("m");
+    fixed_ = {p.string("left") == "fixed", p.string("right") == "fixed",
+              p.string("bottom") == "fixed", p.string("top") == "fixed"};
+    corner_ties_ = static_cast<int>(p.integer("corner_ties"));
+    boundary_external_ = p.string("boundary_nodes") == "external";
+  }
+
+  void declare_nodes(NodeModel& model) override {
+    const NodeGroup* g = model.find_group(lattice_);
+    if (!g || g->kind != GroupKind::Lattice) {
+      std::vector<std::string> lattices;
+      for (const auto& grp : model.groups())
+        if (grp.kind == GroupKind::Lattice) lattices.push_back(grp.name);
+      params_.fail("on", unknown_name_message("lattice", lattice_, lattices));
+    }
+    spacing_ = params_.has("d") ? params_.real("d") : g->spacing;
+  }
+
+  void assemble(const NodeModel& model, AssemblySink& sink) const override {
+    const NodeGroup& g = *model.find_group(lattice_);
+    const double k = fs_ / spacing_;
+    const auto id = [&](long long i, long long j) { return g.nodes[(j - 1) * g.nx + (i - 1)]; };
+    const auto on_boundary = [&](long long i, long long j) {
+      return i == 1 || j == 1 || i == g.nx || j == g.ny;
+    };
+    for (long long j = 1; j <= g.ny; ++j)
+      for (long long i = 1; i <= g.nx; ++i) {
+        // With an external boundary (a reinforcing wire), only springs that touch the canvas
+        // interior belong to the membrane.
+        if (i < g.nx && !(boundary_external_ && on_boundary(i, j) && on_boundary(i + 1, j)))
+          sink.add_spring(id(i, j), id(i + 1, j), k);
+        if (j < g.ny && !(boundary_external_ && on_boundary(i, j) && on_boundary(i, j + 1)))
+          sink.add_spring(id(i, j), id(i, j + 1), k);
+        const int ties = fixed_edge_ties(i, j, g) + corner_tie_count(i, j, g);
+        if (ties > 0) sink.add_ground_spring(id(i, j), ties * k);
+        if (!(boundary_external_ && on_boundary(i, j))) sink.add_lumped_mass(id(i, j), mass_);
+      }
+  }
+
+ private:
+  std::array<bool, 4> sides(long long i, long long j, const NodeGroup& g) const {
+    return {i == 1, i == g.nx, j == 1, j == g.ny};
+  }
+  // One spring to a fixed point beyond every fixed edge the node lies on.
+  int fixed_edge_ties(long long i, long long j, const NodeGroup& g) const {
+    const auto s = sides(i, j, g);
+    int n = 0;
+    for (int e = 0; e < 4; ++e) n += (s[e] && fixed_[e]) ? 1 : 0;
+    return n;
+  }
+  // A corner may keep up to two springs to the fixed points beyond its free edges: the seed's
+  // "fixed corners" sheet keeps both (corner_ties: 2), its "loose" sheet one (corner_ties: 1).
+  int corner_tie_count(long long i, long long j, const NodeGroup& g) const {
+    const auto s = sides(i, j, g);
+    const bool corner = (s[kLeft] || s[kRight]) && (s[kBottom] || s[kTop]);
+    if (!corner || corner_ties_ == 0) return 0;
+    int free_sides = 0;
+    for (int e = 0; e < 4; ++e) free_sides += (s[e] && !fixed_[e]) ? 1 : 0;
+    return std::min(corner_ties_, free_sides);
+  }
+
+  ParamSet params_;
+  std::string lattice_;
+  double fs_ = 1, mass_ = 1, spacing_ = 1;
+  std::array<bool, 4> fixed_{};
+  int corner_ties_ = 0;
+  bool boundary_external_ = false;
+};
+
+ParamSchema membrane_schema() {
+  ParamSchema s;
+  s.string("on", "lattice the sheet covers (a name under `nodes:`)");
+  s.real("Fs", "spring (tension) force Fs [N]; each spring has stiffness Fs/d").positive().otherwise(1.0);
+  s.real("m", "mass of each node [kg]").positive().otherwise(1.0);
+  s.real("d", "spring length d [m]; default: the lattice spacing").positive().optional();
+  for (const char* side : {"left", "right", "bottom", "top"})
+    s.choice(side, {"fixed", "free"}, fmt::format("{} edge: tied to fixed points beyond it, or free", side))
+        .otherwise(std::string("fixed"));
+  s.integer("corner_ties", "springs each corner keeps to the fixed points beyond its free edges")
+      .between(0, 2).otherwise(0LL);
+  s.choice("boundary_nodes", {"canvas", "external"},
+           "external: the boundary ring belongs to another component (a reinforcing wire), so "
+           "boundary–boundary springs and boundary masses are left out")
+      .otherwise(std::string("canvas"));
+  return s;
+}
+
+}  // namespace
+
+ComponentEntry membrane_patch_entry() {
+  return {"membrane_patch", "5-point spring-mass fabric sheet on a lattice (seed §3)",
+          membrane_schema(),
+          [](const ParamSet& p) { return std::make_unique<MembranePatch>(p); }};
+}
+
+}  // namespace chladni

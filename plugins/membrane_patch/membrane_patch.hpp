@@ -1,0 +1,7 @@
+#pragma once
+// membrane_patch: the 5-point spring–mass sheet of the seed's §3 on a lattice.
+#include "chladni/registry.hpp"
+
+namespace chladni {
+ComponentEntry membrane_patch_entry();
+}
