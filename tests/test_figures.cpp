@@ -350,3 +350,21 @@ TEST_CASE("colour maps hit their anchors", "[figures]") {
   CHECK(fig::gray_reversed(1.0).r == Approx(0.0));
   CHECK(fig::viridis(std::nan("")).r == Approx(68 / 255.0));
 }
+
+TEST_CASE("degenerate fields still render", "[figures]") {
+  const auto dir = scratch_dir("degenerate");
+  const fig::FigureOptions opt{200, 160};
+  fig::LatticeField one{1, 1, {0.0}, {{1, 1}}, "single node"};
+  fig::LatticeField strip{5, 1, {1, -1, 1, -1, 1}, {{9, 9}}, "strip"};  // marker out of range
+  fig::LatticeField nan_field = membrane(8, 8, 1, 1);
+  nan_field.values[10] = std::nan("");
+  for (const auto* f : {&one, &strip, &nan_field}) {
+    INFO(f->title);
+    CHECK_NOTHROW(fig::render_seed_gray(*f, opt, (dir / "g.png").string()));
+    CHECK_NOTHROW(fig::render_sand(*f, opt, (dir / "s.png").string()));
+    CHECK_NOTHROW(fig::render_surface(*f, opt, (dir / "u.png").string()));
+    CHECK_NOTHROW(fig::write_animation_gif(*f, {4, 5, 40, 40}, (dir / "a.gif").string()));
+  }
+  CHECK_NOTHROW(fig::render_line_plot({}, opt, (dir / "l.png").string()));
+  CHECK_NOTHROW(fig::render_ring({{0.0}, {1}, "one"}, opt, (dir / "r.png").string()));
+}

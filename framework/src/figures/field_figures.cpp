@@ -135,7 +135,8 @@ void render_seed_gray(const LatticeField& field, const FigureOptions& options,
   paint_field(cr, field, a, [](double amp) { return gray_reversed(amp); });
   draw_frame(cr, a, kInk);
   draw_markers(cr, field, a, s);
-  detail::draw_title(cr, field.title, options.width / 2.0, 28 * s, 17 * s + 3, kInk);
+  // The title follows the plot down when a wide lattice leaves room above it.
+  detail::draw_title(cr, field.title, options.width / 2.0, a.y - 28 * s, 17 * s + 3, kInk);
   const double bar_h = std::min<double>(a.height, 420 * s);
   detail::ColourBar bar{a.x + a.width + 20 * s,
                         a.y + (a.height - bar_h) / 2.0,
@@ -165,7 +166,7 @@ void render_sand(const LatticeField& field, const FigureOptions& options,
   stroke_nodal_lines(cr, field, a, s);
   draw_frame(cr, a, {0.42, 0.43, 0.46});
   draw_markers(cr, field, a, s);
-  detail::draw_title(cr, field.title, options.width / 2.0, 28 * s, 17 * s + 3, kSandText);
+  detail::draw_title(cr, field.title, options.width / 2.0, a.y - 28 * s, 17 * s + 3, kSandText);
   canvas.write_png(png_path);
 }
 

@@ -59,23 +59,34 @@ std::vector<double> scaled_heights(const RingField& ring) {
   return z;
 }
 
-void draw_legend(cairo_t* cr, double x, double y, double s) {
-  const double font = 11 * s + 2, step = 120 * s;
-  const Rgb colours[2] = {kCyan, kRed};
+// One row, centred at (centre_x, y); entries are spaced by their measured text widths so the
+// legend stays tidy at any font size.
+void draw_legend(cairo_t* cr, double centre_x, double y, double s) {
+  const double font = 11 * s + 2, swatch = 22 * s, gap = 6 * s, spacing = 18 * s;
   const char* labels[3] = {"zero circle", "displacement", "spring"};
+  double widths[3], total = 0.0;
   cairo_save(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, font);
+  for (int k = 0; k < 3; ++k) {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, labels[k], &e);
+    widths[k] = swatch + gap + e.x_advance;
+    total += widths[k] + (k < 2 ? spacing : 0.0);
+  }
+  double x0 = centre_x - total / 2.0;
   cairo_set_line_width(cr, std::max(1.5, 2.2 * s));
   for (int k = 0; k < 3; ++k) {
-    const double x0 = x + k * step;
     if (k < 2) {
-      detail::set_colour(cr, colours[k]);
+      detail::set_colour(cr, k == 0 ? kCyan : kRed);
       cairo_move_to(cr, x0, y);
-      cairo_line_to(cr, x0 + 22 * s, y);
+      cairo_line_to(cr, x0 + swatch, y);
       cairo_stroke(cr);
     } else {
-      draw_asterisk(cr, x0 + 11 * s, y, s);
+      draw_asterisk(cr, x0 + swatch / 2.0, y, s);
     }
-    detail::draw_text(cr, labels[k], x0 + 28 * s, y, font, 0.0, 0.5, kInk);
+    detail::draw_text(cr, labels[k], x0 + swatch + gap, y, font, 0.0, 0.5, kInk);
+    x0 += widths[k] + spacing;
   }
   cairo_restore(cr);
 }
@@ -150,7 +161,7 @@ void render_ring(const RingField& ring, const FigureOptions& options, const std:
   }
   detail::draw_text(cr, "node 1", v.px(1.0, 0) + 8 * s, v.py(0.0, 0.0), 11 * s + 2, 0.0, 0.5, kInk);
   detail::draw_title(cr, ring.title, options.width / 2.0, 28 * s, 17 * s + 3, kInk);
-  draw_legend(cr, options.width / 2.0 - 175 * s, options.height - 30 * s, s);
+  draw_legend(cr, options.width / 2.0, options.height - 30 * s, s);
   canvas.write_png(png_path);
 }
 
