@@ -1,0 +1,134 @@
+#include "backend_eigen/cholesky_shift_invert.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <limits>
+
+namespace chladni {
+namespace {
+
+using CholmodLLT = Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>;
+using EigenLLT = Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower>;
+using EigenLDLT = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
+
+const char* ordering_name(int cholmod_ordering) {
+  switch (cholmod_ordering) {
+    case CHOLMOD_NATURAL:
+      return "natural";
+    case CHOLMOD_GIVEN:
+      return "given";
+    case CHOLMOD_AMD:
+      return "AMD";
+    case CHOLMOD_METIS:
+      return "METIS";
+    case CHOLMOD_NESDIS:
+      return "NESDIS";
+    case CHOLMOD_COLAMD:
+      return "COLAMD";
+    default:
+      return "?";
+  }
+}
+
+/// Restricts CHOLMOD to one ordering method; "auto" keeps CHOLMOD's own strategy (AMD, and
+/// METIS as well when AMD's fill-in is poor, keeping the better one).
+void configure_ordering(cholmod_common& c, FactorOrdering ordering) {
+  c.print = 0;  // failures are reported in the SolverResult, not on stderr
+  if (ordering == FactorOrdering::Auto) return;
+  c.nmethods = 1;
+  c.method[0].ordering = ordering == FactorOrdering::Amd     ? CHOLMOD_AMD
+                         : ordering == FactorOrdering::Metis ? CHOLMOD_METIS
+                                                             : CHOLMOD_NESDIS;
+  c.postorder = 1;
+}
+
+template <class Solver>
+void apply(const Solver& solver, Eigen::Index n, const double* x, double* y) {
+  Eigen::Map<Eigen::VectorXd>(y, n) = solver.solve(Eigen::Map<const Eigen::VectorXd>(x, n));
+}
+
+/// Eigen's LDLᵀ does not pivot: a zero or non-finite pivot means σ is (numerically) an eigenvalue.
+bool usable_pivots(const EigenLDLT& ldlt) {
+  const Eigen::VectorXd d = ldlt.vectorD();
+  return d.allFinite() && (d.array() != 0.0).all();
+}
+
+}  // namespace
+
+struct CholeskyShiftInvert::Factors {
+  std::unique_ptr<CholmodLLT> cholmod;
+  std::unique_ptr<EigenLLT> llt;
+  std::unique_ptr<EigenLDLT> ldlt;
+};
+
+CholeskyShiftInvert::CholeskyShiftInvert(const SparseMatrix& K, const SparseMatrix& M,
+                                         FactorMethod method, FactorOrdering ordering)
+    : K_(K), M_(M), method_(method), ordering_(ordering) {}
+
+CholeskyShiftInvert::~CholeskyShiftInvert() = default;
+
+void CholeskyShiftInvert::set_shift(double sigma) {
+  if (sigma_ && *sigma_ == sigma) return;
+  sigma_ = sigma;
+  factors_ = std::make_unique<Factors>();
+  error_.clear();
+  // A lives only during the factorization: the factors own their data, and at 10⁶ unknowns A
+  // is worth 60 MB.
+  const SparseMatrix A = K_ - sigma * M_;
+  ok_ = factor_llt(A) || factor_ldlt(A);
+  if (!ok_ && error_.empty())
+    error_ = fmt::format("K - σM cannot be factored at σ = {} (σ is an eigenvalue?)", sigma);
+}
+
+bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A) {
+  if (method_ == FactorMethod::Simplicial) {
+    factors_->llt = std::make_unique<EigenLLT>(A);
+    description_ = "Eigen simplicial LLᵀ, AMD ordering";
+    if (factors_->llt->info() == Eigen::Success) return true;
+    factors_->llt.reset();
+    return false;
+  }
+  auto& f = factors_->cholmod = std::make_unique<CholmodLLT>();
+  configure_ordering(f->cholmod(), ordering_);
+  f->analyzePattern(A);
+  if (f->cholmod().status >= CHOLMOD_OK) f->factorize(A);
+  const cholmod_common& c = f->cholmod();
+  if (c.status < CHOLMOD_OK) {  // out of memory or a CHOLMOD error, not an indefinite matrix
+    error_ = fmt::format("CHOLMOD failed with status {}", c.status);
+    factors_->cholmod.reset();
+    return false;
+  }
+  description_ = fmt::format("CHOLMOD supernodal LLᵀ, {} ordering, nnz(L) = {:.3g}",
+                             ordering_name(c.method[c.selected].ordering), c.lnz);
+  if (f->info() == Eigen::Success) return true;
+  factors_->cholmod.reset();
+  return false;
+}
+
+bool CholeskyShiftInvert::factor_ldlt(const SparseMatrix& A) {
+  if (!error_.empty()) return false;  // CHOLMOD ran out of memory: LDLᵀ would not do better
+  auto& f = factors_->ldlt = std::make_unique<EigenLDLT>(A);
+  description_ = "Eigen simplicial LDLᵀ, AMD ordering (K - σM is indefinite)";
+  if (f->info() == Eigen::Success && usable_pivots(*f)) return true;
+  factors_->ldlt.reset();
+  return false;
+}
+
+void CholeskyShiftInvert::perform_op(const double* x, double* y) const {
+  const Eigen::Index n = rows();
+  if (!ok_) {  // never factored: a caller error, answered with NaN rather than a crash
+    std::fill(y, y + n, std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  if (factors_->cholmod)
+    apply(*factors_->cholmod, n, x, y);
+  else if (factors_->llt)
+    apply(*factors_->llt, n, x, y);
+  else
+    apply(*factors_->ldlt, n, x, y);
+}
+
+}  // namespace chladni

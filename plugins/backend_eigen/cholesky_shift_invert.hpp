@@ -1,0 +1,57 @@
+#pragma once
+// The shift-invert operator y = (K - σM)⁻¹ x that Spectra's SymGEigsShiftSolver iterates with:
+// K - σM is factored once, in set_shift, and every application is a pair of triangular solves.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "chladni/generalized_problem.hpp"
+
+namespace chladni {
+
+enum class FactorMethod { Cholmod, Simplicial };
+enum class FactorOrdering { Auto, Amd, Metis, Nesdis };
+
+class CholeskyShiftInvert {
+ public:
+  using Scalar = double;  // required by Spectra
+
+  /// Keeps references to K and M; they must outlive the operator.
+  CholeskyShiftInvert(const SparseMatrix& K, const SparseMatrix& M, FactorMethod method,
+                      FactorOrdering ordering);
+  ~CholeskyShiftInvert();
+  CholeskyShiftInvert(const CholeskyShiftInvert&) = delete;
+  CholeskyShiftInvert& operator=(const CholeskyShiftInvert&) = delete;
+
+  Eigen::Index rows() const { return K_.rows(); }
+  Eigen::Index cols() const { return K_.cols(); }
+
+  /// Factors K - σM: LLᵀ, or LDLᵀ when LLᵀ fails because σ lies inside the spectrum. Does nothing
+  /// when already factored at this σ, because Spectra's constructor calls it once more.
+  void set_shift(double sigma);
+  /// y = (K - σM)⁻¹ x.
+  void perform_op(const double* x, double* y) const;
+
+  bool ok() const { return ok_; }
+  /// Why the factorization failed, when !ok().
+  const std::string& error() const { return error_; }
+  /// Which factorization is in use, e.g. "CHOLMOD supernodal LLᵀ, METIS ordering".
+  const std::string& description() const { return description_; }
+
+ private:
+  struct Factors;  // the factorization objects; keeps CHOLMOD's headers out of this one
+  bool factor_llt(const SparseMatrix& A);
+  bool factor_ldlt(const SparseMatrix& A);
+
+  const SparseMatrix& K_;
+  const SparseMatrix& M_;
+  FactorMethod method_;
+  FactorOrdering ordering_;
+  std::unique_ptr<Factors> factors_;
+  std::optional<double> sigma_;
+  bool ok_ = false;
+  std::string error_;
+  std::string description_;
+};
+
+}  // namespace chladni

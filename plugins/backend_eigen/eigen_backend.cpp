@@ -1,0 +1,164 @@
+#include "backend_eigen/eigen_backend.hpp"
+
+#include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/SymGEigsShiftSolver.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "backend_dense/dense_backend.hpp"
+#include "backend_eigen/cholesky_shift_invert.hpp"
+
+namespace chladni {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Lanczos = Spectra::SymGEigsShiftSolver<CholeskyShiftInvert, Spectra::SparseSymMatProd<double>,
+                                             Spectra::GEigsMode::ShiftInvert>;
+
+/// Below this many unknowns the dense solver is exact and instantaneous, and Lanczos (which
+/// needs nev < ncv <= n) has no room to work.
+constexpr Eigen::Index kMinLanczosUnknowns = 16;
+
+struct Options {
+  FactorMethod method = FactorMethod::Cholmod;
+  FactorOrdering ordering = FactorOrdering::Auto;
+  long long ncv = 0;
+};
+
+// The loader fills defaults from the schema; these fallbacks only serve callers that build a
+// SolverRequest by hand with an empty ParamSet.
+std::string option(const ParamSet& o, std::string_view name, const char* fallback) {
+  return o.has(name) ? o.string(name) : fallback;
+}
+
+Options read_options(const ParamSet& o) {
+  Options opt;
+  if (option(o, "factorization", "cholmod") == "simplicial") opt.method = FactorMethod::Simplicial;
+  const std::string ordering = option(o, "ordering", "auto");
+  if (ordering == "amd") opt.ordering = FactorOrdering::Amd;
+  if (ordering == "metis") opt.ordering = FactorOrdering::Metis;
+  if (ordering == "nesdis") opt.ordering = FactorOrdering::Nesdis;
+  opt.ncv = o.has("ncv") ? o.integer("ncv") : 0;
+  return opt;
+}
+
+/// Spectra needs nev < ncv <= n; 0 asks for max(2·nev + 1, 20), which converges in few
+/// restarts without making the Krylov basis (ncv vectors of length n) a memory problem.
+Eigen::Index choose_ncv(long long requested, Eigen::Index nev, Eigen::Index n) {
+  const Eigen::Index ncv = requested > 0 ? static_cast<Eigen::Index>(requested)
+                                         : std::max<Eigen::Index>(2 * nev + 1, 20);
+  return std::clamp(ncv, nev + 1, n);
+}
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+SolverResult failed(std::string message, double shift) {
+  SolverResult r;
+  r.status = SolveStatus::Failed;
+  r.message = std::move(message);
+  r.shift = shift;
+  return r;
+}
+
+SolverResult solve_small(const GeneralizedProblem& problem, const SolverRequest& request) {
+  SolverResult r = solve_dense(problem, request);
+  const std::string note =
+      fmt::format("solved densely: {} unknowns are too few for Lanczos with {} modes",
+                  problem.unknowns(), request.modes);
+  r.message = r.message.empty() ? note : r.message + "; " + note;
+  return r;
+}
+
+void collect(const Lanczos& eigs, const CholeskyShiftInvert& op, SolverResult& r) {
+  r.iterations = static_cast<int>(eigs.num_iterations());
+  r.operations = static_cast<long long>(eigs.num_operations());
+  if (eigs.info() == Spectra::CompInfo::Successful ||
+      eigs.info() == Spectra::CompInfo::NotConverging) {
+    r.eigenvalues = eigs.eigenvalues();  // only the converged ones, ascending
+    r.vectors = eigs.eigenvectors();     // M-normalised: Spectra works in the M inner product
+  }
+  r.converged = static_cast<int>(r.eigenvalues.size());
+  if (eigs.info() == Spectra::CompInfo::Successful) {
+    r.status = SolveStatus::Converged;
+  } else {
+    r.status = SolveStatus::NotConverged;
+    r.message = fmt::format(
+        "Lanczos did not converge within {} restarts: {} modes converged; raise "
+        "solver.max_iterations or solver.options.ncv, or loosen solver.tolerance",
+        r.iterations, r.converged);
+  }
+  if (op.description().find("LDL") != std::string::npos)
+    r.message += (r.message.empty() ? "" : "; ") + op.description();
+}
+
+SolverResult solve_lanczos(const GeneralizedProblem& problem, const SolverRequest& request,
+                           const Options& opt) {
+  const Eigen::Index n = problem.unknowns();
+  const Eigen::Index nev = request.modes;
+  const double sigma = request.shift ? *request.shift : automatic_shift(problem);
+  SolverResult r;
+  r.shift = sigma;
+
+  CholeskyShiftInvert op(problem.K, problem.M, opt.method, opt.ordering);
+  const auto factor_start = Clock::now();
+  op.set_shift(sigma);  // Spectra's constructor calls it again; the operator factors only once
+  r.factorization_seconds = seconds_since(factor_start);
+  if (!op.ok()) return failed(op.error(), sigma);
+
+  Spectra::SparseSymMatProd<double> mass(problem.M);
+  Lanczos eigs(op, mass, nev, choose_ncv(opt.ncv, nev, n), sigma);
+  const auto iteration_start = Clock::now();
+  const Eigen::VectorXd start = make_start_vector(n, request);
+  eigs.init(start.data());
+  // Shift-invert maps the eigenvalues nearest σ to the largest 1/(λ - σ); SmallestAlge then
+  // sorts the converged λ ascending.
+  eigs.compute(Spectra::SortRule::LargestMagn, request.max_iterations, request.tolerance,
+               Spectra::SortRule::SmallestAlge);
+  r.iteration_seconds = seconds_since(iteration_start);
+  collect(eigs, op, r);
+  return r;
+}
+
+class EigenBackend : public SolverBackend {
+ public:
+  SolverResult solve(const GeneralizedProblem& problem, const SolverRequest& request) override {
+    const Eigen::Index n = problem.unknowns();
+    if (n == 0) return failed("the problem has no unknowns (every node is fixed)", 0);
+    if (request.modes < 1)
+      return failed(fmt::format("modes must be >= 1 (got {})", request.modes), 0);
+    try {
+      if (n < kMinLanczosUnknowns || request.modes > n - 1) return solve_small(problem, request);
+      return solve_lanczos(problem, request, read_options(request.options));
+    } catch (const std::exception& e) {  // Spectra throws on, e.g., a zero start vector
+      return failed(fmt::format("the eigen backend failed: {}", e.what()),
+                    request.shift.value_or(0));
+    }
+  }
+};
+
+}  // namespace
+
+BackendEntry eigen_backend_entry() {
+  BackendEntry e;
+  e.name = "eigen";
+  e.description =
+      "sparse shift-invert Lanczos (Spectra) on a sparse Cholesky factorization (CHOLMOD)";
+  e.schema
+      .choice("ordering", {"auto", "amd", "metis", "nesdis"}, "fill-reducing ordering of CHOLMOD")
+      .otherwise(std::string("auto"));
+  e.schema
+      .choice("factorization", {"cholmod", "simplicial"},
+              "sparse Cholesky: CHOLMOD supernodal, or Eigen's simplicial LLᵀ")
+      .otherwise(std::string("cholmod"));
+  e.schema.integer("ncv", "Lanczos basis size; 0 = max(2·modes + 1, 20), capped at the unknowns")
+      .non_negative()
+      .otherwise(0LL);
+  e.factory = [] { return std::make_unique<EigenBackend>(); };
+  return e;
+}
+
+}  // namespace chladni
