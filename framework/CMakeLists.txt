@@ -17,10 +17,11 @@ add_library(chladni_framework STATIC
   src/result_writers.cpp
   src/output_directory.cpp
   src/run_pipeline.cpp
+  src/figure_outputs.cpp
 )
 add_library(chladni::framework ALIAS chladni_framework)
 target_include_directories(chladni_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(chladni_framework PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json chladni::figures Threads::Threads)
 target_compile_definitions(chladni_framework PUBLIC CHLADNI_VERSION="${PROJECT_VERSION}")

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "chladni/assembler.hpp"
+#include "chladni/figure_outputs.hpp"
 #include "chladni/model.hpp"
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_loader.hpp"
@@ -55,6 +56,7 @@ int run_command(const Registry& registry, const RunArgs& args) {
     if (args.figure_size) scenario.output.figure_size = *args.figure_size;
     RunOptions opts;
     opts.out_dir = args.out.empty() ? "out/" + scenario.name : args.out;
+    opts.figures = make_figure_maker({args.animate});
     const RunOutcome out = run_scenario(scenario, registry, opts, std::cout);
     if (!args.quiet) print_table(out);
     print_times(out);

@@ -28,6 +28,7 @@ struct RunArgs : ScenarioArgs {
   std::string out;  ///< empty: out/<scenario name>
   std::optional<std::string> figures;
   std::optional<int> figure_size;
+  std::vector<int> animate;  ///< modes superposed in an extra animation
   bool quiet = false;
 };
 

@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"none", "chladni", "all"}));
   run_cmd->add_option("--figure-size", run.figure_size, "Figure size in pixels")
       ->check(CLI::Range(64, 4096));
+  run_cmd->add_option("--animate", run.animate, "Also animate these modes superposed, e.g. --animate 2,3")
+      ->delimiter(',');
   run_cmd->add_flag("--quiet,-q", run.quiet, "Do not print the table of modes");
 
   cli::ScenarioArgs check;

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <sstream>
 
@@ -37,6 +39,7 @@ class Loader {
   Loader(const std::string& file, const Registry& registry, const LoadOptions& options)
       : reader_(file, diagnostics_), registry_(registry), options_(options) {
     reader_.set_lookup([this](std::string_view name) { return parameter_value(name); });
+    reader_.set_broken([this](std::string_view name) { return broken_.count(std::string(name)) > 0; });
   }
 
   Scenario load(const std::string& text) {
@@ -46,7 +49,7 @@ class Loader {
     const YAML::Node root = parse(text);
     if (diagnostics_.empty()) read_root(root);
     apply_command_line();
-    if (!diagnostics_.empty()) throw InputError(diagnostics_);
+    if (!diagnostics_.empty()) throw InputError(in_file_order(diagnostics_));
     return std::move(scenario_);
   }
 
@@ -121,13 +124,16 @@ class Loader {
         reader_.error(kv.first, path, fmt::format("parameter '{}' is defined twice", name));
         continue;
       }
+      std::optional<double> v;
       if (const std::string* value = override_for(name)) {
         p.overridden = true;
         p.written = *value;
-        if (auto v = command_line_number(name, *value)) p.value = *v;
-      } else if (auto v = reader_.real(kv.second, path)) {
-        p.value = *v;
+        v = command_line_number(name, *value);
+      } else {
+        v = reader_.real(kv.second, path);
       }
+      if (v) p.value = *v;
+      else broken_.insert(name);
       scenario_.parameters.push_back(p);
     }
   }
@@ -342,6 +348,20 @@ class Loader {
     }
   }
 
+  // Command-line problems first, then the file's in reading order.
+  static DiagnosticList in_file_order(const DiagnosticList& list) {
+    std::vector<Diagnostic> items = list.items();
+    std::stable_sort(items.begin(), items.end(), [](const Diagnostic& a, const Diagnostic& b) {
+      const bool cli_a = a.mark.line == 0, cli_b = b.mark.line == 0;
+      if (cli_a != cli_b) return cli_a;
+      return std::pair(a.mark.line, a.mark.column) < std::pair(b.mark.line, b.mark.column);
+    });
+    DiagnosticList sorted;
+    for (auto& d : items) sorted.add(std::move(d));
+    return sorted;
+  }
+
+  std::set<std::string> broken_;
   DiagnosticList diagnostics_;
   YamlReader reader_;
   const Registry& registry_;

@@ -58,6 +58,9 @@ std::optional<double> YamlReader::number_text(const YAML::Node& node, const std:
       return std::nullopt;
     }
     try {
+      if (broken_)
+        for (const auto& name : expression_names(text.substr(1)))
+          if (broken_(name)) return std::nullopt;  // the definition's error is already reported
       return evaluate_expression(text.substr(1), lookup_);
     } catch (const std::invalid_argument& e) {
       error(node, path, e.what());

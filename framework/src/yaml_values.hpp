@@ -3,6 +3,7 @@
 // node's file position and key path. Private to the scenario loader.
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,8 @@ class YamlReader {
       : file_(std::move(file)), diagnostics_(diagnostics) {}
 
   void set_lookup(ParameterLookup lookup) { lookup_ = std::move(lookup); }
+  /// Names whose own definition failed: expressions using them are not reported again.
+  void set_broken(std::function<bool(std::string_view)> broken) { broken_ = std::move(broken); }
   const std::string& file() const { return file_; }
   SourceMark mark(const YAML::Node& node) const;
   void error(const YAML::Node& node, const std::string& path, std::string message);
@@ -51,6 +54,7 @@ class YamlReader {
   std::string file_;
   DiagnosticList& diagnostics_;
   ParameterLookup lookup_;
+  std::function<bool(std::string_view)> broken_;
 };
 
 std::string describe_node_kind(const YAML::Node& node);

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "chladni/generalized_problem.hpp"
 #include "chladni/parameter.hpp"
@@ -19,6 +21,9 @@ struct SolverRequest {
   std::string start_vector = "random";  ///< "random" (seeded) or "ones" (MATLAB's default)
   double start_scale = 1.0;      ///< multiplies the start vector (the seed's Figure 16 experiment)
   ParamSet options;              ///< backend-specific options, validated against its schema
+  /// Backend options from the command line, as tokens (e.g. "-eps_tol", "1e-12"); applied after
+  /// `options`, so the command line wins. Backends without such options ignore them.
+  std::vector<std::string> backend_arguments;
 };
 
 enum class SolveStatus { Converged, NotConverged, Failed };
@@ -34,6 +39,14 @@ struct SolverResult {
   double shift = 0;             ///< the shift actually used
   double factorization_seconds = 0;
   double iteration_seconds = 0;
+
+  // Set by a backend that solved a distributed problem (see SolverBackend::owned_rows), where
+  // this process's K and M hold only its own rows and `vectors` is filled on the first process
+  // only (zero rows elsewhere): what the framework cannot compute from a partial K.
+  std::vector<double> residuals;    ///< per mode, ‖Kx − λMx‖₂ / (‖K‖₁ ‖x‖₂); empty: computed
+  std::optional<double> k_one_norm;  ///< ‖K‖₁ of the whole K
+  std::optional<double> m_one_norm;  ///< ‖M‖₁ of the whole M
+  bool write_outputs = true;        ///< false on every process but the one that writes results
 };
 
 /// A solver backend; created per run by the registry from its options.
@@ -41,6 +54,14 @@ class SolverBackend {
  public:
   virtual ~SolverBackend() = default;
   virtual SolverResult solve(const GeneralizedProblem& problem, const SolverRequest& request) = 0;
+
+  /// A backend that distributes the problem over processes returns the rows [first, last) of K
+  /// and M that this process should assemble; it is asked once the unknowns are numbered, before
+  /// assembly. nullopt (the default): this process assembles and solves everything.
+  virtual std::optional<std::pair<long long, long long>> owned_rows(long long unknowns) {
+    (void)unknowns;
+    return std::nullopt;
+  }
 };
 
 /// Creates a start vector of length n as the request describes (deterministic for a seed).

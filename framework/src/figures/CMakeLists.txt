@@ -3,6 +3,7 @@ find_package(GIF REQUIRED)
 
 add_library(chladni_figures STATIC
   canvas.cpp
+  png_writer.cpp
   colormap.cpp
   lattice_field.cpp
   field_figures.cpp
@@ -15,4 +16,4 @@ add_library(chladni::figures ALIAS chladni_figures)
 target_include_directories(chladni_figures PUBLIC ${CMAKE_SOURCE_DIR}/framework/include)
 target_compile_features(chladni_figures PUBLIC cxx_std_20)
 # Public because callers and tests read the PNG/GIF output back with the same libraries.
-target_link_libraries(chladni_figures PUBLIC PkgConfig::CAIRO GIF::GIF fmt::fmt m)
+target_link_libraries(chladni_figures PUBLIC PkgConfig::CAIRO PkgConfig::PNG GIF::GIF fmt::fmt m)

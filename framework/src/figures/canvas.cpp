@@ -44,12 +44,7 @@ void Canvas::clear(Rgb colour) const {
 }
 
 void Canvas::write_png(const std::string& path) const {
-  cairo_surface_flush(surface_);
-  const cairo_status_t status = cairo_surface_write_to_png(surface_, path.c_str());
-  if (status != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error(fmt::format("chladni::figures: cannot write PNG '{}': {}", path,
-                                         cairo_status_to_string(status)));
-  }
+  write_surface_png(surface_, path);
 }
 
 double layout_scale(int width, int height) { return std::min(width, height) / 640.0; }

@@ -12,6 +12,9 @@
 
 namespace chladni::figures::detail {
 
+/// Writes an opaque ARGB32 image surface as an RGB PNG (fast zlib level); throws with the path.
+void write_surface_png(cairo_surface_t* surface, const std::string& path);
+
 /// Owns an ARGB32 image surface and its drawing context.
 class Canvas {
  public:

@@ -1,0 +1,217 @@
+#include "chladni/figure_outputs.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+#include <map>
+#include <set>
+
+#include "chladni/figures.hpp"
+#include "chladni/result_writers.hpp"
+
+namespace chladni {
+namespace {
+
+namespace fig = chladni::figures;
+
+struct ModeFigures {
+  std::vector<std::pair<std::string, std::string>> images;  // caption, relative path
+};
+
+std::string mode_title(const RunData& run, int k) {
+  const ModeInfo& m = run.modal.modes[k];
+  std::string t = fmt::format("mode {} · f = {:.4g} Hz · λ = {:.4g}", k + 1, m.frequency_hz, m.eigenvalue);
+  if (m.multiplicity > 1) t += fmt::format(" · ×{}", m.multiplicity);
+  if (m.zero_mode) t += " · zero mode";
+  return t;
+}
+
+std::set<NodeId> spring_nodes(const RunData& run) {
+  auto it = run.system.marks.find("spring");
+  if (it == run.system.marks.end()) return {};
+  return {it->second.begin(), it->second.end()};
+}
+
+fig::LatticeField lattice_field(const RunData& run, const NodeGroup& g,
+                                const std::vector<double>& field, const std::set<NodeId>& springs) {
+  fig::LatticeField f;
+  f.nx = g.nx;
+  f.ny = g.ny;
+  for (NodeId id : g.nodes) {
+    f.values.push_back(field[static_cast<std::size_t>(id)]);
+    if (springs.count(id)) f.marked.emplace_back(run.model.nodes.node(id).i, run.model.nodes.node(id).j);
+  }
+  return f;
+}
+
+class FigureWriter {
+ public:
+  FigureWriter(const RunData& run, const std::string& dir, const FigureRequest& request)
+      : run_(run), dir_(dir), request_(request), springs_(spring_nodes(run)) {
+    const int size = run.scenario.output.figure_size;
+    options_ = {size, size};
+    all_ = run.scenario.output.figures == "all";
+    std::filesystem::create_directories(dir_ + "/figures");
+  }
+
+  void write() {
+    const int modes = static_cast<int>(run_.modal.modes.size());
+    std::vector<ModeFigures> per_mode(modes);
+    // Modes are drawn independently (each on its own Cairo surface), so spread them over the
+    // cores; the result does not depend on the order in which they finish.
+    std::atomic<int> next{0};
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+    auto worker = [&] {
+      for (int k = next++; k < modes; k = next++) {
+        try {
+          const auto field = node_field(run_.system.problem, run_.modal.vectors.col(k), run_.model.nodes.size());
+          for (const auto& g : run_.model.nodes.groups()) draw_mode(g, k, field, per_mode[k]);
+        } catch (...) {
+          std::lock_guard lock(failure_mutex);
+          if (!failure) failure = std::current_exception();
+        }
+      }
+    };
+    const unsigned threads = std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
+    std::vector<std::pair<std::string, std::string>> links = overview_plots();
+    if (!request_.animate.empty()) links.push_back(superposition_animation());
+    write_gallery(per_mode, links);
+  }
+
+ private:
+  std::string file(const std::string& name) const { return "figures/" + name; }
+  std::string path(const std::string& rel) const { return dir_ + "/" + rel; }
+
+  void draw_mode(const NodeGroup& g, int k, const std::vector<double>& field, ModeFigures& out) {
+    const std::string stem = fmt::format("mode_{:03d}_{}", k + 1, g.name);
+    if (g.kind == GroupKind::Lattice) {
+      fig::LatticeField f = lattice_field(run_, g, field, springs_);
+      f.title = mode_title(run_, k);
+      add(out, "Chladni figure (seed)", stem + "_gray.png", [&](const std::string& p) { fig::render_seed_gray(f, options_, p); });
+      add(out, "sand", stem + "_sand.png", [&](const std::string& p) { fig::render_sand(f, options_, p); });
+      if (all_) {
+        add(out, "surface", stem + "_surface.png", [&](const std::string& p) { fig::render_surface(f, options_, p); });
+        add(out, "animation", stem + "_anim.gif", [&](const std::string& p) { fig::write_animation_gif(f, {}, p); });
+      }
+    } else if (g.kind == GroupKind::Ring) {
+      fig::RingField r{values_of(g, field), marked_positions(g), mode_title(run_, k)};
+      add(out, "ring", stem + "_ring.png", [&](const std::string& p) { fig::render_ring(r, options_, p); });
+    } else {
+      fig::LineFigure lf{mode_title(run_, k), "node", "displacement", {line_series(g, field, "")}, marked_x(g)};
+      add(out, "shape", stem + "_line.png", [&](const std::string& p) { fig::render_line_plot(lf, options_, p); });
+    }
+  }
+
+  template <class Draw>
+  void add(ModeFigures& out, const std::string& caption, const std::string& name, Draw&& draw) {
+    draw(path(file(name)));
+    out.images.emplace_back(caption, file(name));
+  }
+
+  std::vector<double> values_of(const NodeGroup& g, const std::vector<double>& field) const {
+    std::vector<double> v;
+    for (NodeId id : g.nodes) v.push_back(field[static_cast<std::size_t>(id)]);
+    return v;
+  }
+  std::vector<long long> marked_positions(const NodeGroup& g) const {
+    std::vector<long long> out;
+    for (std::size_t i = 0; i < g.nodes.size(); ++i)
+      if (springs_.count(g.nodes[i])) out.push_back(static_cast<long long>(i + 1));
+    return out;
+  }
+  std::vector<double> marked_x(const NodeGroup& g) const {
+    std::vector<double> out;
+    for (long long p : marked_positions(g)) out.push_back(static_cast<double>(p));
+    return out;
+  }
+  fig::LineSeries line_series(const NodeGroup& g, const std::vector<double>& field, std::string label) const {
+    fig::LineSeries s{std::move(label), {}, values_of(g, field)};
+    for (std::size_t i = 0; i < g.nodes.size(); ++i) s.x.push_back(static_cast<double>(i + 1));
+    return s;
+  }
+
+  // The seed's Figures 6, 7, 20 and 22: the first few mode shapes of each chain or ring together.
+  std::vector<std::pair<std::string, std::string>> overview_plots() {
+    std::vector<std::pair<std::string, std::string>> links;
+    const int shown = std::min<int>(3, static_cast<int>(run_.modal.modes.size()));
+    for (const auto& g : run_.model.nodes.groups()) {
+      if (g.kind == GroupKind::Lattice || shown == 0) continue;
+      fig::LineFigure lf{fmt::format("first {} modes of {}", shown, g.name), "node", "displacement", {}, marked_x(g)};
+      for (int k = 0; k < shown; ++k) {
+        const auto field = node_field(run_.system.problem, run_.modal.vectors.col(k), run_.model.nodes.size());
+        lf.series.push_back(line_series(g, field, fmt::format("mode {}", k + 1)));
+      }
+      const std::string name = file(fmt::format("modes_{}.png", g.name));
+      fig::render_line_plot(lf, options_, path(name));
+      links.emplace_back(fmt::format("first {} modes of {}", shown, g.name), name);
+    }
+    return links;
+  }
+
+  // x(t) = Σ x_k sin(ω_k t) drawn at the lowest mode's period; for one mode, x_k sin(ω t).
+  std::pair<std::string, std::string> superposition_animation() {
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(run_.modal.vectors.rows());
+    std::vector<std::string> names;
+    for (int m : request_.animate) {
+      sum += run_.modal.vectors.col(m - 1);
+      names.push_back(std::to_string(m));
+    }
+    const auto field = node_field(run_.system.problem, sum, run_.model.nodes.size());
+    const std::string name = file(fmt::format("animation_{}.gif", fmt::join(names, "+")));
+    for (const auto& g : run_.model.nodes.groups()) {
+      if (g.kind != GroupKind::Lattice) continue;
+      fig::LatticeField f = lattice_field(run_, g, field, springs_);
+      fig::write_animation_gif(f, {}, path(name));
+      break;
+    }
+    return {fmt::format("animation of modes {}", fmt::join(names, " + ")), name};
+  }
+
+  void write_gallery(const std::vector<ModeFigures>& per_mode,
+                     const std::vector<std::pair<std::string, std::string>>& links) {
+    fig::GalleryPage page;
+    page.title = run_.scenario.name;
+    page.subtitle = run_.scenario.description;
+    page.links = links;
+    page.links.insert(page.links.begin(), {{"eigenvalues.csv", "eigenvalues.csv"}, {"summary.json", "summary.json"}});
+    if (run_.scenario.output.vtk) page.links.emplace_back("modes.vtu (ParaView)", "modes.vtu");
+    for (std::size_t k = 0; k < per_mode.size(); ++k) {
+      const ModeInfo& m = run_.modal.modes[k];
+      page.modes.push_back({static_cast<int>(k + 1), m.eigenvalue, m.frequency_hz, m.cluster,
+                            m.multiplicity, per_mode[k].images});
+    }
+    fig::write_gallery_html(page, dir_ + "/index.html");
+  }
+
+  const RunData& run_;
+  std::string dir_;
+  FigureRequest request_;
+  std::set<NodeId> springs_;
+  fig::FigureOptions options_;
+  bool all_ = false;
+};
+
+}  // namespace
+
+FigureMaker make_figure_maker(FigureRequest request) {
+  return [request](const RunData& run, const std::string& dir) {
+    for (int m : request.animate)
+      if (m < 1 || m > static_cast<int>(run.modal.modes.size()))
+        throw InputError(SourceMark{"<command line>", 0, 0}, "--animate",
+                         fmt::format("mode {} is not among the {} computed modes", m, run.modal.modes.size()));
+    FigureWriter(run, dir, request).write();
+  };
+}
+
+}  // namespace chladni
