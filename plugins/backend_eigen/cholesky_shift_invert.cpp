@@ -35,6 +35,15 @@ const char* ordering_name(int cholmod_ordering) {
 
 /// Restricts CHOLMOD to one ordering method; "auto" keeps CHOLMOD's own strategy (AMD, and
 /// METIS as well when AMD's fill-in is poor, keeping the better one).
+///
+/// Measured on the 1000x1000 5-point membrane (10⁶ unknowns, 2 cores, OpenBLAS):
+///   AMD    analyse 0.6 s, factor 2.2 s, nnz(L) 4.5e7, one solve 0.15 s
+///   METIS  analyse 5.5 s, factor ~3 s,  nnz(L) 3.4e7, one solve 0.15 s
+///   NESDIS analyse 8.1 s, factor 2.1 s, nnz(L) 3.5e7, one solve 0.14 s
+///   Eigen SimplicialLLT (AMD): factor 19-27 s, one solve 0.21 s
+/// The solves are memory-bound and cost the same, so the cheap AMD analysis wins; CHOLMOD's
+/// automatic strategy picks AMD there. Hence "auto" is the default and CHOLMOD supernodal the
+/// default factorization.
 void configure_ordering(cholmod_common& c, FactorOrdering ordering) {
   c.print = 0;  // failures are reported in the SolverResult, not on stderr
   if (ordering == FactorOrdering::Auto) return;
