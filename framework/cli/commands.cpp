@@ -54,10 +54,13 @@ int run_command(const Registry& registry, const RunArgs& args) {
     Scenario scenario = load(registry, args);
     if (args.figures) scenario.output.figures = *args.figures;
     if (args.figure_size) scenario.output.figure_size = *args.figure_size;
+    scenario.solver.request.backend_arguments = args.backend_arguments;
     RunOptions opts;
     opts.out_dir = args.out.empty() ? "out/" + scenario.name : args.out;
     opts.figures = make_figure_maker({args.animate});
     const RunOutcome out = run_scenario(scenario, registry, opts, std::cout);
+    // Under mpirun, one process prints and writes; the others only say how they ended.
+    if (!out.reports) return out.converged ? kOk : kNotConverged;
     if (!args.quiet) print_table(out);
     print_times(out);
     if (out.modal.cluster_cut)

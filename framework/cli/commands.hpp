@@ -30,6 +30,7 @@ struct RunArgs : ScenarioArgs {
   std::optional<int> figure_size;
   std::vector<int> animate;  ///< modes superposed in an extra animation
   bool quiet = false;
+  std::vector<std::string> backend_arguments;  ///< PETSc-style options (-eps_tol 1e-12)
 };
 
 int run_command(const Registry& registry, const RunArgs& args);

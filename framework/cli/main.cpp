@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "backend_arguments.hpp"
 #include "chladni/registry.hpp"
 #include "commands.hpp"
 
@@ -50,12 +51,19 @@ int main(int argc, char** argv) {
   auto* list_cmd = app.add_subcommand("list", "List components and backends with their parameters");
   list_cmd->add_flag("--json", list_json, "Machine-readable output");
 
+  // PETSc-style options (-eps_tol 1e-12) would be rejected by CLI11; they go to the backend.
+  run.backend_arguments = cli::take_backend_arguments(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : cli::kInputError;
   }
   if (*run_cmd) return cli::run_command(registry, run);
+  if (!run.backend_arguments.empty()) {
+    fmt::print(stderr, "chladni: backend options such as {} apply to `chladni run` only\n",
+               run.backend_arguments.front());
+    return cli::kInputError;
+  }
   if (*check_cmd) return cli::check_command(registry, check);
   return cli::list_command(registry, list_json);
 }

@@ -12,16 +12,35 @@ struct Entry {
   double value;
 };
 
-// Collects component entries with global node ids; the matrix is built once at the end.
+// Collects component entries with global node ids; the matrix is built once at the end. In a
+// distributed solve it drops entries of rows another process owns as they arrive, so no process
+// holds the whole pencil's entries.
 class TripletSink final : public AssemblySink {
  public:
-  void add_stiffness(NodeId r, NodeId c, double v) override { k_.push_back({r, c, v}); }
-  void add_mass(NodeId r, NodeId c, double v) override { m_.push_back({r, c, v}); }
+  TripletSink(const std::vector<long long>& node_dof,
+              std::optional<std::pair<long long, long long>> rows)
+      : node_dof_(node_dof), rows_(rows) {}
+  void add_stiffness(NodeId r, NodeId c, double v) override {
+    if (keep(r)) k_.push_back({r, c, v});
+  }
+  void add_mass(NodeId r, NodeId c, double v) override {
+    if (keep(r)) m_.push_back({r, c, v});
+  }
   void mark_node(NodeId node, std::string_view tag) override {
     marks_[std::string(tag)].push_back(node);
   }
   std::vector<Entry> k_, m_;
   std::map<std::string, std::vector<NodeId>> marks_;
+
+ private:
+  // Invalid node ids are kept so that to_matrix reports them.
+  bool keep(NodeId row) const {
+    if (!rows_ || row < 0 || row >= static_cast<NodeId>(node_dof_.size())) return true;
+    const long long dof = node_dof_[row];
+    return dof >= rows_->first && dof < rows_->second;
+  }
+  const std::vector<long long>& node_dof_;
+  std::optional<std::pair<long long, long long>> rows_;
 };
 
 SparseMatrix to_matrix(const std::vector<Entry>& entries, const std::vector<long long>& node_dof,
@@ -61,7 +80,8 @@ double relative_asymmetry(const SparseMatrix& K) {
 void check_mass(const AssembledSystem& sys, const NodeModel& nodes) {
   const Eigen::VectorXd m = sys.problem.M.diagonal();
   std::vector<std::string> massless;
-  for (Eigen::Index i = 0; i < m.size(); ++i)
+  const auto [first, last] = sys.owned_rows.value_or(std::pair<long long, long long>{0, m.size()});
+  for (Eigen::Index i = first; i < last; ++i)
     if (!(m[i] > 0)) massless.push_back(nodes.describe(sys.problem.dof_node[i]));
   if (massless.empty()) return;
   const std::size_t shown = std::min<std::size_t>(massless.size(), 5);
@@ -72,14 +92,17 @@ void check_mass(const AssembledSystem& sys, const NodeModel& nodes) {
                                fmt::join(massless.begin(), massless.begin() + shown, ", ")));
 }
 
-}  // namespace
+// The symmetry a process can check: that of its diagonal block, since the mirror of an entry in
+// another process's columns was assembled there.
+double owned_asymmetry(const SparseMatrix& A, const std::optional<std::pair<long long, long long>>& rows) {
+  if (!rows) return relative_asymmetry(A);
+  const auto len = static_cast<Eigen::Index>(rows->second - rows->first);
+  const auto at = static_cast<Eigen::Index>(rows->first);
+  return relative_asymmetry(SparseMatrix(A.block(at, at, len, len)));
+}
 
-AssembledSystem assemble(const Model& model) {
-  TripletSink sink;
-  for (const auto& c : model.components) c->assemble(model.nodes, sink);
-
-  AssembledSystem sys;
-  auto& p = sys.problem;
+// Unknowns are the nodes that are not fixed, numbered in node order.
+void number_unknowns(const Model& model, GeneralizedProblem& p) {
   constexpr long long kUnnumbered = -2;
   p.node_dof.assign(model.nodes.size(), kUnnumbered);
   for (NodeId id : model.fixed) p.node_dof[id] = -1;
@@ -88,17 +111,28 @@ AssembledSystem assemble(const Model& model) {
       p.node_dof[id] = static_cast<long long>(p.dof_node.size());
       p.dof_node.push_back(id);
     }
+}
+
+}  // namespace
+
+AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows) {
+  AssembledSystem sys;
+  auto& p = sys.problem;
+  number_unknowns(model, p);
   const auto n = static_cast<Eigen::Index>(p.dof_node.size());
   sys.fixed_nodes = static_cast<long long>(model.nodes.size()) - n;
   if (n == 0)
     throw InputError(SourceMark{}, "fixed", "every node is fixed; there are no unknowns to solve for");
+  if (owned_rows) sys.owned_rows = owned_rows(n);
 
+  TripletSink sink(p.node_dof, sys.owned_rows);
+  for (const auto& c : model.components) c->assemble(model.nodes, sink);
   p.K = to_matrix(sink.k_, p.node_dof, n, model.nodes, "stiffness");
   p.M = to_matrix(sink.m_, p.node_dof, n, model.nodes, "mass");
   p.mass_is_diagonal = p.M.nonZeros() <= n;
   sys.entries = static_cast<long long>(sink.k_.size() + sink.m_.size());
   sys.marks = std::move(sink.marks_);
-  sys.asymmetry = std::max(relative_asymmetry(p.K), relative_asymmetry(p.M));
+  sys.asymmetry = std::max(owned_asymmetry(p.K, sys.owned_rows), owned_asymmetry(p.M, sys.owned_rows));
   if (sys.asymmetry > 1e-12)
     throw std::logic_error(fmt::format(
         "the assembled matrices are not symmetric (relative asymmetry {:.3g}); a component "

@@ -22,6 +22,7 @@ namespace {
 // The sign of an eigenvector is arbitrary; fix it so the entry of largest magnitude (the first
 // such, on ties) is positive, which makes output reproducible across backends.
 void fix_sign(Eigen::Ref<Eigen::VectorXd> v) {
+  if (v.size() == 0) return;  // a distributed solve's vectors live on the writing process only
   Eigen::Index at = 0;
   for (Eigen::Index i = 1; i < v.size(); ++i)
     if (std::fabs(v[i]) > std::fabs(v[at]) * (1 + 1e-12)) at = i;
@@ -39,8 +40,10 @@ double residual(const GeneralizedProblem& p, const Eigen::VectorXd& x, double la
 ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved,
                           const SolverSpec& spec, int wanted) {
   ModalResult out;
-  out.k_norm = one_norm(problem.K);
-  const double m_norm = one_norm(problem.M);
+  // A distributed backend knows the norms of the whole pencil; this process holds only its rows.
+  out.k_norm = solved.k_one_norm.value_or(one_norm(problem.K));
+  const double m_norm = solved.m_one_norm.value_or(one_norm(problem.M));
+  const bool given_residuals = !solved.residuals.empty();
   const double zero_level = spec.zero_tolerance * out.k_norm / (m_norm > 0 ? m_norm : 1.0);
   const int got = static_cast<int>(solved.eigenvalues.size());
   std::vector<double> lambda(got);
@@ -57,7 +60,8 @@ ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved
     fix_sign(out.vectors.col(i));
     ModeInfo m;
     m.zero_mode = zero[i];
-    m.residual = residual(problem, out.vectors.col(i), lambda[i], out.k_norm);
+    m.residual = given_residuals ? solved.residuals.at(i)
+                                 : residual(problem, out.vectors.col(i), lambda[i], out.k_norm);
     m.eigenvalue = m.zero_mode ? 0.0 : lambda[i];
     m.omega = std::sqrt(std::max(m.eigenvalue, 0.0));
     m.frequency_hz = m.omega / (2 * std::numbers::pi);

@@ -4,6 +4,7 @@
 #include <fmt/ostream.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -95,6 +96,12 @@ void write_results(const RunData& data, const RunOptions& opts, RunOutcome& out)
 
 ModalResult solve_system(const AssembledSystem& system, const Scenario& scenario,
                          const Registry& registry) {
+  auto backend = registry.backend(scenario.solver.backend).factory();
+  return solve_system(system, scenario, *backend);
+}
+
+ModalResult solve_system(const AssembledSystem& system, const Scenario& scenario,
+                         SolverBackend& backend) {
   const auto& problem = system.problem;
   const auto n = problem.unknowns();
   SolverRequest request = scenario.solver.request;
@@ -105,9 +112,15 @@ ModalResult solve_system(const AssembledSystem& system, const Scenario& scenario
   const int wanted = request.modes;
   // Two extra modes tell whether the last reported cluster of repeated eigenvalues is complete.
   request.modes = static_cast<int>(std::min<Eigen::Index>(wanted + 2, n));
-  auto backend = registry.backend(scenario.solver.backend).factory();
-  SolverResult solved = backend->solve(problem, request);
+  SolverResult solved = backend.solve(problem, request);
   return analyse_modes(problem, std::move(solved), scenario.solver, wanted);
+}
+
+int launcher_rank() {
+  // Open MPI, MPICH/Hydra and PMIx launchers export the rank before the program starts.
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+    if (const char* v = std::getenv(name)) return std::atoi(v);
+  return 0;
 }
 
 RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
@@ -116,20 +129,35 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
   const auto start = Clock::now();
   Model model = build_model(scenario, registry);
   out.times.build = since(start);
+  auto backend = registry.backend(scenario.solver.backend).factory();
   const auto t_asm = Clock::now();
-  AssembledSystem system = assemble(model);
+  AssembledSystem system =
+      assemble(model, [&](long long unknowns) { return backend->owned_rows(unknowns); });
   out.times.assembly = since(t_asm);
   out.unknowns = system.problem.unknowns();
   out.nodes = static_cast<long long>(model.nodes.size());
   out.nonzeros = system.problem.K.nonZeros();
-  fmt::print(log, "{}: {} nodes, {} unknowns, {} fixed, K has {} nonzeros\n", scenario.name,
-             out.nodes, out.unknowns, system.fixed_nodes, out.nonzeros);
-  out.modal = solve_system(system, scenario, registry);
+  if (!system.owned_rows && launcher_rank() > 0) {
+    // Every process of `mpirun -np N` runs this; a serial backend would solve N times and race
+    // to write one directory, so only rank 0 does the work.
+    fmt::print(log, "{}: backend '{}' is not distributed; rank {} leaves the solve to rank 0\n",
+               scenario.name, scenario.solver.backend, launcher_rank());
+    out.reports = false;
+    out.converged = true;
+    return out;
+  }
+  fmt::print(log, "{}: {} nodes, {} unknowns, {} fixed, K has {} nonzeros{}\n", scenario.name,
+             out.nodes, out.unknowns, system.fixed_nodes, out.nonzeros,
+             system.owned_rows ? fmt::format(" in rows [{}, {}) assembled here",
+                                             system.owned_rows->first, system.owned_rows->second)
+                               : "");
+  out.modal = solve_system(system, scenario, *backend);
   out.times.factorization = out.modal.solver.factorization_seconds;
   out.times.iteration = out.modal.solver.iteration_seconds;
   out.converged = out.modal.solver.status == SolveStatus::Converged;
+  out.reports = out.modal.solver.write_outputs;
   out.times.total = since(start);
-  if (!options.out_dir.empty())
+  if (!options.out_dir.empty() && out.reports)
     write_results(RunData{scenario, model, system, out.modal}, options, out);
   return out;
 }

@@ -39,6 +39,9 @@ struct RunOutcome {
   long long unknowns = 0, nodes = 0, nonzeros = 0;
   PhaseTimes times;
   bool converged = false;
+  /// False on the processes of an MPI launch (mpirun -np N) other than the one that prints and
+  /// writes the results: they took part in a distributed solve, or left a serial backend to rank 0.
+  bool reports = true;
 };
 
 /// Throws InputError for input problems found on the way (e.g. more modes than unknowns).
@@ -48,5 +51,11 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
 /// Solves an already assembled system with the scenario's backend and request.
 ModalResult solve_system(const AssembledSystem& system, const Scenario& scenario,
                          const Registry& registry);
+/// The same with a backend already created (asked for its rows before assembly).
+ModalResult solve_system(const AssembledSystem& system, const Scenario& scenario,
+                         SolverBackend& backend);
+
+/// The rank an MPI launcher gave this process (from its environment), 0 when not launched so.
+int launcher_rank();
 
 }  // namespace chladni
