@@ -14,3 +14,20 @@ set(CHLADNI_BUILTIN_PLUGINS
 foreach(plugin IN LISTS CHLADNI_BUILTIN_PLUGINS)
   add_subdirectory(${plugin})
 endforeach()
+
+# Optional: the slepc backend, built when PETSc and SLEPc are found through pkg-config (Debian:
+# petsc-dev slepc-dev). Without them chladni builds and tests as before.
+pkg_check_modules(CHLADNI_SLEPC IMPORTED_TARGET SLEPc PETSc)
+find_package(MPI COMPONENTS C)
+if(CHLADNI_SLEPC_FOUND AND MPI_C_FOUND)
+  set(CHLADNI_SLEPC_AVAILABLE ON)
+else()
+  set(CHLADNI_SLEPC_AVAILABLE OFF)
+endif()
+option(CHLADNI_WITH_SLEPC "Build the slepc backend (needs PETSc, SLEPc and MPI)" ${CHLADNI_SLEPC_AVAILABLE})
+if(CHLADNI_WITH_SLEPC)
+  if(NOT CHLADNI_SLEPC_AVAILABLE)
+    message(FATAL_ERROR "CHLADNI_WITH_SLEPC is ON but PETSc/SLEPc (pkg-config SLEPc, PETSc) or MPI was not found")
+  endif()
+  add_subdirectory(backend_slepc)
+endif()

@@ -5,6 +5,9 @@
 #include "backend_eigen/eigen_backend.hpp"
 #include "chladni/registry.hpp"
 #include "membrane_patch/membrane_patch.hpp"
+#ifdef CHLADNI_HAVE_SLEPC
+#include "backend_slepc/slepc_backend.hpp"
+#endif
 
 namespace chladni {
 
@@ -13,6 +16,9 @@ void register_builtin(Registry& registry) {
   registry.add_component(anchor_spring_entry());
   registry.add_backend(eigen_backend_entry());
   registry.add_backend(dense_backend_entry());
+#ifdef CHLADNI_HAVE_SLEPC
+  registry.add_backend(slepc_backend_entry());
+#endif
 }
 
 }  // namespace chladni
