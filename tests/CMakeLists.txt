@@ -12,3 +12,18 @@ target_compile_definitions(chladni_tests PRIVATE
   CHLADNI_BINARY="$<TARGET_FILE:chladni>")
 add_dependencies(chladni_tests chladni)
 catch_discover_tests(chladni_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The slepc backend under mpirun: 2 processes must give the eigenvalues of 1 (to 1e-10).
+if(CHLADNI_WITH_SLEPC)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND AND MPIEXEC_EXECUTABLE)
+    add_test(NAME slepc_mpirun_np2
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/compare_mpi_runs.py
+        ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:chladni>
+        ${PROJECT_SOURCE_DIR}/scenarios/seed/membrane_fixed_50.yaml
+        ${CMAKE_CURRENT_BINARY_DIR}/slepc_mpirun 2)
+    set_tests_properties(slepc_mpirun_np2 PROPERTIES TIMEOUT 300)
+  else()
+    message(STATUS "slepc_mpirun_np2 test skipped: python3 or mpiexec not found")
+  endif()
+endif()
