@@ -8,6 +8,9 @@ target_link_libraries(chladni_builtin PUBLIC chladni::framework PRIVATE Spectra:
 set(CHLADNI_BUILTIN_PLUGINS
   membrane_patch
   anchor_spring
+  string
+  beam_segment
+  closed_wire
   backend_dense
   backend_eigen
 )

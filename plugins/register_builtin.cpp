@@ -3,17 +3,23 @@
 #include "anchor_spring/anchor_spring.hpp"
 #include "backend_dense/dense_backend.hpp"
 #include "backend_eigen/eigen_backend.hpp"
+#include "beam_segment/beam_segment.hpp"
 #include "chladni/registry.hpp"
+#include "closed_wire/closed_wire.hpp"
 #include "membrane_patch/membrane_patch.hpp"
 #ifdef CHLADNI_HAVE_SLEPC
 #include "backend_slepc/slepc_backend.hpp"
 #endif
+#include "string/string.hpp"
 
 namespace chladni {
 
 void register_builtin(Registry& registry) {
   registry.add_component(membrane_patch_entry());
   registry.add_component(anchor_spring_entry());
+  registry.add_component(string_entry());
+  registry.add_component(beam_segment_entry());
+  registry.add_component(closed_wire_entry());
   registry.add_backend(eigen_backend_entry());
   registry.add_backend(dense_backend_entry());
 #ifdef CHLADNI_HAVE_SLEPC

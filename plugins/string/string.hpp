@@ -1,0 +1,7 @@
+#pragma once
+// string: the spring–mass chain of the seed's §2, on a chain of nodes of its own.
+#include "chladni/registry.hpp"
+
+namespace chladni {
+ComponentEntry string_entry();
+}
