@@ -12,8 +12,9 @@ namespace {
 
 // A recursive-descent parser over the grammar
 //   sum := product (('+'|'-') product)*      product := power (('*'|'/') power)*
-//   power := unary ('^' power)?              unary := '-' unary | primary
+//   unary := ('-'|'+') unary | power          power := primary ('^' unary)?
 //   primary := number | name | name '(' sum ')' | '(' sum ')'
+// so -2^2 = -(2^2) and 2^-1 = 0.5, as in mathematics (and MATLAB).
 class Parser {
  public:
   Parser(std::string_view text, const ParameterLookup* lookup, std::vector<std::string>* names)
@@ -51,22 +52,22 @@ class Parser {
     }
   }
   double product() {
-    double v = power();
+    double v = unary();
     for (;;) {
-      if (accept('*')) v *= power();
-      else if (accept('/')) v /= power();
+      if (accept('*')) v *= unary();
+      else if (accept('/')) v /= unary();
       else return v;
     }
-  }
-  double power() {
-    const double base = unary();
-    if (accept('^')) return std::pow(base, power());
-    return base;
   }
   double unary() {
     if (accept('-')) return -unary();
     if (accept('+')) return unary();
-    return primary();
+    return power();
+  }
+  double power() {
+    const double base = primary();
+    if (accept('^')) return std::pow(base, unary());
+    return base;
   }
   double primary() {
     skip_space();

@@ -1,0 +1,74 @@
+#pragma once
+// Shared helpers for the tests: load and solve a scenario through the real pipeline, closed
+// forms, and eigenspace comparison by principal angles.
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "chladni/assembler.hpp"
+#include "chladni/model.hpp"
+#include "chladni/registry.hpp"
+#include "chladni/run_pipeline.hpp"
+#include "chladni/scenario_loader.hpp"
+
+namespace chladni::test {
+
+inline std::string source_path(const std::string& rel) { return std::string(CHLADNI_SOURCE_DIR) + "/" + rel; }
+
+inline const Registry& builtin_registry() {
+  static const Registry registry = [] {
+    Registry r;
+    register_builtin(r);
+    return r;
+  }();
+  return registry;
+}
+
+struct Solved {
+  Scenario scenario;
+  AssembledSystem system;
+  ModalResult modal;
+};
+
+inline Solved solve_scenario(const Scenario& sc) {
+  Model model = build_model(sc, builtin_registry());
+  AssembledSystem sys = assemble(model);
+  ModalResult modal = solve_system(sys, sc, builtin_registry());
+  return {sc, std::move(sys), std::move(modal)};
+}
+
+inline Solved solve_file(const std::string& rel, const LoadOptions& opts = {}) {
+  return solve_scenario(load_scenario(source_path(rel), builtin_registry(), opts));
+}
+
+inline Solved solve_text(const std::string& text, const LoadOptions& opts = {}) {
+  return solve_scenario(load_scenario_text(text, "test.yaml", builtin_registry(), opts));
+}
+
+/// Cosines of the principal angles between span(A) and span(B), both M-orthonormal.
+inline Eigen::VectorXd principal_cosines(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                                         const SparseMatrix& M) {
+  const Eigen::MatrixXd C = A.transpose() * (M * B);
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(C).singularValues();
+}
+
+/// The lowest `count` values of a list, sorted.
+inline std::vector<double> lowest(std::vector<double> v, std::size_t count) {
+  std::sort(v.begin(), v.end());
+  v.resize(std::min(count, v.size()));
+  return v;
+}
+
+/// Eigenvalues of a sum of two 1-D operators: a_i + b_j over all pairs.
+inline std::vector<double> sum_spectrum(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> out;
+  for (double x : a)
+    for (double y : b) out.push_back(x + y);
+  return out;
+}
+
+inline double relative_error(double got, double want) {
+  return std::fabs(got - want) / std::max(std::fabs(want), 1e-300);
+}
+
+}  // namespace chladni::test

@@ -1,0 +1,83 @@
+// The command line, end to end: exit codes, files written, errors printed.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Ran {
+  int code;
+  std::string output;
+};
+
+Ran run(const std::string& args) {
+  const std::string log = (fs::temp_directory_path() / "chladni_cli_test.log").string();
+  const std::string cmd = std::string(CHLADNI_BINARY) + " " + args + " > " + log + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {WEXITSTATUS(status), text.str()};
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("chladni run writes the result directory", "[cli]") {
+  const fs::path out = fs::temp_directory_path() / "chladni_cli_run";
+  fs::remove_all(out);
+  const Ran r = run("run " + chladni::test::source_path("scenarios/seed/membrane_fixed_50.yaml") +
+                    " --out " + out.string() + " --modes 6 -q");
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  const std::string csv = read(out / "eigenvalues.csv");
+  CHECK(csv.rfind("mode,eigenvalue,omega,frequency_hz,cluster,multiplicity,residual\n", 0) == 0);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 7);
+  CHECK(fs::exists(out / "summary.json"));
+  CHECK(fs::exists(out / "modes.vtu"));
+  CHECK(fs::exists(out / "modes" / "mode_006_sheet.csv"));
+  CHECK(fs::exists(out / "index.html"));
+  CHECK(fs::exists(out / "figures" / "mode_001_sheet_gray.png"));
+  CHECK(read(out / "summary.json").find("\"unknowns\": 2500") != std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST_CASE("chladni check and run fail clearly on bad input", "[cli]") {
+  const fs::path bad = fs::temp_directory_path() / "chladni_cli_bad.yaml";
+  std::ofstream(bad) << "components:\n  - type: membrane_pach\n";
+  Ran r = run("check " + bad.string());
+  CHECK(r.code == 2);
+  CHECK(r.output.find(bad.string() + ":2:11: error: components[0].type: unknown component "
+                      "'membrane_pach'; did you mean 'membrane_patch'?") != std::string::npos);
+  CHECK(r.output.find("nothing was run") != std::string::npos);
+  r = run("run " + chladni::test::source_path("scenarios/seed/membrane_fixed_50.yaml") +
+          " --set Fz=1 --out " + (fs::temp_directory_path() / "never").string());
+  CHECK(r.code == 2);
+  CHECK(r.output.find("--set Fz: unknown parameter 'Fz'; did you mean 'Fs'?") != std::string::npos);
+  CHECK_FALSE(fs::exists(fs::temp_directory_path() / "never"));
+  r = run("check /nonexistent.yaml");
+  CHECK(r.code == 2);
+  CHECK(r.output.find("/nonexistent.yaml: error: scenario file not found") != std::string::npos);
+}
+
+TEST_CASE("chladni list shows components, backends and their parameters", "[cli]") {
+  const Ran r = run("list");
+  CHECK(r.code == 0);
+  for (const char* s : {"membrane_patch", "anchor_spring", "eigen", "dense", "corner_ties", "default 1"})
+    CHECK(r.output.find(s) != std::string::npos);
+  const Ran j = run("list --json");
+  CHECK(j.code == 0);
+  CHECK(j.output.find("\"components\"") != std::string::npos);
+}

@@ -1,0 +1,97 @@
+// Framework machinery: registry, suggestions, expressions, node sets, output directories.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "chladni/expression.hpp"
+#include "chladni/output_directory.hpp"
+#include "chladni/suggest.hpp"
+#include "support.hpp"
+
+using namespace chladni;
+using namespace chladni::test;
+
+TEST_CASE("the registry refuses duplicates and suggests names", "[registry]") {
+  Registry r;
+  register_builtin(r);
+  CHECK_THROWS_WITH(register_builtin(r), Catch::Contains("duplicate component name 'membrane_patch'"));
+  CHECK_THROWS_WITH(r.component("membrane_pach"), Catch::Contains("did you mean 'membrane_patch'?"));
+  CHECK_THROWS_WITH(r.backend("dens"), Catch::Contains("did you mean 'dense'?"));
+  CHECK(r.find_component("anchor_spring") != nullptr);
+  CHECK(r.find_backend("eigen") != nullptr);
+}
+
+TEST_CASE("did-you-mean accepts typos and rejects unrelated words", "[registry]") {
+  const std::vector<std::string> names{"tolerance", "modes", "backend"};
+  CHECK(did_you_mean("tolerence", names) == "tolerance");
+  CHECK(did_you_mean("mdoes", names) == "modes");
+  CHECK_FALSE(did_you_mean("frequency", names).has_value());
+}
+
+TEST_CASE("expressions over named parameters", "[parameters]") {
+  const ParameterLookup lookup = [](std::string_view n) -> std::optional<double> {
+    if (n == "n") return 150.0;
+    if (n == "Fc") return 10.0;
+    return std::nullopt;
+  };
+  CHECK(evaluate_expression("0.25/(n^2-4*n)", lookup) == Approx(0.25 / (150.0 * 150 - 600)));
+  CHECK(evaluate_expression("Fc / 0.05", lookup) == Approx(200.0));
+  CHECK(evaluate_expression("-2^2", lookup) == Approx(-4.0));
+  CHECK(evaluate_expression("2^-1", lookup) == Approx(0.5));
+  CHECK(evaluate_expression("2^3^2", lookup) == Approx(512.0));
+  CHECK(evaluate_expression("pi/4*(1e-3)^4", lookup) == Approx(7.85398e-13).epsilon(1e-5));
+  CHECK_THROWS_WITH(evaluate_expression("Fs*2", lookup), Catch::Contains("unknown parameter 'Fs'"));
+  CHECK_THROWS_WITH(evaluate_expression("(1+2", lookup), Catch::Contains("missing ')'"));
+  CHECK_THROWS_WITH(evaluate_expression("1+", lookup), Catch::Contains("ends too early"));
+}
+
+TEST_CASE("lattice node sets follow the seed's numbering", "[nodes]") {
+  NodeModel m;
+  m.add_lattice("sheet", 4, 3, 1.0);
+  const NodeGroup& g = *m.find_group("sheet");
+  CHECK(g.sets.at("corners") == std::vector<NodeId>{0, 3, 11, 8});
+  CHECK(g.sets.at("boundary") == std::vector<NodeId>{0, 1, 2, 3, 7, 11, 10, 9, 8, 4});
+  CHECK(g.sets.at("interior") == std::vector<NodeId>{5, 6});
+  CHECK(g.sets.at("left") == std::vector<NodeId>{0, 4, 8});
+  CHECK(m.describe(5) == "sheet(2,2)");
+}
+
+TEST_CASE("edge placements: the seed's formula and the mirror-symmetric one", "[nodes]") {
+  // floor(s(n-1)/(v+1)) + 1 for n = 150, v = 3: 38, 75, 112 (one node off the mirror image).
+  CHECK(edge_positions(150, 3, "seed") == std::vector<long long>{38, 75, 112});
+  const auto sym = edge_positions(150, 3, "symmetric");
+  REQUIRE(sym.size() == 3);
+  // Mirror pairs sum to n + 1; with an odd count on an even edge the middle spring cannot sit
+  // on the midpoint (75.5 is not a node), so it is the one exception.
+  CHECK(sym[0] + sym[2] == 151);
+  CHECK((sym[1] == 75 || sym[1] == 76));
+  const auto many = edge_positions(150, 74, "symmetric");
+  for (std::size_t s = 0; s < many.size(); ++s) CHECK(many[s] + many[many.size() - 1 - s] == 151);
+}
+
+TEST_CASE("an output directory appears only when complete", "[outputs]") {
+  namespace fs = std::filesystem;
+  const fs::path base = fs::temp_directory_path() / "chladni_outdir_test";
+  fs::remove_all(base);
+  fs::create_directories(base);
+  const fs::path target = base / "run";
+  {
+    OutputDirectory dir(target);
+    std::ofstream(dir.staging() / "summary.json") << "{}";
+    CHECK_FALSE(fs::exists(target));  // abandoned: nothing appears
+  }
+  CHECK_FALSE(fs::exists(target));
+  {
+    OutputDirectory dir(target);
+    std::ofstream(dir.staging() / "summary.json") << "{}";
+    dir.commit();
+  }
+  CHECK(fs::exists(target / "summary.json"));
+  // A directory that is not a chladni result is never replaced.
+  fs::create_directories(base / "mine");
+  std::ofstream(base / "mine" / "thesis.tex") << "precious";
+  CHECK_THROWS_WITH(OutputDirectory(base / "mine"), Catch::Contains("is not a chladni result"));
+  CHECK(fs::exists(base / "mine" / "thesis.tex"));
+  for (const auto& e : fs::directory_iterator(base)) CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
+  fs::remove_all(base);
+}

@@ -1,0 +1,140 @@
+// Pinned error messages for bad scenarios: each names file:line:column and the key path, and
+// every error of a file is reported at once.
+#include <catch2/catch.hpp>
+
+#include "support.hpp"
+
+using namespace chladni;
+using namespace chladni::test;
+
+namespace {
+
+std::string errors_of(const std::string& text) {
+  try {
+    load_scenario_text(text, "bad.yaml", builtin_registry());
+  } catch (const InputError& e) {
+    return e.diagnostics().format();
+  }
+  return "(no error)";
+}
+
+const std::string kGood = R"(parameters: {Fs: 1}
+nodes:
+  sheet: {type: lattice, nx: 10, ny: 10}
+components:
+  - type: membrane_patch
+    on: sheet
+    Fs: $Fs
+)";
+
+}  // namespace
+
+TEST_CASE("a good scenario loads", "[errors]") { CHECK(errors_of(kGood) == "(no error)"); }
+
+TEST_CASE("a mistyped key is named with a did-you-mean", "[errors]") {
+  CHECK(errors_of(kGood + "    Fss: 2\n") ==
+        "bad.yaml:8:5: error: components[0].Fss: unknown parameter 'Fss'; did you mean 'Fs'? "
+        "(valid: type, name, on, Fs, m, d, left, right, bottom, top, corner_ties, boundary_nodes)\n");
+  CHECK(errors_of(kGood + "solver: {tolerence: 1e-9}\n") ==
+        "bad.yaml:8:10: error: solver.tolerence: unknown key 'tolerence'; did you mean "
+        "'tolerance'? (valid: backend, modes, tolerance, max_iterations, shift, seed, "
+        "start_vector, start_scale, cluster_tolerance, zero_tolerance, options)\n");
+  CHECK(errors_of(kGood + "solvr: {modes: 3}\n") ==
+        "bad.yaml:8:1: error: solvr: unknown section 'solvr'; did you mean 'solver'? (valid: "
+        "name, description, parameters, nodes, components, fixed, solver, output)\n");
+}
+
+TEST_CASE("a wrong type is named", "[errors]") {
+  CHECK(errors_of(kGood + "    m: [1, 2]\n") ==
+        "bad.yaml:8:8: error: components[0].m: expected a number, got a list\n");
+  CHECK(errors_of(kGood + "solver: {modes: 2.5}\n") ==
+        "bad.yaml:8:17: error: solver.modes: expected an integer, got 2.5\n");
+  CHECK(errors_of(kGood + "    left: clamped\n") ==
+        "bad.yaml:8:11: error: components[0].left: must be one of fixed|free (got 'clamped')\n");
+}
+
+TEST_CASE("a negative mass is out of range", "[errors]") {
+  CHECK(errors_of(kGood + "    m: -1\n") ==
+        "bad.yaml:8:8: error: components[0].m: must be > 0 (got -1)\n");
+  CHECK(errors_of(kGood + "    m: .nan\n") ==
+        "bad.yaml:8:8: error: components[0].m: must be a finite number (got .nan)\n");
+}
+
+TEST_CASE("an unknown component gets a did-you-mean", "[errors]") {
+  CHECK_THAT(errors_of("nodes: {s: {nx: 3, ny: 3}}\ncomponents:\n  - type: membrane_pach\n    on: s\n"),
+             Catch::StartsWith("bad.yaml:3:11: error: components[0].type: unknown component "
+                               "'membrane_pach'; did you mean 'membrane_patch'? (valid: "
+                               "membrane_patch, anchor_spring"));
+}
+
+TEST_CASE("a missing file is named", "[errors]") {
+  try {
+    load_scenario("/nonexistent/dir/my.yaml", builtin_registry());
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.diagnostics().format() == "/nonexistent/dir/my.yaml: error: scenario file not found\n");
+  }
+}
+
+TEST_CASE("unparseable YAML is reported with its position", "[errors]") {
+  CHECK(errors_of("components: [\n  - type: x\n") ==
+        "bad.yaml:2:3: error: invalid YAML: illegal block entry\n");
+  CHECK(errors_of("") == "bad.yaml:1:1: error: the scenario is empty\n");
+  CHECK(errors_of("just a string") ==
+        "bad.yaml:1:1: error: a scenario must be a map of sections (name, description, "
+        "parameters, nodes, components, fixed, solver, output), got 'just a string'\n");
+}
+
+TEST_CASE("every error of a file is reported at once, in file order", "[errors]") {
+  const std::string text = kGood + "    Fss: 2\n    m: -1\nsolver:\n  modes: many\n  tolerence: 1\n";
+  CHECK(errors_of(text) ==
+        "bad.yaml:8:5: error: components[0].Fss: unknown parameter 'Fss'; did you mean 'Fs'? "
+        "(valid: type, name, on, Fs, m, d, left, right, bottom, top, corner_ties, boundary_nodes)\n"
+        "bad.yaml:9:8: error: components[0].m: must be > 0 (got -1)\n"
+        "bad.yaml:11:10: error: solver.modes: expected a number, got 'many'\n"
+        "bad.yaml:12:3: error: solver.tolerence: unknown key 'tolerence'; did you mean "
+        "'tolerance'? (valid: backend, modes, tolerance, max_iterations, shift, seed, "
+        "start_vector, start_scale, cluster_tolerance, zero_tolerance, options)\n");
+}
+
+TEST_CASE("named parameters and --set are checked", "[errors]") {
+  CHECK(errors_of(kGood + "    m: $mass\n") ==
+        "bad.yaml:8:8: error: components[0].m: in expression 'mass' at character 5: unknown "
+        "parameter 'mass'\n");
+  LoadOptions o;
+  o.set = {{"Fz", "3"}, {"Fs", "abc"}};
+  try {
+    load_scenario_text(kGood, "bad.yaml", builtin_registry(), o);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    // A broken --set value is reported once, not again by everything that uses it.
+    CHECK(e.diagnostics().format() ==
+          "<command line>: error: --set Fs: expected a number, got 'abc'\n"
+          "<command line>: error: --set Fz: unknown parameter 'Fz'; did you mean 'Fs'? (valid: Fs)\n");
+  }
+}
+
+TEST_CASE("node selections are resolved against the node model", "[errors]") {
+  const std::string text = kGood + "  - type: anchor_spring\n    at: sheet.corner\n    k: 1\n";
+  const Scenario sc = load_scenario_text(text, "bad.yaml", builtin_registry());
+  try {
+    build_model(sc, builtin_registry());
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.diagnostics().format(),
+               Catch::StartsWith("bad.yaml:9:9: error: components[1].at: unknown node set "
+                                 "'sheet.corner'; did you mean 'sheet.corners'?"));
+  }
+  const std::string too_many = kGood + "  - type: anchor_spring\n    at: {set: sheet, per_edge: 9}\n    k: 1\n";
+  const Scenario sc2 = load_scenario_text(too_many, "bad.yaml", builtin_registry());
+  CHECK_THROWS_WITH(build_model(sc2, builtin_registry()),
+                    Catch::Contains("per_edge must be between 0 and 8"));
+}
+
+TEST_CASE("an unknown backend gets a did-you-mean", "[errors]") {
+  LoadOptions o;
+  o.backend = "eigne";
+  CHECK_THROWS_WITH(load_scenario_text(kGood, "bad.yaml", builtin_registry(), o),
+                    Catch::StartsWith("<command line>: error: --backend: unknown backend 'eigne'; "
+                                      "did you mean 'eigen'?"));
+}
