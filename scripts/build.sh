@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# Configures and builds chladni in ./build (Release).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release > build.log 2>&1 || { cat build.log; exit 1; }
+cmake --build build

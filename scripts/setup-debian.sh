@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs everything chladni needs on Debian 12, as root. Safe to run again: packages that are
+# already installed are skipped, so a ready machine does not touch the network.
+#   bash scripts/setup-debian.sh          build, test and figure dependencies
+#   bash scripts/setup-debian.sh --bench  also the tools the benchmarks compare against
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config python3
+  libeigen3-dev libspectra-dev libsuitesparse-dev          # matrices, Lanczos, CHOLMOD
+  libyaml-cpp-dev libfmt-dev nlohmann-json3-dev libcli11-dev  # input, text, JSON, command line
+  libcairo2-dev libpng-dev libgif-dev fonts-dejavu-core    # figures and animations
+  petsc-dev slepc-dev openmpi-bin                          # the distributed slepc backend
+  catch2 chromium                                          # tests (chromium opens the gallery)
+)
+if [[ "${1:-}" == "--bench" ]]; then
+  packages+=(octave python3-scipy python3-numpy hyperfine time)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  echo "setup: all ${#packages[@]} Debian packages are installed"
+  exit 0
+fi
+if [[ $(id -u) -ne 0 ]]; then
+  echo "setup: these packages are missing: ${missing[*]}" >&2
+  echo "setup: run this script as root (or with sudo) to install them" >&2
+  exit 1
+fi
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq "${missing[@]}"

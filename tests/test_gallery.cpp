@@ -1,0 +1,102 @@
+// The gallery of a real run: every referenced file exists, and a real browser renders it.
+#include <cairo.h>
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path run_gallery(const std::string& scenario, const std::string& name, const std::string& extra) {
+  const fs::path out = fs::temp_directory_path() / name;
+  fs::remove_all(out);
+  const std::string cmd = std::string(CHLADNI_BINARY) + " run " +
+                          chladni::test::source_path(scenario) + " --out " + out.string() +
+                          " -q " + extra + " > /dev/null";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  return out;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> references(const std::string& html) {
+  std::vector<std::string> refs;
+  const std::regex attr(R"re((?:src|href)="([^"]+)")re");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator(); ++it)
+    refs.push_back((*it)[1]);
+  return refs;
+}
+
+}  // namespace
+
+TEST_CASE("a run's gallery references only files that exist", "[gallery]") {
+  const fs::path out = run_gallery("scenarios/seed/membrane_fixed_corners_50.yaml", "chladni_gallery", "--modes 5 --figures all --animate 2,3");
+  const std::string html = read(out / "index.html");
+  const auto refs = references(html);
+  REQUIRE(refs.size() >= 5 * 4);
+  std::set<std::string> kinds;
+  for (const auto& r : refs) {
+    INFO(r);
+    CHECK(r.find("://") == std::string::npos);  // no server, no network
+    CHECK(fs::exists(out / r));
+    kinds.insert(fs::path(r).extension().string());
+  }
+  CHECK(kinds.count(".png"));
+  CHECK(kinds.count(".gif"));
+  CHECK(kinds.count(".csv"));
+  CHECK(html.find("<script") == std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST_CASE("headless Chromium renders the gallery", "[gallery][browser]") {
+  const char* browser = "/usr/bin/chromium";
+  REQUIRE(fs::exists(browser));  // installed by scripts/setup-debian.sh
+  const fs::path out = run_gallery("scenarios/seed/membrane_fixed_50.yaml", "chladni_gallery_browser", "--modes 4");
+  const fs::path shot = out / "screenshot.png";
+  const fs::path profile = fs::temp_directory_path() / "chladni_chromium_profile";
+  fs::remove_all(profile);
+  const std::string cmd =
+      std::string(browser) +
+      " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+      " --disable-background-networking --disable-component-update --disable-sync"
+      " --user-data-dir=" + profile.string() + " --window-size=1200,1600 --screenshot=" +
+      shot.string() + " file://" + (out / "index.html").string() + " > /dev/null 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  REQUIRE(fs::exists(shot));
+  // The page must show the table and the figures: many distinct colours, plenty of ink, and the
+  // dark pixels of the seed-gray thumbnails.
+  cairo_surface_t* img = cairo_image_surface_create_from_png(shot.string().c_str());
+  REQUIRE(cairo_surface_status(img) == CAIRO_STATUS_SUCCESS);
+  const int w = cairo_image_surface_get_width(img), h = cairo_image_surface_get_height(img);
+  const int stride = cairo_image_surface_get_stride(img);
+  const unsigned char* data = cairo_image_surface_get_data(img);
+  std::set<std::uint32_t> colours;
+  long dark = 0, ink = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::uint32_t p = reinterpret_cast<const std::uint32_t*>(data + y * stride)[x] & 0xffffff;
+      colours.insert(p);
+      const int lum = ((p >> 16) & 0xff) + ((p >> 8) & 0xff) + (p & 0xff);
+      ink += lum < 700 ? 1 : 0;
+      dark += lum < 150 ? 1 : 0;
+    }
+  cairo_surface_destroy(img);
+  CHECK(w == 1200);
+  CHECK(colours.size() > 200);
+  CHECK(ink > w * h / 50);
+  CHECK(dark > 1000);
+  fs::remove_all(profile);
+  fs::remove_all(out);
+}
