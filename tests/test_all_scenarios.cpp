@@ -1,0 +1,24 @@
+// Every scenario shipped in scenarios/ loads, builds, assembles and solves with its own
+// settings, converges, and has small residuals: a scenario in the tree can never rot.
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "support.hpp"
+
+using namespace chladni;
+using namespace chladni::test;
+
+TEST_CASE("every file in scenarios/ runs", "[scenarios]") {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(source_path("scenarios")))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  REQUIRE(files.size() >= 14);
+  for (const auto& f : files) {
+    INFO(f.string());
+    const Solved s = solve_scenario(load_scenario(f.string(), builtin_registry()));
+    CHECK(s.modal.solver.status == SolveStatus::Converged);
+    CHECK(static_cast<int>(s.modal.modes.size()) == s.scenario.solver.request.modes);
+    for (const auto& m : s.modal.modes) CHECK(m.residual < 1e-9);
+  }
+}
