@@ -3,7 +3,10 @@ include(Catch)
 
 file(GLOB CHLADNI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(chladni_tests ${CHLADNI_TEST_SOURCES})
-target_link_libraries(chladni_tests PRIVATE chladni::framework chladni::builtin Catch2::Catch2)
+# Plugin-level tests include plugin headers directly (e.g. backend_dense/dense_backend.hpp).
+target_include_directories(chladni_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(chladni_tests PRIVATE chladni::framework chladni::builtin Catch2::Catch2
+  Spectra::Spectra chladni_cholmod)
 if(TARGET chladni::figures)
   target_link_libraries(chladni_tests PRIVATE chladni::figures)
 endif()
