@@ -141,3 +141,20 @@ void CholeskyShiftInvert::perform_op(const double* x, double* y) const {
 }
 
 }  // namespace chladni
+
+namespace chladni {
+
+void CholeskyShiftInvert::solve_block(const Eigen::MatrixXd& X, Eigen::MatrixXd& Y) const {
+  if (!ok_) {
+    Y.setConstant(X.rows(), X.cols(), std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  if (factors_->cholmod)
+    Y = factors_->cholmod->solve(X);
+  else if (factors_->llt)
+    Y = factors_->llt->solve(X);
+  else
+    Y = factors_->ldlt->solve(X);
+}
+
+}  // namespace chladni

@@ -1,6 +1,7 @@
 #pragma once
 // The shift-invert operator y = (K - σM)⁻¹ x that Spectra's SymGEigsShiftSolver iterates with:
 // K - σM is factored once, in set_shift, and every application is a pair of triangular solves.
+#include <Eigen/Dense>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +32,9 @@ class CholeskyShiftInvert {
   void set_shift(double sigma);
   /// y = (K - σM)⁻¹ x.
   void perform_op(const double* x, double* y) const;
+  /// Y = (K - σM)⁻¹ X for a block of right-hand sides at once: one pass over the factor serves
+  /// them all, which is what makes the block method cheaper per vector (block_lanczos.hpp).
+  void solve_block(const Eigen::MatrixXd& X, Eigen::MatrixXd& Y) const;
 
   bool ok() const { return ok_; }
   /// Why the factorization failed, when !ok().

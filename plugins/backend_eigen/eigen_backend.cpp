@@ -8,6 +8,7 @@
 #include <chrono>
 
 #include "backend_dense/dense_backend.hpp"
+#include "backend_eigen/block_shift_invert.hpp"
 #include "backend_eigen/cholesky_shift_invert.hpp"
 
 namespace chladni {
@@ -21,10 +22,19 @@ using Lanczos = Spectra::SymGEigsShiftSolver<CholeskyShiftInvert, Spectra::Spars
 /// needs nev < ncv <= n) has no room to work.
 constexpr Eigen::Index kMinLanczosUnknowns = 16;
 
+/// From this many unknowns on, "method: auto" picks the block method. At 150² (22500 unknowns)
+/// Spectra and the block method take the same time (the single solves are cheap there); at 600²
+/// the block method was 2-3x faster and at 1000² 1.45x (block_shift_invert.cpp has the numbers).
+constexpr Eigen::Index kBlockUnknowns = 200000;
+
+enum class Method { Auto, Lanczos, Block };
+
 struct Options {
   FactorMethod method = FactorMethod::Cholmod;
   FactorOrdering ordering = FactorOrdering::Auto;
   long long ncv = 0;
+  Method solver = Method::Auto;
+  long long block_size = 0;
 };
 
 // The loader fills defaults from the schema; these fallbacks only serve callers that build a
@@ -41,6 +51,10 @@ Options read_options(const ParamSet& o) {
   if (ordering == "metis") opt.ordering = FactorOrdering::Metis;
   if (ordering == "nesdis") opt.ordering = FactorOrdering::Nesdis;
   opt.ncv = o.has("ncv") ? o.integer("ncv") : 0;
+  const std::string method = option(o, "method", "auto");
+  if (method == "lanczos") opt.solver = Method::Lanczos;
+  if (method == "block") opt.solver = Method::Block;
+  opt.block_size = o.has("block_size") ? o.integer("block_size") : 0;
   return opt;
 }
 
@@ -123,6 +137,18 @@ SolverResult solve_lanczos(const GeneralizedProblem& problem, const SolverReques
   return r;
 }
 
+bool use_block(const Options& opt, Eigen::Index n, Eigen::Index nev) {
+  if (n < nev + 3) return false;  // no room for even a one-column block next to the wanted
+  return opt.solver == Method::Block || (opt.solver == Method::Auto && n >= kBlockUnknowns);
+}
+
+SolverResult solve_sparse(const GeneralizedProblem& problem, const SolverRequest& request,
+                          const Options& opt) {
+  if (!use_block(opt, problem.unknowns(), request.modes))
+    return solve_lanczos(problem, request, opt);
+  return solve_block_lanczos(problem, request, {opt.method, opt.ordering, opt.block_size});
+}
+
 class EigenBackend : public SolverBackend {
  public:
   SolverResult solve(const GeneralizedProblem& problem, const SolverRequest& request) override {
@@ -132,7 +158,7 @@ class EigenBackend : public SolverBackend {
       return failed(fmt::format("modes must be >= 1 (got {})", request.modes), 0);
     try {
       if (n < kMinLanczosUnknowns || request.modes > n - 1) return solve_small(problem, request);
-      return solve_lanczos(problem, request, read_options(request.options));
+      return solve_sparse(problem, request, read_options(request.options));
     } catch (const std::exception& e) {  // Spectra throws on, e.g., a zero start vector
       return failed(fmt::format("the eigen backend failed: {}", e.what()),
                     request.shift.value_or(0));
@@ -155,6 +181,13 @@ BackendEntry eigen_backend_entry() {
               "sparse Cholesky: CHOLMOD supernodal, or Eigen's simplicial LLᵀ")
       .otherwise(std::string("cholmod"));
   e.schema.integer("ncv", "Lanczos basis size; 0 = max(2·modes + 1, 20), capped at the unknowns")
+      .non_negative()
+      .otherwise(0LL);
+  e.schema
+      .choice("method", {"auto", "lanczos", "block"},
+              "eigensolver: Spectra's Lanczos, block Lanczos (faster on large problems), or auto")
+      .otherwise(std::string("auto"));
+  e.schema.integer("block_size", "block Lanczos block width; 0 = automatic")
       .non_negative()
       .otherwise(0LL);
   e.factory = [] { return std::make_unique<EigenBackend>(); };

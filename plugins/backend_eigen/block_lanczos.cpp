@@ -1,0 +1,131 @@
+#include "backend_eigen/block_lanczos.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <numeric>
+
+namespace chladni {
+namespace {
+
+/// Rows of the basis rotated at a time on restart: Q·S is formed in place, one row panel at a
+/// time, so that a restart needs no second n x max_basis array.
+constexpr Eigen::Index kRotationRows = 4096;
+
+}  // namespace
+
+BlockLanczos::BlockLanczos(Operator op, const SparseMatrix& M, BlockLanczosSettings settings)
+    : op_(std::move(op)), M_(M), s_(settings), orthogonalizer_(M, settings.seed) {}
+
+BlockLanczosResult BlockLanczos::run(Eigen::MatrixXd start) {
+  const Eigen::Index n = start.rows();
+  Q_.resize(n, s_.max_basis);  // untouched columns cost address space only
+  H_ = Eigen::MatrixXd::Zero(s_.max_basis, s_.max_basis);
+  orthogonalizer_.orthogonalize(Q_.leftCols(0), 0, start);
+  Q_.leftCols(s_.block) = start;
+  cols_ = s_.block;
+  cur_ = 0;
+  local_first_ = 0;
+  result_.cycles = 1;
+  while (true) {
+    step();
+    if (converged_ >= s_.wanted) return finish(true);
+    if (result_.cycles > s_.max_restarts) return finish(false);
+  }
+}
+
+/// One block step: W applied to the newest block, orthogonalized against the whole basis, the
+/// projected matrix extended and its Ritz pairs checked; then the new block is appended, or
+/// the basis is full and is thick-restarted.
+void BlockLanczos::step() {
+  Eigen::MatrixXd Y;
+  op_(Q_.middleCols(cur_, s_.block), Y);
+  result_.operations += s_.block;
+  ++result_.block_steps;
+  const auto c = orthogonalizer_.orthogonalize(Q_.leftCols(cols_), local_first_, Y);
+  const Eigen::MatrixXd A = c.C.middleRows(cur_, s_.block);
+  H_.block(cur_, cur_, s_.block, s_.block) = 0.5 * (A + A.transpose());
+  R_ = c.R;
+  if (rayleigh_ritz()) return;
+  if (cols_ + s_.block > s_.max_basis)
+    restart(Y);
+  else
+    append(Y);
+}
+
+/// Ritz pairs of H, and how many of the leading ones have converged: the residual of the Ritz
+/// vector Q·s is Y·R·s_cur (s_cur: the rows of s of the newest block), of M-norm ‖R·s_cur‖.
+bool BlockLanczos::rayleigh_ritz() {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(H_.topLeftCorner(cols_, cols_));
+  const Eigen::VectorXd& values = eig.eigenvalues();
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(cols_));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return std::abs(values[a]) > std::abs(values[b]);
+  });
+  theta_.resize(cols_);
+  S_.resize(cols_, cols_);
+  for (Eigen::Index k = 0; k < cols_; ++k) {
+    theta_[k] = values[order[static_cast<std::size_t>(k)]];
+    S_.col(k) = eig.eigenvectors().col(order[static_cast<std::size_t>(k)]);
+  }
+  const Eigen::Index wanted = std::min(s_.wanted, cols_);
+  converged_ = 0;
+  while (converged_ < wanted) {
+    const double residual = (R_ * S_.col(converged_).segment(cur_, s_.block)).norm();
+    if (residual > s_.tolerance * std::abs(theta_[converged_])) break;
+    ++converged_;
+  }
+  return converged_ >= s_.wanted;
+}
+
+void BlockLanczos::append(Eigen::MatrixXd& Y) {
+  Q_.middleCols(cols_, s_.block) = Y;
+  H_.block(cols_, cur_, s_.block, s_.block) = R_;
+  local_first_ = cur_;
+  cur_ = cols_;
+  cols_ += s_.block;
+}
+
+/// Keeps more Ritz vectors than wanted, so that the ones next in line keep converging, but
+/// leaves at least two blocks of room for new Krylov vectors.
+Eigen::Index BlockLanczos::keep_on_restart() const {
+  const Eigen::Index room = s_.max_basis - 2 * s_.block;
+  return std::clamp<Eigen::Index>((s_.max_basis + s_.wanted) / 2 - s_.block, s_.wanted, room);
+}
+
+/// Thick restart: the basis becomes the k leading Ritz vectors (H = diag(θ), converged ones
+/// included, so they stay locked in the basis) plus the new block Y, coupled to them by R·S_cur.
+void BlockLanczos::restart(Eigen::MatrixXd& Y) {
+  const Eigen::Index k = keep_on_restart();
+  const Eigen::MatrixXd S = S_.leftCols(k);
+  rotate_basis(S);
+  H_.setZero();
+  H_.diagonal().head(k) = theta_.head(k);
+  H_.block(k, 0, s_.block, k) = R_ * S.middleRows(cur_, s_.block);
+  Q_.middleCols(k, s_.block) = Y;
+  local_first_ = 0;  // the new block is coupled to every kept Ritz vector
+  cur_ = k;
+  cols_ = k + s_.block;
+  ++result_.cycles;
+}
+
+void BlockLanczos::rotate_basis(const Eigen::MatrixXd& S) {
+  const Eigen::Index n = Q_.rows(), k = S.cols();
+  Eigen::MatrixXd panel;
+  for (Eigen::Index row = 0; row < n; row += kRotationRows) {
+    const Eigen::Index rows = std::min(kRotationRows, n - row);
+    panel.noalias() = Q_.block(row, 0, rows, cols_) * S;
+    Q_.block(row, 0, rows, k) = panel;
+  }
+}
+
+BlockLanczosResult BlockLanczos::finish(bool converged) {
+  const Eigen::Index count = converged ? s_.wanted : converged_;
+  result_.converged = converged;
+  result_.values = theta_.head(count);
+  result_.vectors.noalias() = Q_.leftCols(cols_) * S_.leftCols(count);
+  Q_.resize(0, 0);  // release the basis before the caller copies the vectors out
+  return result_;
+}
+
+}  // namespace chladni

@@ -1,0 +1,17 @@
+#pragma once
+// The two tall-skinny products of block Gram–Schmidt, C = QᵀY and Y −= Q·C, through the BLAS
+// (dgemm): Eigen's own kernels are compiled for the baseline x86-64 (SSE2) and measured 2.5-3x
+// slower here than OpenBLAS, which picks AVX2/AVX-512 kernels at run time and also serves
+// CHOLMOD. Results are bit-identical run to run for a fixed BLAS thread count.
+#include <Eigen/Dense>
+
+namespace chladni {
+
+using ConstMatrixRef = Eigen::Ref<const Eigen::MatrixXd>;
+
+/// Qᵀ·Y.
+Eigen::MatrixXd transpose_times(ConstMatrixRef Q, ConstMatrixRef Y);
+/// Y −= Q·C.
+void subtract_product(ConstMatrixRef Q, ConstMatrixRef C, Eigen::MatrixXd& Y);
+
+}  // namespace chladni
