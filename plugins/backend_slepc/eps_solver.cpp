@@ -73,9 +73,9 @@ void EpsSolver::configure_shift_invert() {
 
 void EpsSolver::configure_factorization_free() {
   // LOBPCG needs only products with K and M and a preconditioner for K − σM: nothing is
-  // factored, so memory stays proportional to the unknowns. BoomerAMG suits the membrane's
-  // Laplacian-like K (measured in docs/performance.md against GAMG and against Krylov–Schur
-  // with an inner CG solve).
+  // factored, so memory stays proportional to the unknowns. It is slower than MUMPS
+  // shift-invert at every size measured (docs/performance.md); Krylov–Schur with an inner CG +
+  // BoomerAMG solve is reachable with -st_ksp_type cg -st_pc_type hypre -st_ksp_rtol 1e-12.
   petsc_check(EPSSetType(eps_, EPSLOBPCG));
   petsc_check(EPSSetWhichEigenpairs(eps_, EPS_SMALLEST_REAL));
   ST st = nullptr;
