@@ -10,7 +10,7 @@ packages=(
   libeigen3-dev libspectra-dev libsuitesparse-dev          # matrices, Lanczos, CHOLMOD
   libyaml-cpp-dev libfmt-dev nlohmann-json3-dev libcli11-dev  # input, text, JSON, command line
   libcairo2-dev libpng-dev libgif-dev fonts-dejavu-core    # figures and animations
-  petsc-dev slepc-dev openmpi-bin                          # the distributed slepc backend
+  petsc-dev slepc-dev openmpi-bin libopenmpi-dev           # the distributed slepc backend
   catch2 chromium                                          # tests (chromium opens the gallery)
 )
 if [[ "${1:-}" == "--bench" ]]; then
