@@ -14,10 +14,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// Memory for the Krylov basis (n x max_basis doubles): 125 vectors at 10⁶ unknowns, enough for
-/// 20 modes without a restart at block width 4, and with the factor (~0.45 GB) and the solve
-/// workspace a peak RSS of 1.84 GB.
-constexpr double kBasisBytes = 1.0e9;
+/// Memory for the Krylov basis (n x max_basis doubles): 100 vectors at 10⁶ unknowns. 20 modes at
+/// block width 4 need ~112 without a restart; 1e9 bytes (125 vectors) avoided it but the CLI run
+/// of the 1000² membrane peaked at 2.04 GB (factor ~0.45 GB, model and solve workspace besides),
+/// over the 2 GB target, so one thick restart is the price.
+constexpr double kBasisBytes = 0.8e9;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
