@@ -13,7 +13,9 @@
 
 namespace chladni::test {
 
-inline std::string source_path(const std::string& rel) { return std::string(CHLADNI_SOURCE_DIR) + "/" + rel; }
+inline std::string source_path(const std::string& rel) {
+  return std::string(CHLADNI_SOURCE_DIR) + "/" + rel;
+}
 
 inline const Registry& builtin_registry() {
   static const Registry registry = [] {
@@ -60,7 +62,8 @@ inline std::vector<double> lowest(std::vector<double> v, std::size_t count) {
 }
 
 /// Eigenvalues of a sum of two 1-D operators: a_i + b_j over all pairs.
-inline std::vector<double> sum_spectrum(const std::vector<double>& a, const std::vector<double>& b) {
+inline std::vector<double> sum_spectrum(const std::vector<double>& a,
+                                        const std::vector<double>& b) {
   std::vector<double> out;
   for (double x : a)
     for (double y : b) out.push_back(x + y);

@@ -46,8 +46,8 @@ TEST_CASE("dense and eigen backends agree, including repeated pairs as subspaces
   for (std::size_t k = 0; k < dense.modal.modes.size();) {
     const int m = dense.modal.modes[k].multiplicity;
     const int width = std::min<int>(m, static_cast<int>(dense.modal.modes.size() - k));
-    const Eigen::VectorXd cosines =
-        principal_cosines(dense.modal.vectors.middleCols(k, width), sparse.modal.vectors.middleCols(k, width), M);
+    const Eigen::VectorXd cosines = principal_cosines(dense.modal.vectors.middleCols(k, width),
+                                                      sparse.modal.vectors.middleCols(k, width), M);
     INFO("cluster at mode " << k + 1 << " of width " << width);
     CHECK(cosines.minCoeff() > 1 - 1e-8);
     pairs += m == 2 ? 1 : 0;
@@ -87,5 +87,6 @@ nodes: {s: {type: lattice, nx: 3, ny: 3}}
 components: [{type: membrane_patch, on: s}]
 solver: {modes: 10}
 )";
-  CHECK_THROWS_WITH(solve_text(tiny), Catch::Contains("10 modes asked, but the problem has only 9 unknowns"));
+  CHECK_THROWS_WITH(solve_text(tiny),
+                    Catch::Contains("10 modes asked, but the problem has only 9 unknowns"));
 }

@@ -60,7 +60,8 @@ TEST_CASE("chladni check and run fail clearly on bad input", "[cli]") {
   Ran r = run("check " + bad.string());
   CHECK(r.code == 2);
   CHECK(r.output.find(bad.string() + ":2:11: error: components[0].type: unknown component "
-                      "'membrane_pach'; did you mean 'membrane_patch'?") != std::string::npos);
+                                     "'membrane_pach'; did you mean 'membrane_patch'?") !=
+        std::string::npos);
   CHECK(r.output.find("nothing was run") != std::string::npos);
   r = run("run " + chladni::test::source_path("scenarios/seed/membrane_fixed_50.yaml") +
           " --set Fz=1 --out " + (fs::temp_directory_path() / "never").string());
@@ -75,7 +76,8 @@ TEST_CASE("chladni check and run fail clearly on bad input", "[cli]") {
 TEST_CASE("chladni list shows components, backends and their parameters", "[cli]") {
   const Ran r = run("list");
   CHECK(r.code == 0);
-  for (const char* s : {"membrane_patch", "anchor_spring", "eigen", "dense", "corner_ties", "default 1"})
+  for (const char* s :
+       {"membrane_patch", "anchor_spring", "eigen", "dense", "corner_ties", "default 1"})
     CHECK(r.output.find(s) != std::string::npos);
   const Ran j = run("list --json");
   CHECK(j.code == 0);

@@ -14,8 +14,10 @@ using namespace chladni::test;
 TEST_CASE("the registry refuses duplicates and suggests names", "[registry]") {
   Registry r;
   register_builtin(r);
-  CHECK_THROWS_WITH(register_builtin(r), Catch::Contains("duplicate component name 'membrane_patch'"));
-  CHECK_THROWS_WITH(r.component("membrane_pach"), Catch::Contains("did you mean 'membrane_patch'?"));
+  CHECK_THROWS_WITH(register_builtin(r),
+                    Catch::Contains("duplicate component name 'membrane_patch'"));
+  CHECK_THROWS_WITH(r.component("membrane_pach"),
+                    Catch::Contains("did you mean 'membrane_patch'?"));
   CHECK_THROWS_WITH(r.backend("dens"), Catch::Contains("did you mean 'dense'?"));
   CHECK(r.find_component("anchor_spring") != nullptr);
   CHECK(r.find_backend("eigen") != nullptr);
@@ -92,6 +94,7 @@ TEST_CASE("an output directory appears only when complete", "[outputs]") {
   std::ofstream(base / "mine" / "thesis.tex") << "precious";
   CHECK_THROWS_WITH(OutputDirectory(base / "mine"), Catch::Contains("is not a chladni result"));
   CHECK(fs::exists(base / "mine" / "thesis.tex"));
-  for (const auto& e : fs::directory_iterator(base)) CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
+  for (const auto& e : fs::directory_iterator(base))
+    CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
   fs::remove_all(base);
 }

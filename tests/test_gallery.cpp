@@ -1,5 +1,6 @@
 // The gallery of a real run: every referenced file exists, and a real browser renders it.
 #include <cairo.h>
+
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -14,12 +15,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path run_gallery(const std::string& scenario, const std::string& name, const std::string& extra) {
+fs::path run_gallery(const std::string& scenario, const std::string& name,
+                     const std::string& extra) {
   const fs::path out = fs::temp_directory_path() / name;
   fs::remove_all(out);
   const std::string cmd = std::string(CHLADNI_BINARY) + " run " +
-                          chladni::test::source_path(scenario) + " --out " + out.string() +
-                          " -q " + extra + " > /dev/null";
+                          chladni::test::source_path(scenario) + " --out " + out.string() + " -q " +
+                          extra + " > /dev/null";
   REQUIRE(std::system(cmd.c_str()) == 0);
   return out;
 }
@@ -34,7 +36,8 @@ std::string read(const fs::path& p) {
 std::vector<std::string> references(const std::string& html) {
   std::vector<std::string> refs;
   const std::regex attr(R"re((?:src|href)="([^"]+)")re");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator();
+       ++it)
     refs.push_back((*it)[1]);
   return refs;
 }
@@ -42,7 +45,8 @@ std::vector<std::string> references(const std::string& html) {
 }  // namespace
 
 TEST_CASE("a run's gallery references only files that exist", "[gallery]") {
-  const fs::path out = run_gallery("scenarios/seed/membrane_fixed_corners_50.yaml", "chladni_gallery", "--modes 5 --figures all --animate 2,3");
+  const fs::path out = run_gallery("scenarios/seed/membrane_fixed_corners_50.yaml",
+                                   "chladni_gallery", "--modes 5 --figures all --animate 2,3");
   const std::string html = read(out / "index.html");
   const auto refs = references(html);
   REQUIRE(refs.size() >= 5 * 4);
@@ -63,7 +67,8 @@ TEST_CASE("a run's gallery references only files that exist", "[gallery]") {
 TEST_CASE("headless Chromium renders the gallery", "[gallery][browser]") {
   const char* browser = "/usr/bin/chromium";
   REQUIRE(fs::exists(browser));  // installed by scripts/setup-debian.sh
-  const fs::path out = run_gallery("scenarios/seed/membrane_fixed_50.yaml", "chladni_gallery_browser", "--modes 4");
+  const fs::path out =
+      run_gallery("scenarios/seed/membrane_fixed_50.yaml", "chladni_gallery_browser", "--modes 4");
   const fs::path shot = out / "screenshot.png";
   const fs::path profile = fs::temp_directory_path() / "chladni_chromium_profile";
   fs::remove_all(profile);
@@ -71,8 +76,9 @@ TEST_CASE("headless Chromium renders the gallery", "[gallery][browser]") {
       std::string(browser) +
       " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
       " --disable-background-networking --disable-component-update --disable-sync"
-      " --user-data-dir=" + profile.string() + " --window-size=1200,1600 --screenshot=" +
-      shot.string() + " file://" + (out / "index.html").string() + " > /dev/null 2>&1";
+      " --user-data-dir=" +
+      profile.string() + " --window-size=1200,1600 --screenshot=" + shot.string() + " file://" +
+      (out / "index.html").string() + " > /dev/null 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   REQUIRE(fs::exists(shot));
   // The page must show the table and the figures: many distinct colours, plenty of ink, and the
@@ -86,7 +92,8 @@ TEST_CASE("headless Chromium renders the gallery", "[gallery][browser]") {
   long dark = 0, ink = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const std::uint32_t p = reinterpret_cast<const std::uint32_t*>(data + y * stride)[x] & 0xffffff;
+      const std::uint32_t p =
+          reinterpret_cast<const std::uint32_t*>(data + y * stride)[x] & 0xffffff;
       colours.insert(p);
       const int lum = ((p >> 16) & 0xff) + ((p >> 8) & 0xff) + (p & 0xff);
       ink += lum < 700 ? 1 : 0;

@@ -35,8 +35,10 @@ void check_against(const Solved& s, const std::vector<double>& exact_all, double
   REQUIRE(s.modal.modes.size() == exact.size());
   for (std::size_t k = 0; k < exact.size(); ++k) {
     INFO("mode " << k + 1 << ": " << s.modal.modes[k].eigenvalue << " vs " << exact[k]);
-    if (exact[k] == 0) CHECK(s.modal.modes[k].zero_mode);
-    else CHECK(relative_error(s.modal.modes[k].eigenvalue, exact[k]) <= tol);
+    if (exact[k] == 0)
+      CHECK(s.modal.modes[k].zero_mode);
+    else
+      CHECK(relative_error(s.modal.modes[k].eigenvalue, exact[k]) <= tol);
   }
 }
 
@@ -97,8 +99,8 @@ TEST_CASE("the seed's 'loose' sheet (type 3) keeps one corner spring, so K is no
 }
 
 TEST_CASE("the assembled K is exactly symmetric for every seed membrane", "[membrane]") {
-  for (const char* f : {"membrane_fixed_50", "membrane_one_loose_edge_50", "membrane_fixed_corners_50",
-                        "membrane_loose_50", "membrane_free_50"}) {
+  for (const char* f : {"membrane_fixed_50", "membrane_one_loose_edge_50",
+                        "membrane_fixed_corners_50", "membrane_loose_50", "membrane_free_50"}) {
     const Scenario sc = load_scenario(source_path(std::string("scenarios/seed/") + f + ".yaml"),
                                       builtin_registry());
     const AssembledSystem sys = assemble(build_model(sc, builtin_registry()));
@@ -115,5 +117,6 @@ TEST_CASE("set overrides a named parameter: c = Fs/(m d) scales every eigenvalue
   const Solved base = solve_file("scenarios/seed/membrane_fixed_corners_50.yaml");
   const Solved scaled = solve_file("scenarios/seed/membrane_fixed_corners_50.yaml", opts);
   for (std::size_t k = 0; k < base.modal.modes.size(); ++k)
-    CHECK(relative_error(scaled.modal.modes[k].eigenvalue, 2.5 * base.modal.modes[k].eigenvalue) < 1e-10);
+    CHECK(relative_error(scaled.modal.modes[k].eigenvalue, 2.5 * base.modal.modes[k].eigenvalue) <
+          1e-10);
 }

@@ -6,10 +6,10 @@
 #include <atomic>
 #include <exception>
 #include <filesystem>
-#include <mutex>
-#include <thread>
 #include <map>
+#include <mutex>
 #include <set>
+#include <thread>
 
 #include "chladni/figures.hpp"
 #include "chladni/result_writers.hpp"
@@ -25,7 +25,8 @@ struct ModeFigures {
 
 std::string mode_title(const RunData& run, int k) {
   const ModeInfo& m = run.modal.modes[k];
-  std::string t = fmt::format("mode {} · f = {:.4g} Hz · λ = {:.4g}", k + 1, m.frequency_hz, m.eigenvalue);
+  std::string t =
+      fmt::format("mode {} · f = {:.4g} Hz · λ = {:.4g}", k + 1, m.frequency_hz, m.eigenvalue);
   if (m.multiplicity > 1) t += fmt::format(" · ×{}", m.multiplicity);
   if (m.zero_mode) t += " · zero mode";
   return t;
@@ -44,7 +45,8 @@ fig::LatticeField lattice_field(const RunData& run, const NodeGroup& g,
   f.ny = g.ny;
   for (NodeId id : g.nodes) {
     f.values.push_back(field[static_cast<std::size_t>(id)]);
-    if (springs.count(id)) f.marked.emplace_back(run.model.nodes.node(id).i, run.model.nodes.node(id).j);
+    if (springs.count(id))
+      f.marked.emplace_back(run.model.nodes.node(id).i, run.model.nodes.node(id).j);
   }
   return f;
 }
@@ -70,7 +72,8 @@ class FigureWriter {
     auto worker = [&] {
       for (int k = next++; k < modes; k = next++) {
         try {
-          const auto field = node_field(run_.system.problem, run_.modal.vectors.col(k), run_.model.nodes.size());
+          const auto field =
+              node_field(run_.system.problem, run_.modal.vectors.col(k), run_.model.nodes.size());
           for (const auto& g : run_.model.nodes.groups()) draw_mode(g, k, field, per_mode[k]);
         } catch (...) {
           std::lock_guard lock(failure_mutex);
@@ -98,18 +101,25 @@ class FigureWriter {
     if (g.kind == GroupKind::Lattice) {
       fig::LatticeField f = lattice_field(run_, g, field, springs_);
       f.title = mode_title(run_, k);
-      add(out, "Chladni figure (seed)", stem + "_gray.png", [&](const std::string& p) { fig::render_seed_gray(f, options_, p); });
-      add(out, "sand", stem + "_sand.png", [&](const std::string& p) { fig::render_sand(f, options_, p); });
+      add(out, "Chladni figure (seed)", stem + "_gray.png",
+          [&](const std::string& p) { fig::render_seed_gray(f, options_, p); });
+      add(out, "sand", stem + "_sand.png",
+          [&](const std::string& p) { fig::render_sand(f, options_, p); });
       if (all_) {
-        add(out, "surface", stem + "_surface.png", [&](const std::string& p) { fig::render_surface(f, options_, p); });
-        add(out, "animation", stem + "_anim.gif", [&](const std::string& p) { fig::write_animation_gif(f, {}, p); });
+        add(out, "surface", stem + "_surface.png",
+            [&](const std::string& p) { fig::render_surface(f, options_, p); });
+        add(out, "animation", stem + "_anim.gif",
+            [&](const std::string& p) { fig::write_animation_gif(f, {}, p); });
       }
     } else if (g.kind == GroupKind::Ring) {
       fig::RingField r{values_of(g, field), marked_positions(g), mode_title(run_, k)};
-      add(out, "ring", stem + "_ring.png", [&](const std::string& p) { fig::render_ring(r, options_, p); });
+      add(out, "ring", stem + "_ring.png",
+          [&](const std::string& p) { fig::render_ring(r, options_, p); });
     } else {
-      fig::LineFigure lf{mode_title(run_, k), "node", "displacement", {line_series(g, field, "")}, marked_x(g)};
-      add(out, "shape", stem + "_line.png", [&](const std::string& p) { fig::render_line_plot(lf, options_, p); });
+      fig::LineFigure lf{
+          mode_title(run_, k), "node", "displacement", {line_series(g, field, "")}, marked_x(g)};
+      add(out, "shape", stem + "_line.png",
+          [&](const std::string& p) { fig::render_line_plot(lf, options_, p); });
     }
   }
 
@@ -135,7 +145,8 @@ class FigureWriter {
     for (long long p : marked_positions(g)) out.push_back(static_cast<double>(p));
     return out;
   }
-  fig::LineSeries line_series(const NodeGroup& g, const std::vector<double>& field, std::string label) const {
+  fig::LineSeries line_series(const NodeGroup& g, const std::vector<double>& field,
+                              std::string label) const {
     fig::LineSeries s{std::move(label), {}, values_of(g, field)};
     for (std::size_t i = 0; i < g.nodes.size(); ++i) s.x.push_back(static_cast<double>(i + 1));
     return s;
@@ -147,9 +158,14 @@ class FigureWriter {
     const int shown = std::min<int>(3, static_cast<int>(run_.modal.modes.size()));
     for (const auto& g : run_.model.nodes.groups()) {
       if (g.kind == GroupKind::Lattice || shown == 0) continue;
-      fig::LineFigure lf{fmt::format("first {} modes of {}", shown, g.name), "node", "displacement", {}, marked_x(g)};
+      fig::LineFigure lf{fmt::format("first {} modes of {}", shown, g.name),
+                         "node",
+                         "displacement",
+                         {},
+                         marked_x(g)};
       for (int k = 0; k < shown; ++k) {
-        const auto field = node_field(run_.system.problem, run_.modal.vectors.col(k), run_.model.nodes.size());
+        const auto field =
+            node_field(run_.system.problem, run_.modal.vectors.col(k), run_.model.nodes.size());
         lf.series.push_back(line_series(g, field, fmt::format("mode {}", k + 1)));
       }
       const std::string name = file(fmt::format("modes_{}.png", g.name));
@@ -184,7 +200,8 @@ class FigureWriter {
     page.title = run_.scenario.name;
     page.subtitle = run_.scenario.description;
     page.links = links;
-    page.links.insert(page.links.begin(), {{"eigenvalues.csv", "eigenvalues.csv"}, {"summary.json", "summary.json"}});
+    page.links.insert(page.links.begin(),
+                      {{"eigenvalues.csv", "eigenvalues.csv"}, {"summary.json", "summary.json"}});
     if (run_.scenario.output.vtk) page.links.emplace_back("modes.vtu (ParaView)", "modes.vtu");
     for (std::size_t k = 0; k < per_mode.size(); ++k) {
       const ModeInfo& m = run_.modal.modes[k];
@@ -208,8 +225,9 @@ FigureMaker make_figure_maker(FigureRequest request) {
   return [request](const RunData& run, const std::string& dir) {
     for (int m : request.animate)
       if (m < 1 || m > static_cast<int>(run.modal.modes.size()))
-        throw InputError(SourceMark{"<command line>", 0, 0}, "--animate",
-                         fmt::format("mode {} is not among the {} computed modes", m, run.modal.modes.size()));
+        throw InputError(
+            SourceMark{"<command line>", 0, 0}, "--animate",
+            fmt::format("mode {} is not among the {} computed modes", m, run.modal.modes.size()));
     FigureWriter(run, dir, request).write();
   };
 }

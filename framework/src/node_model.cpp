@@ -19,7 +19,8 @@ std::vector<long long> edge_positions(long long n, long long v, const std::strin
     } else {
       // Round the ideal position u = s(n-1)/(v+1) from the nearer end, so that the positions
       // of s and v+1-s mirror each other about the edge's midpoint.
-      const double u = static_cast<double>(s) * static_cast<double>(n - 1) / static_cast<double>(v + 1);
+      const double u =
+          static_cast<double>(s) * static_cast<double>(n - 1) / static_cast<double>(v + 1);
       const double from_end = static_cast<double>(n - 1) - u;
       out.push_back(u <= from_end ? 1 + static_cast<long long>(std::floor(u + 0.5))
                                   : n - static_cast<long long>(std::floor(from_end + 0.5)));
@@ -49,8 +50,10 @@ int NodeModel::add_lattice(const std::string& name, long long nx, long long ny, 
     }
   auto& s = g.sets;
   s["all"] = g.nodes;
-  for (long long i = 1; i <= nx; ++i) s["bottom"].push_back(id(i, 1)), s["top"].push_back(id(i, ny));
-  for (long long j = 1; j <= ny; ++j) s["left"].push_back(id(1, j)), s["right"].push_back(id(nx, j));
+  for (long long i = 1; i <= nx; ++i)
+    s["bottom"].push_back(id(i, 1)), s["top"].push_back(id(i, ny));
+  for (long long j = 1; j <= ny; ++j)
+    s["left"].push_back(id(1, j)), s["right"].push_back(id(nx, j));
   for (long long j = 2; j < ny; ++j)
     for (long long i = 2; i < nx; ++i) s["interior"].push_back(id(i, j));
   // The boundary ring, counter-clockwise from the bottom-left corner, each node once.
@@ -135,9 +138,11 @@ std::vector<NodeId> NodeModel::per_edge(const NodeSelectionTerm& term) const {
   std::vector<NodeId> out;
   const auto at = [&](long long i, long long j) { return g->nodes[(j - 1) * g->nx + (i - 1)]; };
   for (long long p : edge_positions(g->nx, term.per_edge, term.placement)) out.push_back(at(p, 1));
-  for (long long p : edge_positions(g->nx, term.per_edge, term.placement)) out.push_back(at(p, g->ny));
+  for (long long p : edge_positions(g->nx, term.per_edge, term.placement))
+    out.push_back(at(p, g->ny));
   for (long long p : edge_positions(g->ny, term.per_edge, term.placement)) out.push_back(at(1, p));
-  for (long long p : edge_positions(g->ny, term.per_edge, term.placement)) out.push_back(at(g->nx, p));
+  for (long long p : edge_positions(g->ny, term.per_edge, term.placement))
+    out.push_back(at(g->nx, p));
   return out;
 }
 

@@ -9,12 +9,18 @@ namespace chladni {
 
 std::string_view type_name(ParamType t) {
   switch (t) {
-    case ParamType::Real: return "real";
-    case ParamType::Integer: return "integer";
-    case ParamType::Bool: return "bool";
-    case ParamType::Choice: return "choice";
-    case ParamType::String: return "string";
-    case ParamType::NodeSet: return "node set";
+    case ParamType::Real:
+      return "real";
+    case ParamType::Integer:
+      return "integer";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::Choice:
+      return "choice";
+    case ParamType::String:
+      return "string";
+    case ParamType::NodeSet:
+      return "node set";
   }
   return "?";
 }
@@ -28,10 +34,12 @@ std::string format_value(const ParamValue& v) {
     std::string operator()(const NodeSelection& s) const {
       std::vector<std::string> terms;
       for (const auto& t : s.terms) {
-        if (t.kind == NodeSelectionTerm::Kind::Set) terms.push_back(t.set);
+        if (t.kind == NodeSelectionTerm::Kind::Set)
+          terms.push_back(t.set);
         else if (t.kind == NodeSelectionTerm::Kind::Indices)
           terms.push_back(fmt::format("{}[{}]", t.set, fmt::join(t.indices, ",")));
-        else terms.push_back(fmt::format("{} per_edge {} ({})", t.set, t.per_edge, t.placement));
+        else
+          terms.push_back(fmt::format("{} per_edge {} ({})", t.set, t.per_edge, t.placement));
       }
       return fmt::format("{}", fmt::join(terms, " + "));
     }
@@ -42,7 +50,8 @@ std::string format_value(const ParamValue& v) {
 std::string ParamSpec::range_text() const {
   if (type == ParamType::Choice) return fmt::format("one of {}", fmt::join(choices, "|"));
   if (min && max)
-    return fmt::format("{}{}, {}{}", min_exclusive ? "(" : "[", *min, *max, max_exclusive ? ")" : "]");
+    return fmt::format("{}{}, {}{}", min_exclusive ? "(" : "[", *min, *max,
+                       max_exclusive ? ")" : "]");
   if (min) return fmt::format("{} {}", min_exclusive ? ">" : ">=", *min);
   if (max) return fmt::format("{} {}", max_exclusive ? "<" : "<=", *max);
   return "";
@@ -56,9 +65,12 @@ std::string ParamSpec::check(const ParamValue& v) const {
     return fmt::format("must be {} (got '{}')", range_text(), s);
   }
   double x = 0;
-  if (type == ParamType::Real) x = std::get<double>(v);
-  else if (type == ParamType::Integer) x = static_cast<double>(std::get<long long>(v));
-  else return "";
+  if (type == ParamType::Real)
+    x = std::get<double>(v);
+  else if (type == ParamType::Integer)
+    x = static_cast<double>(std::get<long long>(v));
+  else
+    return "";
   if (!std::isfinite(x)) return fmt::format("must be a finite number (got {})", x);
   const bool low = min && (min_exclusive ? x <= *min : x < *min);
   const bool high = max && (max_exclusive ? x >= *max : x > *max);

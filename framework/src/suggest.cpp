@@ -47,7 +47,8 @@ std::optional<std::string> did_you_mean(std::string_view word,
 std::string unknown_name_message(std::string_view what, std::string_view word,
                                  const std::vector<std::string>& candidates) {
   std::string msg = fmt::format("unknown {} '{}'", what, word);
-  if (auto guess = did_you_mean(word, candidates)) msg += fmt::format("; did you mean '{}'?", *guess);
+  if (auto guess = did_you_mean(word, candidates))
+    msg += fmt::format("; did you mean '{}'?", *guess);
   msg += fmt::format(" (valid: {})", fmt::join(candidates, ", "));
   return msg;
 }

@@ -92,14 +92,18 @@ class MembranePatch final : public Component {
 ParamSchema membrane_schema() {
   ParamSchema s;
   s.string("on", "lattice the sheet covers (a name under `nodes:`)");
-  s.real("Fs", "spring (tension) force Fs [N]; each spring has stiffness Fs/d").positive().otherwise(1.0);
+  s.real("Fs", "spring (tension) force Fs [N]; each spring has stiffness Fs/d")
+      .positive()
+      .otherwise(1.0);
   s.real("m", "mass of each node [kg]").positive().otherwise(1.0);
   s.real("d", "spring length d [m]; default: the lattice spacing").positive().optional();
   for (const char* side : {"left", "right", "bottom", "top"})
-    s.choice(side, {"fixed", "free"}, fmt::format("{} edge: tied to fixed points beyond it, or free", side))
+    s.choice(side, {"fixed", "free"},
+             fmt::format("{} edge: tied to fixed points beyond it, or free", side))
         .otherwise(std::string("fixed"));
   s.integer("corner_ties", "springs each corner keeps to the fixed points beyond its free edges")
-      .between(0, 2).otherwise(0LL);
+      .between(0, 2)
+      .otherwise(0LL);
   s.choice("boundary_nodes", {"canvas", "external"},
            "external: the boundary ring belongs to another component (a reinforcing wire), so "
            "boundary–boundary springs and boundary masses are left out")
@@ -111,8 +115,7 @@ ParamSchema membrane_schema() {
 
 ComponentEntry membrane_patch_entry() {
   return {"membrane_patch", "5-point spring-mass fabric sheet on a lattice (seed §3)",
-          membrane_schema(),
-          [](const ParamSet& p) { return std::make_unique<MembranePatch>(p); }};
+          membrane_schema(), [](const ParamSet& p) { return std::make_unique<MembranePatch>(p); }};
 }
 
 }  // namespace chladni
