@@ -36,10 +36,13 @@ find_package(Threads REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 
+include(GNUInstallDirs)
+include(cmake/chladniPlugin.cmake)  # chladni_add_plugin(), for in-tree test plugins too
 add_subdirectory(framework)
 add_subdirectory(framework/src/figures)
 add_subdirectory(plugins)
 add_subdirectory(framework/cli)
+include(cmake/ChladniInstall.cmake)
 
 if(CHLADNI_BUILD_TESTS)
   enable_testing()

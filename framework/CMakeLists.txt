@@ -1,5 +1,9 @@
 # The framework: interfaces and machinery. It names no concrete component or backend.
-add_library(chladni_framework STATIC
+# A shared library, so that the chladni executable, the tests and every run-time plugin use one
+# copy of it: a plugin links libchladni_framework.so and resolves every symbol at link time
+# (--no-undefined). Resolving plugin symbols from an -rdynamic executable instead would work only
+# for the functions the executable happens to pull from a static archive.
+add_library(chladni_framework SHARED
   src/diagnostics.cpp
   src/suggest.cpp
   src/expression.cpp
@@ -18,10 +22,15 @@ add_library(chladni_framework STATIC
   src/output_directory.cpp
   src/run_pipeline.cpp
   src/figure_outputs.cpp
+  src/plugin_loader.cpp
+  src/scenario_plugins.cpp
 )
 add_library(chladni::framework ALIAS chladni_framework)
+set_target_properties(chladni_framework PROPERTIES EXPORT_NAME framework)
 target_include_directories(chladni_framework PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(chladni_framework PRIVATE ${CMAKE_DL_LIBS})
 target_link_libraries(chladni_framework PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp
   PRIVATE nlohmann_json::nlohmann_json chladni::figures Threads::Threads)
 target_compile_definitions(chladni_framework PUBLIC CHLADNI_VERSION="${PROJECT_VERSION}")

@@ -30,3 +30,22 @@ if(CHLADNI_WITH_SLEPC)
     message(STATUS "slepc_mpirun_np2 test skipped: python3 or mpiexec not found")
   endif()
 endif()
+
+# Fixture plugins for test_plugins.cpp, built with chladni_add_plugin like any user's plugin: one
+# that works and one for each way loading can fail.
+set(CHLADNI_FIXTURE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins)
+foreach(fixture good wrong_api no_entry registers_nothing duplicate throws)
+  chladni_add_plugin(chladni_fixture_${fixture} ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${fixture}.cpp)
+  set_target_properties(chladni_fixture_${fixture} PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${CHLADNI_FIXTURE_PLUGIN_DIR})
+  add_dependencies(chladni_tests chladni_fixture_${fixture})
+endforeach()
+target_compile_definitions(chladni_tests PRIVATE
+  CHLADNI_FIXTURE_PLUGIN_DIR="${CHLADNI_FIXTURE_PLUGIN_DIR}")
+
+# The example plugin built against an installed chladni (docs/writing-a-plugin.md).
+add_test(NAME plugin_example
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_example.sh ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND}
+    ${CMAKE_GENERATOR} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/plugin_example)
+set_tests_properties(plugin_example PROPERTIES TIMEOUT 600)

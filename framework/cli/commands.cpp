@@ -20,7 +20,9 @@ void print_errors(const InputError& e) {
   fmt::print(stderr, "{} error{}; nothing was run.\n", n, n == 1 ? "" : "s");
 }
 
-Scenario load(const Registry& registry, const ScenarioArgs& args) {
+// The scenario's plugins go into the registry before its components are checked against it.
+Scenario load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
+  plugins.load_references(scenario_plugins(args.scenario), registry);
   LoadOptions opts;
   for (const auto& s : args.set) opts.set.push_back(parse_set_option(s));
   opts.backend = args.backend;
@@ -49,9 +51,9 @@ void print_times(const RunOutcome& out) {
 
 }  // namespace
 
-int run_command(const Registry& registry, const RunArgs& args) {
+int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args) {
   try {
-    Scenario scenario = load(registry, args);
+    Scenario scenario = load(registry, plugins, args);
     if (args.figures) scenario.output.figures = *args.figures;
     if (args.figure_size) scenario.output.figure_size = *args.figure_size;
     scenario.solver.request.backend_arguments = args.backend_arguments;
@@ -86,9 +88,9 @@ int run_command(const Registry& registry, const RunArgs& args) {
   }
 }
 
-int check_command(const Registry& registry, const ScenarioArgs& args) {
+int check_command(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
   try {
-    const Scenario scenario = load(registry, args);
+    const Scenario scenario = load(registry, plugins, args);
     const Model model = build_model(scenario, registry);
     const AssembledSystem system = assemble(model);
     const auto n = system.problem.unknowns();
@@ -132,11 +134,28 @@ void print_schema(const ParamSchema& schema) {
   if (schema.allows_extra_keys()) fmt::print("    (other keys are passed through to the backend)\n");
 }
 
+nlohmann::json plugins_json(const PluginLoader& plugins) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& p : plugins.loaded())
+    list.push_back({{"file", p.file}, {"name", p.name}, {"version", p.version},
+                    {"components", p.components}, {"backends", p.backends}});
+  return list;
+}
+
+void print_plugins(const PluginLoader& plugins) {
+  if (plugins.loaded().empty()) return;
+  fmt::print("\nPlugins:\n");
+  for (const auto& p : plugins.loaded())
+    fmt::print("  {} {} [{}]: {} component(s), {} backend(s)\n", p.name, p.version, p.file,
+               p.components, p.backends);
+}
+
 }  // namespace
 
-int list_command(const Registry& registry, bool json) {
+int list_command(const Registry& registry, const PluginLoader& plugins, bool json) {
   if (json) {
-    nlohmann::json out{{"components", nlohmann::json::array()}, {"backends", nlohmann::json::array()}};
+    nlohmann::json out{{"components", nlohmann::json::array()}, {"backends", nlohmann::json::array()},
+                       {"plugins", plugins_json(plugins)}};
     for (const auto& c : registry.components())
       out["components"].push_back({{"name", c.name}, {"description", c.description},
                                    {"origin", c.origin}, {"parameters", schema_json(c.schema)}});
@@ -157,6 +176,7 @@ int list_command(const Registry& registry, bool json) {
                b.description);
     print_schema(b.schema);
   }
+  print_plugins(plugins);
   return kOk;
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "chladni/plugin_loader.hpp"
 #include "chladni/registry.hpp"
 
 namespace chladni::cli {
@@ -33,8 +34,9 @@ struct RunArgs : ScenarioArgs {
   std::vector<std::string> backend_arguments;  ///< PETSc-style options (-eps_tol 1e-12)
 };
 
-int run_command(const Registry& registry, const RunArgs& args);
-int check_command(const Registry& registry, const ScenarioArgs& args);
-int list_command(const Registry& registry, bool json);
+// run and check first load the scenario's `plugins:` into the registry.
+int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args);
+int check_command(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args);
+int list_command(const Registry& registry, const PluginLoader& plugins, bool json);
 
 }  // namespace chladni::cli

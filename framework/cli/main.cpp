@@ -2,7 +2,10 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cstdlib>
+
 #include "backend_arguments.hpp"
+#include "chladni/plugin_loader.hpp"
 #include "chladni/registry.hpp"
 #include "commands.hpp"
 
@@ -13,6 +16,20 @@ void add_scenario_options(CLI::App* cmd, chladni::cli::ScenarioArgs& a) {
   cmd->add_option("--set", a.set, "Override a named scenario parameter: NAME=VALUE (repeatable)");
   cmd->add_option("--backend", a.backend, "Solver backend (see `chladni list`)");
   cmd->add_option("--modes", a.modes, "Number of lowest modes to compute");
+}
+
+// Plugins on CHLADNI_PLUGIN_PATH are loaded for every command, after the command line is parsed
+// (so --help and --version work whatever the path holds).
+bool load_environment_plugins(chladni::PluginLoader& plugins, chladni::Registry& registry) {
+  const char* path = std::getenv("CHLADNI_PLUGIN_PATH");
+  if (!path) return true;
+  try {
+    plugins.load_search_path(path, registry);
+    return true;
+  } catch (const chladni::PluginError& e) {
+    fmt::print(stderr, "chladni: {} (from CHLADNI_PLUGIN_PATH)\n", e.what());
+    return false;
+  }
 }
 
 }  // namespace
@@ -58,12 +75,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : cli::kInputError;
   }
-  if (*run_cmd) return cli::run_command(registry, run);
+  PluginLoader plugins;
+  if (!load_environment_plugins(plugins, registry)) return cli::kInputError;
+  if (*run_cmd) return cli::run_command(registry, plugins, run);
   if (!run.backend_arguments.empty()) {
     fmt::print(stderr, "chladni: backend options such as {} apply to `chladni run` only\n",
                run.backend_arguments.front());
     return cli::kInputError;
   }
-  if (*check_cmd) return cli::check_command(registry, check);
-  return cli::list_command(registry, list_json);
+  if (*check_cmd) return cli::check_command(registry, plugins, check);
+  return cli::list_command(registry, plugins, list_json);
 }

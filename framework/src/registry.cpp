@@ -22,21 +22,36 @@ std::vector<std::string> entry_names(const std::vector<Entry>& entries) {
 }
 
 template <class Entry>
-void add_entry(std::vector<Entry>& entries, Entry entry, std::string_view what) {
+void check_new(const std::vector<Entry>& entries, const Entry& entry, std::string_view what) {
   if (entry.name.empty()) throw RegistryError(fmt::format("a {} needs a name", what));
   if (const Entry* old = find_entry(entries, entry.name))
     throw RegistryError(fmt::format("duplicate {} name '{}' (from {}; already registered by {})",
                                     what, entry.name, entry.origin, old->origin));
+}
+
+template <class Entry>
+void add_entry(std::vector<Entry>& entries, Entry entry, std::string_view what,
+               const std::string& origin) {
+  if (!origin.empty()) entry.origin = origin;
+  check_new(entries, entry, what);
   entries.push_back(std::move(entry));
 }
 
 }  // namespace
 
 void Registry::add_component(ComponentEntry entry) {
-  add_entry(components_, std::move(entry), "component");
+  add_entry(components_, std::move(entry), "component", origin_);
 }
 void Registry::add_backend(BackendEntry entry) {
-  add_entry(backends_, std::move(entry), "backend");
+  add_entry(backends_, std::move(entry), "backend", origin_);
+}
+
+void Registry::merge(Registry other) {
+  // Check everything first: all or nothing.
+  for (const auto& e : other.components_) check_new(components_, e, "component");
+  for (const auto& e : other.backends_) check_new(backends_, e, "backend");
+  for (auto& e : other.components_) components_.push_back(std::move(e));
+  for (auto& e : other.backends_) backends_.push_back(std::move(e));
 }
 
 const ComponentEntry* Registry::find_component(std::string_view name) const {

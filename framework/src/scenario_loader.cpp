@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "chladni/suggest.hpp"
+#include "scenario_plugins.hpp"
 #include "yaml_values.hpp"
 
 namespace chladni {
@@ -16,7 +17,7 @@ namespace {
 
 const std::vector<std::string> kTopLevelKeys = {"name",       "description", "parameters",
                                                 "nodes",      "components",  "fixed",
-                                                "solver",     "output"};
+                                                "solver",     "output",      "plugins"};
 const std::vector<std::string> kSolverKeys = {
     "backend",     "modes",         "tolerance",         "max_iterations", "shift",
     "seed",        "start_vector",  "start_scale",       "cluster_tolerance",
@@ -79,6 +80,7 @@ class Loader {
     if (auto n = root["description"]) {
       if (auto s = reader_.string(n, "description")) scenario_.description = *s;
     }
+    scenario_.plugins = read_plugin_references(root["plugins"], reader_);
     read_parameters(root["parameters"]);
     read_nodes(root["nodes"]);
     read_components(root["components"]);

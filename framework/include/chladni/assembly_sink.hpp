@@ -9,6 +9,7 @@
 
 namespace chladni {
 
+/// Receives a component's stiffness and mass entries; the assembler drops fixed nodes.
 class AssemblySink {
  public:
   virtual ~AssemblySink() = default;

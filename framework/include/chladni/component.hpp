@@ -11,6 +11,8 @@
 
 namespace chladni {
 
+/// A physical part of a model (a sheet, a spring, a beam): created by its registry factory
+/// from validated parameters, once per scenario entry.
 class Component {
  public:
   virtual ~Component() = default;
@@ -21,6 +23,7 @@ class Component {
   virtual void assemble(const NodeModel& model, AssemblySink& sink) const = 0;
 };
 
+/// Creates a component from parameters already checked against its schema.
 using ComponentFactory = std::function<std::unique_ptr<Component>(const ParamSet&)>;
 
 }  // namespace chladni

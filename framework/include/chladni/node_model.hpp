@@ -11,10 +11,13 @@
 
 namespace chladni {
 
+/// A node's global id: its index in NodeModel, from 0.
 using NodeId = std::int64_t;
 
+/// What kind of node source made a group: a lattice (nodes:), a chain or a ring (components).
 enum class GroupKind { Lattice, Chain, Ring };
 
+/// One node: its position, its group, and its place in the group.
 struct Node {
   double x = 0, y = 0;
   int group = 0;
@@ -37,6 +40,7 @@ struct NodeGroup {
 /// mirror-symmetric about the edge's midpoint.
 std::vector<long long> edge_positions(long long n, long long v, const std::string& placement);
 
+/// Every node of a model, grouped; what components see while declaring nodes and assembling.
 class NodeModel {
  public:
   /// nx columns by ny rows, node (i, j) at origin + ((i-1)·spacing, (j-1)·spacing).

@@ -13,10 +13,13 @@
 
 namespace chladni {
 
+/// The type of a declared parameter, as `chladni list` names it.
 enum class ParamType { Real, Integer, Bool, Choice, String, NodeSet };
 
+/// "real", "integer", "bool", "choice", "string" or "node set".
 std::string_view type_name(ParamType t);
 
+/// A parameter's value: Real is double, Integer long long, Choice and String std::string.
 using ParamValue = std::variant<double, long long, bool, std::string, NodeSelection>;
 
 /// A value as a user would write it ("1.5", "true", "fixed", "sheet.corners").

@@ -50,11 +50,21 @@ struct OutputSpec {
   bool mode_csv = true;
 };
 
+/// One entry of the top-level `plugins:` list: a plugin file to load before the components are
+/// checked.
+struct PluginReference {
+  std::string path;      ///< resolved against the scenario file's folder
+  std::string written;   ///< as written in the scenario
+  SourceMark mark;       ///< where it was written, for errors
+  std::string key_path;  ///< "plugins[0]"
+};
+
 struct Scenario {
   std::string file;          ///< path as given
   std::string name;          ///< `name:` or the file's stem
   std::string description;
   std::string content_hash;  ///< FNV-1a 64 of the file's bytes, hex
+  std::vector<PluginReference> plugins;  ///< `plugins:`, loaded before the rest was read
   std::vector<NamedParameter> parameters;
   std::vector<LatticeSpec> lattices;
   std::vector<ComponentSpec> components;

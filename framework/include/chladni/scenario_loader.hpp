@@ -27,6 +27,11 @@ Scenario load_scenario(const std::string& path, const Registry& registry,
 Scenario load_scenario_text(const std::string& text, const std::string& file,
                             const Registry& registry, const LoadOptions& options = {});
 
+/// The plugin files a scenario lists under `plugins:`, resolved against the scenario's folder,
+/// read before anything else so they can be loaded before the components are checked. Reads only
+/// that key and never throws: every problem of the file is reported by load_scenario.
+std::vector<PluginReference> scenario_plugins(const std::string& path);
+
 /// Splits "NAME=VALUE"; throws InputError (command line) when there is no '='.
 std::pair<std::string, std::string> parse_set_option(const std::string& text);
 

@@ -12,6 +12,7 @@
 
 namespace chladni {
 
+/// What a run asks of a backend.
 struct SolverRequest {
   int modes = 20;                ///< number of lowest modes wanted
   std::optional<double> shift;   ///< σ for shift-invert; nullopt = chosen below the spectrum
@@ -26,8 +27,10 @@ struct SolverRequest {
   std::vector<std::string> backend_arguments;
 };
 
+/// How a solve ended; a backend reports non-convergence here, never by throwing.
 enum class SolveStatus { Converged, NotConverged, Failed };
 
+/// What a backend returns: the converged lowest modes and how it got them.
 struct SolverResult {
   Eigen::VectorXd eigenvalues;  ///< ascending λ = ω²
   Eigen::MatrixXd vectors;      ///< one column per mode, M-normalised

@@ -1,0 +1,37 @@
+# `cmake --install`: the chladni executable, the framework library, the headers a plugin
+# includes and a CMake package, so `find_package(chladni)` and chladni_add_plugin() work against
+# the installed prefix.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# The installed executable finds the installed framework library next to it.
+file(RELATIVE_PATH _chladni_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(chladni PROPERTIES INSTALL_RPATH "$ORIGIN/${_chladni_bin_to_lib}")
+
+install(TARGETS chladni_framework chladni EXPORT chladniTargets
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# Every framework header except figures.hpp, whose functions belong to the separate figures
+# library and are not part of what a plugin can use.
+file(GLOB _chladni_headers ${PROJECT_SOURCE_DIR}/framework/include/chladni/*.hpp)
+list(FILTER _chladni_headers EXCLUDE REGEX "/figures\\.hpp$")
+install(FILES ${_chladni_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chladni)
+
+# The API version the package announces is the one in plugin_api.hpp.
+file(STRINGS ${PROJECT_SOURCE_DIR}/framework/include/chladni/plugin_api.hpp _chladni_api_line
+  REGEX "^#define CHLADNI_PLUGIN_API_VERSION ")
+string(REGEX REPLACE ".* ([0-9]+)$" "\\1" CHLADNI_PLUGIN_API_VERSION "${_chladni_api_line}")
+
+set(_chladni_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/chladni)
+install(EXPORT chladniTargets NAMESPACE chladni:: DESTINATION ${_chladni_cmake_dir})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/chladniConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/chladniConfig.cmake INSTALL_DESTINATION ${_chladni_cmake_dir})
+# Plugins are binary-coupled to the headers, so only the same minor version matches.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/chladniConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/chladniConfig.cmake
+  ${PROJECT_BINARY_DIR}/chladniConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/chladniPlugin.cmake
+  DESTINATION ${_chladni_cmake_dir})

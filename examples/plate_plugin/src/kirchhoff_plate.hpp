@@ -1,0 +1,7 @@
+#pragma once
+// kirchhoff_plate: a thin elastic plate (Kirchhoff–Love) on a lattice, D∇⁴w = ρt ω² w.
+#include "chladni/registry.hpp"
+
+namespace plate {
+chladni::ComponentEntry kirchhoff_plate_entry();
+}

@@ -1,0 +1,154 @@
+#include "chladni/plugin_loader.hpp"
+
+#include <dlfcn.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <fstream>
+
+#include "chladni/plugin_api.hpp"
+
+namespace chladni {
+namespace fs = std::filesystem;
+namespace {
+
+[[noreturn]] void fail(const std::string& file, std::string_view what) {
+  throw PluginError(fmt::format("plugin '{}' {}", file, what));
+}
+
+// dlopen's own message for a text file is "invalid ELF header" or "file too short"; a plain
+// statement of what is wrong is clearer, so the file's first bytes are checked first.
+bool has_elf_header(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::array<char, 4> magic{};
+  in.read(magic.data(), magic.size());
+  return in && magic == std::array<char, 4>{'\x7f', 'E', 'L', 'F'};
+}
+
+void check_file(const std::string& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) fail(file, "not found");
+  if (fs::is_directory(file, ec)) fail(file, "is a directory, not a plugin file");
+  if (!has_elf_header(file)) fail(file, "is not a shared library");
+}
+
+// RTLD_NOW: an unresolved symbol is an error now, not a crash in the middle of a run.
+// RTLD_LOCAL: one plugin's symbols cannot capture another's.
+void* open_library(const std::string& file) {
+  dlerror();
+  void* handle = dlopen(fs::absolute(file).c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* why = dlerror();
+    fail(file, fmt::format("cannot be loaded: {}", why ? why : "unknown dlopen error"));
+  }
+  return handle;
+}
+
+const chladni_plugin_info& plugin_info(void* handle, const std::string& file) {
+  void* symbol = dlsym(handle, CHLADNI_PLUGIN_ENTRY_SYMBOL);
+  if (!symbol)
+    fail(file, "has no entry point '" CHLADNI_PLUGIN_ENTRY_SYMBOL
+               "' (define it with CHLADNI_PLUGIN_ENTRY from chladni/plugin_api.hpp)");
+  const auto entry = reinterpret_cast<chladni_plugin_entry_fn>(symbol);
+  const chladni_plugin_info* info = entry();
+  if (!info) fail(file, "returned no plugin information from " CHLADNI_PLUGIN_ENTRY_SYMBOL "()");
+  // Only api_version may be read before it is checked: the rest of the struct may differ.
+  if (info->api_version != CHLADNI_PLUGIN_API_VERSION)
+    fail(file, fmt::format("was built for chladni plugin API {}; this chladni supports API {}",
+                           info->api_version, CHLADNI_PLUGIN_API_VERSION));
+  if (!info->register_fn) fail(file, "has no registration function");
+  return *info;
+}
+
+Registry register_into_scratch(const chladni_plugin_info& info, const std::string& file) {
+  Registry scratch;
+  scratch.set_origin(file);
+  try {
+    info.register_fn(scratch);
+  } catch (const std::exception& e) {
+    fail(file, fmt::format("failed while registering: {}", e.what()));
+  } catch (...) {
+    fail(file, "failed while registering: an exception that is not a std::exception");
+  }
+  if (scratch.components().empty() && scratch.backends().empty())
+    fail(file, "registered no component or backend");
+  return scratch;
+}
+
+std::string text_or(const char* s, const char* fallback) { return s && *s ? s : fallback; }
+
+std::vector<std::string> shared_libraries_in(const fs::path& dir) {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".so" && !e.is_directory()) files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+std::vector<std::string> expand_plugin_path(std::string_view list) {
+  std::vector<std::string> files;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t end = std::min(list.find(':', start), list.size());
+    const std::string item(list.substr(start, end - start));
+    start = end + 1;
+    if (item.empty()) continue;
+    std::error_code ec;
+    if (fs::is_directory(item, ec)) {
+      for (auto& f : shared_libraries_in(item)) files.push_back(std::move(f));
+    } else if (fs::exists(item, ec)) {
+      files.push_back(item);
+    } else {
+      fail(item, "not found");
+    }
+  }
+  return files;
+}
+
+bool PluginLoader::already_loaded(const std::string& file) const {
+  std::error_code ec;
+  const std::string canonical = fs::weakly_canonical(file, ec).string();
+  return std::find(canonical_files_.begin(), canonical_files_.end(), canonical) !=
+         canonical_files_.end();
+}
+
+void PluginLoader::load(const std::string& file, Registry& registry) {
+  if (already_loaded(file)) return;  // e.g. on CHLADNI_PLUGIN_PATH and in the scenario
+  check_file(file);
+  void* handle = open_library(file);
+  const chladni_plugin_info& info = plugin_info(handle, file);
+  Registry scratch = register_into_scratch(info, file);
+  LoadedPlugin record{file, text_or(info.name, "(unnamed)"), text_or(info.version, ""),
+                      scratch.components().size(), scratch.backends().size()};
+  try {
+    registry.merge(std::move(scratch));
+  } catch (const RegistryError& e) {
+    fail(file, fmt::format("cannot be registered: {}", e.what()));
+  }
+  loaded_.push_back(std::move(record));
+  std::error_code ec;
+  canonical_files_.push_back(fs::weakly_canonical(file, ec).string());
+}
+
+void PluginLoader::load_search_path(std::string_view list, Registry& registry) {
+  for (const auto& file : expand_plugin_path(list)) load(file, registry);
+}
+
+void PluginLoader::load_references(const std::vector<PluginReference>& references,
+                                   Registry& registry) {
+  DiagnosticList problems;
+  for (const auto& ref : references) {
+    try {
+      load(ref.path, registry);
+    } catch (const PluginError& e) {
+      problems.error(ref.mark, ref.key_path, e.what());
+    }
+  }
+  if (!problems.empty()) throw InputError(problems);
+}
+
+}  // namespace chladni

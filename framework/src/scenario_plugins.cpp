@@ -1,0 +1,64 @@
+// The `plugins:` list is read twice: once on its own, before anything else, so its plugins are in
+// the registry when the components are checked; and again with the rest of the scenario, which
+// reports its malformed entries together with every other error.
+#include "scenario_plugins.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "chladni/scenario_loader.hpp"
+
+namespace chladni {
+namespace {
+
+std::string resolve_against(const std::string& scenario_file, const std::string& written) {
+  const std::filesystem::path p(written);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  const auto folder = std::filesystem::path(scenario_file).parent_path();
+  return (folder / p).lexically_normal().string();
+}
+
+}  // namespace
+
+std::vector<PluginReference> read_plugin_references(const YAML::Node& node, YamlReader& reader) {
+  std::vector<PluginReference> refs;
+  if (!node) return refs;
+  if (!node.IsSequence()) {
+    reader.error(node, "plugins",
+                 fmt::format("expected a list of plugin files, got {}", describe_node_kind(node)));
+    return refs;
+  }
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    const std::string path = fmt::format("plugins[{}]", k);
+    const auto written = reader.string(node[k], path);
+    if (!written) continue;
+    if (written->empty()) {
+      reader.error(node[k], path, "a plugin file name cannot be empty");
+      continue;
+    }
+    refs.push_back(
+        {resolve_against(reader.file(), *written), *written, reader.mark(node[k]), path});
+  }
+  return refs;
+}
+
+std::vector<PluginReference> scenario_plugins(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};  // load_scenario reports a missing file
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    const YAML::Node root = YAML::Load(text.str());
+    if (!root.IsMap()) return {};
+    DiagnosticList ignored;  // reported again, with everything else, by load_scenario
+    YamlReader reader(path, ignored);
+    return read_plugin_references(root["plugins"], reader);
+  } catch (const YAML::Exception&) {
+    return {};  // load_scenario reports invalid YAML
+  }
+}
+
+}  // namespace chladni
