@@ -17,6 +17,16 @@ add_library(chladni_framework SHARED
   src/model.cpp
   src/assembler.cpp
   src/modal_analysis.cpp
+  src/canonical_basis.cpp
+  src/lattice_mirrors.cpp
+  src/drive_section.cpp
+  src/harmonic_damping.cpp
+  src/modal_response.cpp
+  src/direct_response.cpp
+  src/response_fields.cpp
+  src/drive_load.cpp
+  src/drive_run.cpp
+  src/drive_outputs.cpp
   src/clusters.cpp
   src/result_writers.cpp
   src/output_directory.cpp

@@ -38,10 +38,10 @@ TEST_CASE("a mistyped key is named with a did-you-mean", "[errors]") {
   CHECK(errors_of(kGood + "solver: {tolerence: 1e-9}\n") ==
         "bad.yaml:8:10: error: solver.tolerence: unknown key 'tolerence'; did you mean "
         "'tolerance'? (valid: backend, modes, tolerance, max_iterations, shift, seed, "
-        "start_vector, start_scale, cluster_tolerance, zero_tolerance, options)\n");
+        "start_vector, start_scale, cluster_tolerance, zero_tolerance, basis, options)\n");
   CHECK(errors_of(kGood + "solvr: {modes: 3}\n") ==
         "bad.yaml:8:1: error: solvr: unknown section 'solvr'; did you mean 'solver'? (valid: "
-        "name, description, parameters, nodes, components, fixed, solver, output, plugins)\n");
+        "name, description, parameters, nodes, components, fixed, solver, output, plugins, drive)\n");
 }
 
 TEST_CASE("a wrong type is named", "[errors]") {
@@ -82,7 +82,7 @@ TEST_CASE("unparseable YAML is reported with its position", "[errors]") {
   CHECK(errors_of("") == "bad.yaml:1:1: error: the scenario is empty\n");
   CHECK(errors_of("just a string") ==
         "bad.yaml:1:1: error: a scenario must be a map of sections (name, description, "
-        "parameters, nodes, components, fixed, solver, output, plugins), got 'just a string'\n");
+        "parameters, nodes, components, fixed, solver, output, plugins, drive), got 'just a string'\n");
 }
 
 TEST_CASE("every error of a file is reported at once, in file order", "[errors]") {
@@ -94,7 +94,7 @@ TEST_CASE("every error of a file is reported at once, in file order", "[errors]"
         "bad.yaml:11:10: error: solver.modes: expected a number, got 'many'\n"
         "bad.yaml:12:3: error: solver.tolerence: unknown key 'tolerence'; did you mean "
         "'tolerance'? (valid: backend, modes, tolerance, max_iterations, shift, seed, "
-        "start_vector, start_scale, cluster_tolerance, zero_tolerance, options)\n");
+        "start_vector, start_scale, cluster_tolerance, zero_tolerance, basis, options)\n");
 }
 
 TEST_CASE("named parameters and --set are checked", "[errors]") {

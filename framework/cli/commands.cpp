@@ -27,6 +27,7 @@ Scenario load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& arg
   for (const auto& s : args.set) opts.set.push_back(parse_set_option(s));
   opts.backend = args.backend;
   opts.modes = args.modes;
+  opts.basis = args.basis;
   return load_scenario(args.scenario, registry, opts);
 }
 

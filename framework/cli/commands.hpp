@@ -23,6 +23,7 @@ struct ScenarioArgs {
   std::vector<std::string> set;  ///< NAME=VALUE
   std::optional<std::string> backend;
   std::optional<int> modes;
+  std::optional<std::string> basis;  ///< --basis canonical|solver
 };
 
 struct RunArgs : ScenarioArgs {

@@ -8,6 +8,7 @@
 #include "chladni/plugin_loader.hpp"
 #include "chladni/registry.hpp"
 #include "commands.hpp"
+#include "drive_command.hpp"
 
 namespace {
 
@@ -16,6 +17,9 @@ void add_scenario_options(CLI::App* cmd, chladni::cli::ScenarioArgs& a) {
   cmd->add_option("--set", a.set, "Override a named scenario parameter: NAME=VALUE (repeatable)");
   cmd->add_option("--backend", a.backend, "Solver backend (see `chladni list`)");
   cmd->add_option("--modes", a.modes, "Number of lowest modes to compute");
+  cmd->add_option("--basis", a.basis,
+                  "Basis within clusters of repeated eigenvalues: canonical (default) or solver")
+      ->check(CLI::IsMember({"canonical", "solver"}));
 }
 
 // Plugins on CHLADNI_PLUGIN_PATH are loaded for every command, after the command line is parsed
@@ -60,6 +64,38 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   run_cmd->add_flag("--quiet,-q", run.quiet, "Do not print the table of modes");
 
+  cli::DriveArgs drive;
+  auto* drive_cmd = app.add_subcommand(
+      "drive", "Response to a harmonic force: fields, figures and FRF (docs/driven-response.md)");
+  add_scenario_options(drive_cmd, drive);
+  drive_cmd->add_option("--out", drive.out,
+                        "Output directory (default: out/<scenario name>_drive)");
+  drive_cmd->add_option("--at", drive.at,
+                        "Drive point X,Y: fractions of the lattice's width and height");
+  drive_cmd->add_option("--node", drive.node, "Drive node: global 1-based id or lattice(i,j)");
+  drive_cmd->add_option("--lattice", drive.lattice,
+                        "Lattice of --at and --probe (default: the first)");
+  drive_cmd->add_option("--probe", drive.probes, "Extra FRF point X,Y (repeatable)");
+  drive_cmd
+      ->add_option("--frequency-hz", drive.frequency_hz,
+                   "Drive frequencies [Hz], e.g. 4.2 or 1,2,3")
+      ->delimiter(',');
+  drive_cmd->add_option("--mode", drive.mode, "Drive at the N-th eigenfrequency")
+      ->check(CLI::PositiveNumber);
+  drive_cmd->add_option("--frequency-range", drive.frequency_range,
+                        "FRF over FMIN:FMAX:COUNT [Hz]");
+  drive_cmd->add_option("--zeta", drive.zeta, "Modal damping ratio (default 0.01)")
+      ->check(CLI::Range(0.0, 0.999));
+  drive_cmd->add_option("--rayleigh", drive.rayleigh, "Rayleigh damping A,B: C = A M + B K");
+  drive_cmd->add_option("--method", drive.method, "modal, direct or auto (default)")
+      ->check(CLI::IsMember({"modal", "direct", "auto"}));
+  drive_cmd->add_option("--force", drive.force, "Force amplitude [N] (default 1)")
+      ->check(CLI::PositiveNumber);
+  drive_cmd->add_option("--figures", drive.figures, "Figures: none or chladni")
+      ->check(CLI::IsMember({"none", "chladni", "all"}));
+  drive_cmd->add_option("--figure-size", drive.figure_size, "Figure size in pixels")
+      ->check(CLI::Range(64, 4096));
+
   cli::ScenarioArgs check;
   auto* check_cmd = app.add_subcommand("check", "Validate a scenario and report every error");
   add_scenario_options(check_cmd, check);
@@ -78,6 +114,8 @@ int main(int argc, char** argv) {
   PluginLoader plugins;
   if (!load_environment_plugins(plugins, registry)) return cli::kInputError;
   if (*run_cmd) return cli::run_command(registry, plugins, run);
+  if (*drive_cmd && run.backend_arguments.empty())
+    return cli::drive_command(registry, plugins, drive);
   if (!run.backend_arguments.empty()) {
     fmt::print(stderr, "chladni: backend options such as {} apply to `chladni run` only\n",
                run.backend_arguments.front());

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "chladni/lattice_mirrors.hpp"
+
 namespace chladni {
 namespace {
 
@@ -139,6 +141,8 @@ AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows) {
         "emitted unbalanced entries",
         sys.asymmetry));
   check_mass(sys, model.nodes);
+  // Mirrors are judged on the whole pencil; a process holding some rows cannot tell.
+  if (!sys.owned_rows) p.mirrors = lattice_mirrors(model.nodes, p);
   return sys;
 }
 

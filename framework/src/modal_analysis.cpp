@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "chladni/canonical_basis.hpp"
 #include "chladni/clusters.hpp"
 
 namespace chladni {
@@ -20,13 +21,40 @@ double one_norm(const SparseMatrix& A) {
 namespace {
 
 // The sign of an eigenvector is arbitrary; fix it so the entry of largest magnitude (the first
-// such, on ties) is positive, which makes output reproducible across backends.
+// such, on ties) is positive, which makes output reproducible across backends. Ties are judged to
+// 1e-6: an antisymmetric mode has its largest entries in ± pairs that solver noise (~1e-12) would
+// otherwise order at random.
 void fix_sign(Eigen::Ref<Eigen::VectorXd> v) {
   if (v.size() == 0) return;  // a distributed solve's vectors live on the writing process only
-  Eigen::Index at = 0;
-  for (Eigen::Index i = 1; i < v.size(); ++i)
-    if (std::fabs(v[i]) > std::fabs(v[at]) * (1 + 1e-12)) at = i;
-  if (v[at] < 0) v = -v;
+  const double largest = v.cwiseAbs().maxCoeff();
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (std::fabs(v[i]) >= largest * (1 - 1e-6)) {
+      if (v[i] < 0) v = -v;
+      return;
+    }
+}
+
+// A distributed solve leaves this process only its own rows of K and M (the others are empty),
+// which cannot test a symmetry or weigh a rotation.
+bool whole_pencil(const GeneralizedProblem& p) {
+  return p.M.rows() > 0 && (p.M.diagonal().array() > 0).all();
+}
+
+// Rotates every cluster to the canonical basis when asked and possible; records what was done.
+std::vector<std::string> choose_basis(const GeneralizedProblem& problem, SolverResult& solved,
+                                      const std::vector<int>& clusters, const SolverSpec& spec,
+                                      ModalResult& out) {
+  std::vector<std::string> signatures(static_cast<std::size_t>(solved.eigenvalues.size()));
+  if (spec.basis != "canonical") return signatures;
+  if (solved.vectors.rows() == 0 || !whole_pencil(problem)) {
+    out.basis_note = "distributed solve: the canonical rotation needs the whole pencil";
+    return signatures;
+  }
+  const CanonicalBasis basis(problem);
+  signatures = basis.apply(solved.vectors, clusters);
+  out.basis = "canonical";
+  out.symmetries = basis.symmetry_names();
+  return signatures;
 }
 
 double residual(const GeneralizedProblem& p, const Eigen::VectorXd& x, double lambda, double knorm) {
@@ -54,19 +82,23 @@ ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved
   }
   const auto clusters = cluster_ids(lambda, zero, spec.cluster_tolerance);
   const auto mult = multiplicities(clusters);
+  const auto signatures = choose_basis(problem, solved, clusters, spec, out);
+  // Rotated vectors are no longer the ones a backend measured its residuals on.
+  const bool measured = given_residuals && out.basis != "canonical";
   const int shown = std::min(wanted, got);
   out.vectors = solved.vectors.leftCols(shown);
   for (int i = 0; i < shown; ++i) {
     fix_sign(out.vectors.col(i));
     ModeInfo m;
     m.zero_mode = zero[i];
-    m.residual = given_residuals ? solved.residuals.at(i)
-                                 : residual(problem, out.vectors.col(i), lambda[i], out.k_norm);
+    m.residual = measured ? solved.residuals.at(i)
+                          : residual(problem, out.vectors.col(i), lambda[i], out.k_norm);
     m.eigenvalue = m.zero_mode ? 0.0 : lambda[i];
     m.omega = std::sqrt(std::max(m.eigenvalue, 0.0));
     m.frequency_hz = m.omega / (2 * std::numbers::pi);
     m.cluster = clusters[i];
     m.multiplicity = mult[i];
+    m.symmetry = signatures[i];
     out.zero_modes += m.zero_mode ? 1 : 0;
     out.modes.push_back(m);
   }

@@ -87,13 +87,21 @@ void write_eigenvalues_csv(const ModalResult& result, const std::string& path) {
 
 void write_modes_vtu(const NodeModel& nodes, const GeneralizedProblem& problem,
                      const ModalResult& result, const std::string& path) {
+  std::vector<NamedField> fields;
+  for (int k = 0; k < static_cast<int>(result.modes.size()); ++k)
+    fields.emplace_back(mode_name(k), node_field(problem, result.vectors.col(k), nodes.size()));
+  write_fields_vtu(nodes, fields, path);
+}
+
+void write_fields_vtu(const NodeModel& nodes, const std::vector<NamedField>& fields,
+                      const std::string& path) {
   AppendedBlocks blocks;
   std::string point_data;
-  for (int k = 0; k < static_cast<int>(result.modes.size()); ++k) {
-    const auto offset = blocks.add(node_field(problem, result.vectors.col(k), nodes.size()));
+  for (const auto& [name, values] : fields) {
+    const auto offset = blocks.add(values);
     point_data += fmt::format(
         "      <DataArray type=\"Float64\" Name=\"{}\" format=\"appended\" offset=\"{}\"/>\n",
-        mode_name(k), offset);
+        name, offset);
   }
   std::vector<double> xyz;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -112,7 +120,8 @@ void write_modes_vtu(const NodeModel& nodes, const GeneralizedProblem& problem,
        "header_type=\"UInt64\">\n  <UnstructuredGrid>\n"
     << fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", nodes.size(),
                    cells.types.size())
-    << (result.modes.empty() ? "    <PointData>\n" : "    <PointData Scalars=\"mode_001\">\n")
+    << (fields.empty() ? std::string("    <PointData>\n")
+                       : fmt::format("    <PointData Scalars=\"{}\">\n", fields.front().first))
     << point_data << "    </PointData>\n"
     << fmt::format("    <Points>\n      <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
                    "format=\"appended\" offset=\"{}\"/>\n    </Points>\n", o_pts)
@@ -125,24 +134,28 @@ void write_modes_vtu(const NodeModel& nodes, const GeneralizedProblem& problem,
   f << "\n  </AppendedData>\n</VTKFile>\n";
 }
 
+void write_group_csv(const NodeModel& nodes, const NodeGroup& g, const std::vector<double>& field,
+                     const std::string& path) {
+  auto f = open_file(path);
+  if (g.kind == GroupKind::Lattice) {
+    for (long long j = 0; j < g.ny; ++j)
+      for (long long i = 0; i < g.nx; ++i)
+        f << fmt::format("{:.10g}{}", field[g.nodes[j * g.nx + i]], i + 1 < g.nx ? ',' : '\n');
+    return;
+  }
+  f << "index,x,y,value\n";
+  for (std::size_t i = 0; i < g.nodes.size(); ++i) {
+    const Node& n = nodes.node(g.nodes[i]);
+    f << fmt::format("{},{:.10g},{:.10g},{:.10g}\n", i + 1, n.x, n.y, field[g.nodes[i]]);
+  }
+}
+
 void write_mode_csvs(const NodeModel& nodes, const GeneralizedProblem& problem,
                      const ModalResult& result, const std::string& dir) {
   for (int k = 0; k < static_cast<int>(result.modes.size()); ++k) {
     const auto field = node_field(problem, result.vectors.col(k), nodes.size());
-    for (const auto& g : nodes.groups()) {
-      auto f = open_file(fmt::format("{}/{}_{}.csv", dir, mode_name(k), g.name));
-      if (g.kind == GroupKind::Lattice) {
-        for (long long j = 0; j < g.ny; ++j)
-          for (long long i = 0; i < g.nx; ++i)
-            f << fmt::format("{:.10g}{}", field[g.nodes[j * g.nx + i]], i + 1 < g.nx ? ',' : '\n');
-        continue;
-      }
-      f << "index,x,y,value\n";
-      for (std::size_t i = 0; i < g.nodes.size(); ++i) {
-        const Node& n = nodes.node(g.nodes[i]);
-        f << fmt::format("{},{:.10g},{:.10g},{:.10g}\n", i + 1, n.x, n.y, field[g.nodes[i]]);
-      }
-    }
+    for (const auto& g : nodes.groups())
+      write_group_csv(nodes, g, field, fmt::format("{}/{}_{}.csv", dir, mode_name(k), g.name));
   }
 }
 

@@ -46,7 +46,8 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
     max_res = std::max(max_res, i.residual);
     modes.push_back({{"mode", k + 1}, {"eigenvalue", i.eigenvalue}, {"frequency_hz", i.frequency_hz},
                      {"cluster", i.cluster}, {"multiplicity", i.multiplicity},
-                     {"residual", i.residual}, {"zero_mode", i.zero_mode}});
+                     {"residual", i.residual}, {"zero_mode", i.zero_mode},
+                     {"symmetry", i.symmetry}});
   }
   const auto& t = out.times;
   return json{
@@ -68,6 +69,8 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
                        {"iterations", m.solver.iterations}, {"operations", m.solver.operations},
                        {"shift", m.solver.shift}, {"max_residual", max_res},
                        {"message", m.solver.message}}},
+      {"basis", {{"requested", sc.solver.basis}, {"used", m.basis}, {"note", m.basis_note},
+                 {"symmetries", m.symmetries}}},
       {"zero_modes", m.zero_modes},
       {"last_cluster_may_continue", m.cluster_cut},
       {"modes", modes}};

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "chladni/suggest.hpp"
+#include "drive_section.hpp"
 #include "scenario_plugins.hpp"
 #include "yaml_values.hpp"
 
@@ -17,11 +18,12 @@ namespace {
 
 const std::vector<std::string> kTopLevelKeys = {"name",       "description", "parameters",
                                                 "nodes",      "components",  "fixed",
-                                                "solver",     "output",      "plugins"};
+                                                "solver",     "output",      "plugins",
+                                                "drive"};
 const std::vector<std::string> kSolverKeys = {
     "backend",     "modes",         "tolerance",         "max_iterations", "shift",
     "seed",        "start_vector",  "start_scale",       "cluster_tolerance",
-    "zero_tolerance", "options"};
+    "zero_tolerance", "basis", "options"};
 const std::vector<std::string> kLatticeKeys = {"type", "nx", "ny", "spacing", "origin"};
 const std::vector<std::string> kOutputKeys = {"figures", "figure_size", "vtk", "mode_csv"};
 
@@ -87,6 +89,7 @@ class Loader {
     read_fixed(root["fixed"]);
     read_solver(root["solver"]);
     read_output(root["output"]);
+    scenario_.drive = read_drive_section(reader_, root["drive"]);
   }
 
   std::optional<double> parameter_value(std::string_view name) const {
@@ -317,6 +320,12 @@ class Loader {
         reader_.error(v, "solver.start_vector", fmt::format("must be one of random|ones (got '{}')", *x));
       else if (x) r.start_vector = *x;
     }
+    if (auto v = node["basis"]) {
+      auto x = reader_.string(v, "solver.basis");
+      if (x && *x != "canonical" && *x != "solver")
+        reader_.error(v, "solver.basis", fmt::format("must be one of canonical|solver (got '{}')", *x));
+      else if (x) scenario_.solver.basis = *x;
+    }
   }
 
   void read_output(const YAML::Node& node) {
@@ -343,6 +352,12 @@ class Loader {
       if (!parameter_value(name))
         diagnostics_.error(kCommandLine, "--set " + name,
                            unknown_name_message("parameter", name, parameter_names()));
+    if (options_.basis) {
+      if (*options_.basis != "canonical" && *options_.basis != "solver")
+        diagnostics_.error(kCommandLine, "--basis",
+                           fmt::format("must be one of canonical|solver (got '{}')", *options_.basis));
+      else scenario_.solver.basis = *options_.basis;
+    }
     if (options_.modes) {
       if (*options_.modes < 1)
         diagnostics_.error(kCommandLine, "--modes", fmt::format("must be >= 1 (got {})", *options_.modes));

@@ -74,6 +74,13 @@ struct LineSeries {
   std::vector<double> y;  ///< ordinates, same length as x
 };
 
+/// A text label at a data point, e.g. a resonance peak's mode number.
+struct PointLabel {
+  double x = 0.0;
+  double y = 0.0;
+  std::string text;
+};
+
 /// A 2-D line plot, e.g. mode shapes of a string or beam.
 struct LineFigure {
   std::string title;
@@ -81,6 +88,9 @@ struct LineFigure {
   std::string ylabel;
   std::vector<LineSeries> series;
   std::vector<double> marked_x;  ///< abscissae of spring nodes, marked on the zero line
+  /// Logarithmic y axis (ticks at powers of ten); values <= 0 are left out of the curve.
+  bool log_y = false;
+  std::vector<PointLabel> labels;  ///< drawn as a dot with the text above it
 };
 
 /// Axes with numbered ticks, grid, legend and one colour per series.
@@ -110,6 +120,12 @@ struct AnimationOptions {
 /// red map with fixed symmetric limits ±max|shape|; 256-colour GIF89a that loops forever.
 void write_animation_gif(const LatticeField& shape, const AnimationOptions& options,
                          const std::string& gif_path);
+
+/// The motion Re((re + i·im) e^{iωt}) over one period, k = 0..frames-1 (ωt = 2πk/frames), on the
+/// diverging map with fixed limits ±max|re + i·im|: a driven response is not a standing wave, so
+/// its nodal lines move during the period. re and im must have the same lattice.
+void write_motion_gif(const LatticeField& re, const LatticeField& im,
+                      const AnimationOptions& options, const std::string& gif_path);
 
 /// One row of the gallery table.
 struct GalleryMode {

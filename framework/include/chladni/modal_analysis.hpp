@@ -1,7 +1,8 @@
 #pragma once
-// Backend-independent post-processing of a solve: deterministic signs, residuals, zero modes
-// and clusters of repeated eigenvalues.
+// Backend-independent post-processing of a solve: the canonical basis of each cluster of repeated
+// eigenvalues (canonical_basis.hpp), deterministic signs, residuals, zero modes and clusters.
 #include <Eigen/Dense>
+#include <string>
 #include <vector>
 
 #include "chladni/generalized_problem.hpp"
@@ -18,6 +19,7 @@ struct ModeInfo {
   int multiplicity = 1;
   double residual = 0;      ///< ‖Kx − λMx‖₂ / (‖K‖₁ ‖x‖₂)
   bool zero_mode = false;
+  std::string symmetry;  ///< e.g. "x+ y-" under the pencil's mirrors (canonical basis only)
 };
 
 struct ModalResult {
@@ -27,6 +29,9 @@ struct ModalResult {
   double k_norm = 0;        ///< ‖K‖₁
   int zero_modes = 0;
   bool cluster_cut = false;  ///< the last reported cluster may continue past the computed modes
+  std::string basis = "solver";         ///< "canonical" or "solver": the basis within clusters
+  std::string basis_note;               ///< why the canonical basis was not applied, if asked
+  std::vector<std::string> symmetries;  ///< mirrors of the pencil the canonical basis used
 };
 
 /// `wanted` modes are reported; any extra modes the solver returned only serve to tell whether

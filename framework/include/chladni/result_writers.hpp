@@ -1,6 +1,7 @@
 #pragma once
 // Result files: eigenvalues.csv, mode shapes for ParaView (.vtu) and for scripts (CSV).
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "chladni/generalized_problem.hpp"
@@ -20,6 +21,17 @@ void write_eigenvalues_csv(const ModalResult& result, const std::string& path);
 /// and one point array per mode (mode_001, ...). Binary appended data, so it stays small.
 void write_modes_vtu(const NodeModel& nodes, const GeneralizedProblem& problem,
                      const ModalResult& result, const std::string& path);
+
+/// Named node fields (values per node, as node_field gives) in one .vtu on the same cells as
+/// write_modes_vtu: how a driven response is written in a mode's format.
+using NamedField = std::pair<std::string, std::vector<double>>;
+void write_fields_vtu(const NodeModel& nodes, const std::vector<NamedField>& fields,
+                      const std::string& path);
+
+/// One node field of one group in a mode CSV's layout (a lattice as a grid, bottom row first;
+/// a chain or ring as rows "index,x,y,value").
+void write_group_csv(const NodeModel& nodes, const NodeGroup& group,
+                     const std::vector<double>& field, const std::string& path);
 
 /// modes/mode_NNN_<group>.csv for each mode and node group: a lattice as a grid of ny rows
 /// (bottom row first) by nx columns; a chain or ring as rows "index,x,y,value".

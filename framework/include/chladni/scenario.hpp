@@ -1,8 +1,10 @@
 #pragma once
 // A scenario as loaded and validated from YAML: everything needed to build and solve a model.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "chladni/drive_spec.hpp"
 #include "chladni/node_selection.hpp"
 #include "chladni/parameter.hpp"
 #include "chladni/solver_backend.hpp"
@@ -41,6 +43,9 @@ struct SolverSpec {
   SolverRequest request;
   double cluster_tolerance = 1e-8;  ///< relative gap below which eigenvalues form one cluster
   double zero_tolerance = 1e-11;    ///< |λ| ≤ this · ‖K‖₁/‖M‖₁ is a zero (rigid-body) mode
+  /// "canonical": rotate each cluster of repeated eigenvalues to the solver-independent basis of
+  /// canonical_basis.hpp; "solver": keep the basis the backend returned.
+  std::string basis = "canonical";
 };
 
 struct OutputSpec {
@@ -71,6 +76,7 @@ struct Scenario {
   std::vector<NodeSelection> fixed;
   SolverSpec solver;
   OutputSpec output;
+  std::optional<DriveSpec> drive;  ///< `drive:`, used by `chladni drive`
 };
 
 }  // namespace chladni

@@ -17,6 +17,7 @@ struct LoadOptions {
   std::vector<std::pair<std::string, std::string>> set;  ///< --set NAME=VALUE, in order
   std::optional<std::string> backend;                    ///< --backend
   std::optional<int> modes;                              ///< --modes
+  std::optional<std::string> basis;                      ///< --basis canonical|solver
 };
 
 /// Throws InputError holding every diagnostic found.

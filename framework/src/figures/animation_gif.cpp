@@ -42,7 +42,9 @@ struct Raster {
   std::vector<double> unit;  // u/max|u| per pixel of the plot area
 };
 
-Raster sample(const LatticeField& f, const AnimationOptions& o) {
+// `norm` maps to the ends of the colour ramp: max|shape| for a mode, the largest amplitude of a
+// complex motion (so that its two parts share one scale).
+Raster sample(const LatticeField& f, const AnimationOptions& o, double norm) {
   // Thin margins: a GIF has no title band; centre the lattice with a 6-pixel border.
   const int border = 6;
   const double aspect = static_cast<double>(std::max(1LL, f.nx - 1)) / std::max(1LL, f.ny - 1);
@@ -55,8 +57,7 @@ Raster sample(const LatticeField& f, const AnimationOptions& o) {
            o.height,
            {(o.width - w) / 2, (o.height - h) / 2, std::max(1, w), std::max(1, h)},
            {}};
-  const double m = detail::max_abs(f.values);
-  const double inv = m > 0.0 ? 1.0 / m : 0.0;
+  const double inv = norm > 0.0 ? 1.0 / norm : 0.0;
   r.unit.resize(static_cast<std::size_t>(r.area.width) * r.area.height);
   for (int y = 0; y < r.area.height; ++y) {
     const double t = (r.area.height - y - 0.5) / r.area.height * static_cast<double>(f.ny - 1);
@@ -173,11 +174,7 @@ void put_frame(GifWriter& w, const std::vector<GifByteType>& px, int width, int 
   }
 }
 
-}  // namespace
-
-void write_animation_gif(const LatticeField& shape, const AnimationOptions& options,
-                         const std::string& gif_path) {
-  detail::validate(shape);
+void check_options(const AnimationOptions& options, const std::string& gif_path) {
   if (options.frames < 1 || options.frames > 10000 || options.width < 16 || options.height < 16 ||
       options.width > 4096 || options.height > 4096 || options.delay_centiseconds < 0 ||
       options.delay_centiseconds > 65535) {
@@ -185,12 +182,46 @@ void write_animation_gif(const LatticeField& shape, const AnimationOptions& opti
         "chladni::figures: bad animation options for '{}' ({} frames, {}x{}, delay {})", gif_path,
         options.frames, options.width, options.height, options.delay_centiseconds));
   }
-  const Raster raster = sample(shape, options);
+}
+
+}  // namespace
+
+void write_animation_gif(const LatticeField& shape, const AnimationOptions& options,
+                         const std::string& gif_path) {
+  detail::validate(shape);
+  check_options(options, gif_path);
+  const Raster raster = sample(shape, options, detail::max_abs(shape.values));
   GifWriter writer(gif_path);
   put_header(writer, options.width, options.height);
   for (int k = 0; k < options.frames; ++k) {
     const double amplitude = std::sin(2.0 * M_PI * k / options.frames);
     put_frame(writer, frame_pixels(raster, shape, amplitude), options.width, options.height,
+              options.delay_centiseconds);
+  }
+  writer.close();
+}
+
+void write_motion_gif(const LatticeField& re, const LatticeField& im,
+                      const AnimationOptions& options, const std::string& gif_path) {
+  detail::validate(re);
+  detail::validate(im);
+  if (re.nx != im.nx || re.ny != im.ny)
+    throw std::invalid_argument(fmt::format(
+        "chladni::figures: the two parts of the motion in '{}' differ in size", gif_path));
+  check_options(options, gif_path);
+  double norm = 0.0;
+  for (std::size_t k = 0; k < re.values.size(); ++k)
+    norm = std::max(norm, std::hypot(re.values[k], im.values[k]));
+  const Raster a = sample(re, options, norm), b = sample(im, options, norm);
+  GifWriter writer(gif_path);
+  put_header(writer, options.width, options.height);
+  Raster frame = a;
+  for (int k = 0; k < options.frames; ++k) {
+    const double c = std::cos(2.0 * M_PI * k / options.frames),
+                 s = std::sin(2.0 * M_PI * k / options.frames);
+    for (std::size_t p = 0; p < frame.unit.size(); ++p)
+      frame.unit[p] = c * a.unit[p] - s * b.unit[p];
+    put_frame(writer, frame_pixels(frame, re, 1.0), options.width, options.height,
               options.delay_centiseconds);
   }
   writer.close();

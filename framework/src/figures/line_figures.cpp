@@ -53,6 +53,16 @@ Range data_range(const LineFigure& fig, bool x_axis) {
   return r;
 }
 
+// A log-y figure is drawn as a linear one of log10(y); non-positive values become gaps (NaN).
+LineFigure to_log_y(const LineFigure& fig) {
+  LineFigure out = fig;
+  auto lg = [](double v) { return v > 0.0 ? std::log10(v) : std::nan(""); };
+  for (auto& sr : out.series)
+    for (double& v : sr.y) v = lg(v);
+  for (auto& l : out.labels) l.y = lg(l.y);
+  return out;
+}
+
 // Ticks at 1, 2 or 5 times a power of ten, about `target` of them inside the range.
 std::vector<double> nice_ticks(Range r, int target) {
   const double raw = (r.hi - r.lo) / target;
@@ -74,6 +84,23 @@ struct Axes {
   double py(double v) const { return a.y + a.height - (v - y.lo) / (y.hi - y.lo) * a.height; }
 };
 
+// Tick label of the y axis: the value, or 10^value on a log axis (at whole decades only).
+std::string y_tick_label(double t, bool log_y) {
+  if (!log_y) return fmt::format("{:g}", t);
+  return fmt::format("1e{:d}", static_cast<int>(std::lround(t)));
+}
+
+std::vector<double> y_ticks(Range r, bool log_y) {
+  std::vector<double> ticks = nice_ticks(r, 6);
+  if (!log_y) return ticks;
+  std::vector<double> decades;
+  for (double t : ticks)
+    if (std::abs(t - std::round(t)) < 1e-9) decades.push_back(std::round(t));
+  if (decades.empty())
+    for (double t = std::ceil(r.lo); t <= r.hi; t += 1.0) decades.push_back(t);
+  return decades;
+}
+
 void draw_axes(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
   const double font = 11 * s + 2;
   cairo_save(cr);
@@ -91,9 +118,9 @@ void draw_axes(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
     detail::draw_text(cr, fmt::format("{:g}", t), x, ax.a.y + ax.a.height + 9 * s, font, 0.5, 0.0,
                       kInk);
   }
-  for (double t : nice_ticks(ax.y, 6)) {
+  for (double t : y_ticks(ax.y, fig.log_y)) {
     const double y = std::round(ax.py(t)) + 0.5;
-    detail::set_colour(cr, t == 0.0 ? Rgb{0.70, 0.70, 0.73} : kGrid);
+    detail::set_colour(cr, t == 0.0 && !fig.log_y ? Rgb{0.70, 0.70, 0.73} : kGrid);
     cairo_move_to(cr, ax.a.x, y);
     cairo_line_to(cr, ax.a.x + ax.a.width, y);
     cairo_stroke(cr);
@@ -101,7 +128,7 @@ void draw_axes(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
     cairo_move_to(cr, ax.a.x - 5 * s, y);
     cairo_line_to(cr, ax.a.x, y);
     cairo_stroke(cr);
-    detail::draw_text(cr, fmt::format("{:g}", t), ax.a.x - 8 * s, y, font, 1.0, 0.5, kInk);
+    detail::draw_text(cr, y_tick_label(t, fig.log_y), ax.a.x - 8 * s, y, font, 1.0, 0.5, kInk);
   }
   detail::set_colour(cr, kInk);
   cairo_rectangle(cr, ax.a.x - 0.5, ax.a.y - 0.5, ax.a.width + 1.0, ax.a.height + 1.0);
@@ -154,6 +181,17 @@ void draw_series(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
   cairo_restore(cr);
 }
 
+void draw_labels(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
+  for (const auto& l : fig.labels) {
+    if (!std::isfinite(l.x) || !std::isfinite(l.y) || l.x < ax.x.lo || l.x > ax.x.hi) continue;
+    const double X = ax.px(l.x), Y = ax.py(l.y);
+    detail::set_colour(cr, kInk);
+    cairo_arc(cr, X, Y, 2.5 * s + 0.5, 0, 2 * M_PI);
+    cairo_fill(cr);
+    detail::draw_text(cr, l.text, X, Y - 6 * s, 9 * s + 2, 0.5, 1.0, kInk);
+  }
+}
+
 void draw_legend(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
   std::vector<std::size_t> shown;
   for (std::size_t k = 0; k < fig.series.size(); ++k) {
@@ -200,8 +238,9 @@ void draw_legend(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
 
 }  // namespace
 
-void render_line_plot(const LineFigure& figure, const FigureOptions& options,
+void render_line_plot(const LineFigure& linear_or_log, const FigureOptions& options,
                       const std::string& png_path) {
+  const LineFigure figure = linear_or_log.log_y ? to_log_y(linear_or_log) : linear_or_log;
   Canvas canvas(options.width, options.height);
   cairo_t* cr = canvas.cr();
   const double s = detail::layout_scale(options.width, options.height);
@@ -212,6 +251,7 @@ void render_line_plot(const LineFigure& figure, const FigureOptions& options,
   const Axes ax{a, widen(data_range(figure, true), 0.0), widen(data_range(figure, false), 0.08)};
   draw_axes(cr, ax, figure, s);
   draw_series(cr, ax, figure, s);
+  draw_labels(cr, ax, figure, s);
   draw_legend(cr, ax, figure, s);
   detail::draw_title(cr, figure.title, options.width / 2.0, 28 * s, 17 * s + 3, kInk);
   canvas.write_png(png_path);

@@ -1,0 +1,42 @@
+#pragma once
+// Where a drive acts: `at` fractions snapped to the nearest free node, a node by id or lattice
+// position, or a node set over which the force is spread evenly (a bow along an edge).
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "chladni/drive_spec.hpp"
+#include "chladni/generalized_problem.hpp"
+#include "chladni/node_model.hpp"
+
+namespace chladni {
+
+struct DriveLoad {
+  Eigen::VectorXd force;      ///< on the unknowns; sums to the drive's force amplitude
+  std::vector<NodeId> nodes;  ///< driven nodes
+  std::string where;          ///< "sheet(46,105) at (45, 104)", for the log and summary
+};
+
+class DriveLocator {
+ public:
+  DriveLocator(const NodeModel& nodes, const GeneralizedProblem& problem)
+      : nodes_(nodes), problem_(problem) {}
+
+  /// The load the spec describes; throws InputError when the place is missing or not free.
+  DriveLoad load(const DriveSpec& spec) const;
+  /// The free node nearest to fractions (fx, fy) of a lattice's width and height.
+  NodeId at_fraction(const std::string& lattice, double fx, double fy) const;
+  /// "17" (global 1-based id) or "sheet(3,5)".
+  NodeId parse_node(const std::string& text) const;
+  /// The unknown of a node (throws InputError for a fixed node).
+  Eigen::Index unknown(NodeId id, const std::string& what) const;
+
+ private:
+  const NodeGroup& lattice(const std::string& name) const;
+  std::string describe(NodeId id) const;
+
+  const NodeModel& nodes_;
+  const GeneralizedProblem& problem_;
+};
+
+}  // namespace chladni

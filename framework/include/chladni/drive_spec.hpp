@@ -1,0 +1,42 @@
+#pragma once
+// A harmonic drive: where a sinusoidal force acts, at which frequencies, with which damping and
+// solution method. From a scenario's `drive:` section and/or `chladni drive` options.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "chladni/diagnostics.hpp"
+#include "chladni/node_selection.hpp"
+
+namespace chladni {
+
+struct FrequencyRange {
+  double min_hz = 0, max_hz = 0;
+  int count = 0;  ///< frequencies from min to max inclusive, equally spaced
+};
+
+/// Modal damping ratio ζ for every mode, or Rayleigh damping C = αM + βK when given.
+struct DampingSpec {
+  double zeta = 0.01;
+  std::optional<std::pair<double, double>> rayleigh;  ///< (α, β)
+};
+
+struct DriveSpec {
+  // Where: exactly one of `at`, `node`, `over`.
+  std::optional<std::pair<double, double>> at;    ///< fractions of the lattice's width and height
+  std::string lattice;                            ///< lattice of `at` and probes; "" = the first
+  std::string node;                               ///< "17" (global, 1-based) or "sheet(3,5)"
+  std::optional<NodeSelection> over;              ///< the force spread evenly over these nodes
+  std::vector<std::pair<double, double>> probes;  ///< extra FRF points, fractions like `at`
+  // When: at most one of these.
+  std::vector<double> frequencies_hz;
+  std::optional<int> mode;  ///< at the mode-th eigenfrequency (1-based)
+  std::optional<FrequencyRange> range;
+  DampingSpec damping;
+  std::string method = "auto";  ///< modal | direct | auto
+  double force = 1.0;           ///< total force amplitude [N]
+  SourceMark mark;
+};
+
+}  // namespace chladni

@@ -1,0 +1,96 @@
+#include "chladni/drive_load.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <regex>
+
+namespace chladni {
+namespace {
+
+const SourceMark kWhere{"<drive>", 0, 0};
+
+}  // namespace
+
+const NodeGroup& DriveLocator::lattice(const std::string& name) const {
+  for (const auto& g : nodes_.groups())
+    if (g.kind == GroupKind::Lattice && (name.empty() || g.name == name)) return g;
+  throw InputError(kWhere, "--lattice",
+                   name.empty() ? "the scenario has no lattice to place a drive point on"
+                                : fmt::format("there is no lattice named '{}'", name));
+}
+
+NodeId DriveLocator::at_fraction(const std::string& name, double fx, double fy) const {
+  const NodeGroup& g = lattice(name);
+  const Node& first = nodes_.node(g.nodes.front());
+  const double x = first.x + fx * (g.nx - 1) * g.spacing, y = first.y + fy * (g.ny - 1) * g.spacing;
+  NodeId best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (NodeId id : g.nodes) {  // ties go to the lower id: deterministic
+    if (problem_.node_dof[static_cast<std::size_t>(id)] < 0) continue;
+    const Node& n = nodes_.node(id);
+    const double d = std::hypot(n.x - x, n.y - y);
+    if (d < best_d - 1e-12 * g.spacing) best = id, best_d = d;
+  }
+  if (best < 0)
+    throw InputError(kWhere, "--at", fmt::format("lattice '{}' has no free node", g.name));
+  return best;
+}
+
+NodeId DriveLocator::parse_node(const std::string& text) const {
+  static const std::regex position(R"(\s*([A-Za-z_][\w.-]*)\s*\(\s*(\d+)\s*,\s*(\d+)\s*\)\s*)");
+  std::smatch m;
+  if (std::regex_match(text, m, position)) {
+    const NodeGroup& g = lattice(m[1].str());
+    const long long i = std::stoll(m[2].str()), j = std::stoll(m[3].str());
+    if (i < 1 || i > g.nx || j < 1 || j > g.ny)
+      throw InputError(
+          kWhere, "--node",
+          fmt::format("{} lies outside the {} x {} lattice '{}'", text, g.nx, g.ny, g.name));
+    return g.nodes[static_cast<std::size_t>((j - 1) * g.nx + (i - 1))];
+  }
+  char* end = nullptr;
+  const long long id = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || id < 1 || id > static_cast<long long>(nodes_.size()))
+    throw InputError(kWhere, "--node",
+                     fmt::format("'{}' is neither a node id in 1..{} nor "
+                                 "lattice(i,j)",
+                                 text, nodes_.size()));
+  return static_cast<NodeId>(id - 1);
+}
+
+Eigen::Index DriveLocator::unknown(NodeId id, const std::string& what) const {
+  const long long d = problem_.node_dof.at(static_cast<std::size_t>(id));
+  if (d < 0)
+    throw InputError(kWhere, what, fmt::format("node {} is fixed; it cannot move", describe(id)));
+  return static_cast<Eigen::Index>(d);
+}
+
+std::string DriveLocator::describe(NodeId id) const {
+  const Node& n = nodes_.node(id);
+  return fmt::format("{} (node {}, at x = {:g}, y = {:g})", nodes_.describe(id), id + 1, n.x, n.y);
+}
+
+DriveLoad DriveLocator::load(const DriveSpec& spec) const {
+  DriveLoad out;
+  if (spec.over) {
+    for (NodeId id : nodes_.resolve(*spec.over))
+      if (problem_.node_dof[static_cast<std::size_t>(id)] >= 0) out.nodes.push_back(id);
+    if (out.nodes.empty()) throw InputError(kWhere, "drive.over", "every node of the set is fixed");
+    out.where = fmt::format("spread over {} free nodes", out.nodes.size());
+  } else if (!spec.node.empty()) {
+    out.nodes = {parse_node(spec.node)};
+  } else if (spec.at) {
+    out.nodes = {at_fraction(spec.lattice, spec.at->first, spec.at->second)};
+  } else {
+    throw InputError(kWhere, "--at", "say where the force acts: --at X,Y, --node N or drive.over");
+  }
+  if (out.nodes.size() == 1) out.where = describe(out.nodes.front());
+  out.force = Eigen::VectorXd::Zero(problem_.unknowns());
+  const double share = spec.force / static_cast<double>(out.nodes.size());
+  for (NodeId id : out.nodes) out.force[unknown(id, "--node")] += share;
+  return out;
+}
+
+}  // namespace chladni

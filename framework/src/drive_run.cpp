@@ -1,0 +1,173 @@
+#include "chladni/drive_run.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "chladni/direct_response.hpp"
+#include "chladni/modal_response.hpp"
+
+namespace chladni {
+namespace {
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+const SourceMark kDrive{"<drive>", 0, 0};
+
+std::vector<double> field_frequencies(const DriveSpec& d, const ModalResult& modal) {
+  if (d.mode) {
+    if (*d.mode > static_cast<int>(modal.modes.size()))
+      throw InputError(
+          kDrive, "--mode",
+          fmt::format("mode {} was not computed ({} modes)", *d.mode, modal.modes.size()));
+    const ModeInfo& m = modal.modes[*d.mode - 1];
+    if (m.zero_mode)
+      throw InputError(kDrive, "--mode",
+                       fmt::format("mode {} is a zero mode (0 Hz): a static "
+                                   "force there has no steady state",
+                                   *d.mode));
+    return {m.frequency_hz};
+  }
+  return d.frequencies_hz;
+}
+
+std::vector<double> range_frequencies(const FrequencyRange& r) {
+  std::vector<double> f(static_cast<std::size_t>(r.count));
+  for (int k = 0; k < r.count; ++k) f[k] = r.min_hz + (r.max_hz - r.min_hz) * k / (r.count - 1);
+  return f;
+}
+
+int nearest_mode(const ModalResult& modal, double hz) {
+  int best = 0;
+  for (int k = 1; k < static_cast<int>(modal.modes.size()); ++k)
+    if (std::fabs(modal.modes[k].frequency_hz - hz) <
+        std::fabs(modal.modes[best].frequency_hz - hz))
+      best = k;
+  return best + 1;
+}
+
+// The modes of the cluster of mode `m` (1-based).
+std::vector<int> cluster_of(const ModalResult& modal, int m) {
+  std::vector<int> out;
+  for (int k = 0; k < static_cast<int>(modal.modes.size()); ++k)
+    if (modal.modes[k].cluster == modal.modes[m - 1].cluster) out.push_back(k + 1);
+  return out;
+}
+
+// Local maxima of the drive point's amplitude, labelled with the nearest computed modes.
+std::vector<FrfPeak> find_peaks(const FrfTable& t, const ModalResult& modal) {
+  std::vector<FrfPeak> peaks;
+  const Eigen::VectorXd a = t.values.col(0).cwiseAbs();
+  for (Eigen::Index k = 1; k + 1 < a.size(); ++k)
+    if (a[k] > a[k - 1] && a[k] >= a[k + 1]) {
+      const double hz = t.frequencies_hz[k];
+      peaks.push_back(
+          {hz, a[k],
+           modal.modes.empty() ? std::vector<int>{} : cluster_of(modal, nearest_mode(modal, hz))});
+    }
+  return peaks;
+}
+
+// Solves at each frequency with the chosen method; returns responses for the `forces` columns.
+class Solver {
+ public:
+  Solver(const std::string& method, const GeneralizedProblem& p, const ModalResult& modal,
+         const HarmonicDamping& damping, const Eigen::MatrixXd& forces)
+      : method_(method), forces_(forces) {
+    if (method == "direct")
+      direct_.emplace(p, damping);
+    else
+      for (Eigen::Index c = 0; c < forces.cols(); ++c)
+        modal_.emplace_back(p, modal, damping, forces.col(c));
+  }
+  Eigen::VectorXcd at(double omega, Eigen::Index column) {
+    if (direct_) return direct_->at(omega, forces_.col(column));
+    return modal_[static_cast<std::size_t>(column)].at(omega);
+  }
+  double bound(double omega) const {
+    return modal_.empty() ? 0.0 : modal_.front().truncation_bound(omega);
+  }
+
+ private:
+  std::string method_;
+  Eigen::MatrixXd forces_;
+  std::optional<DirectResponse> direct_;
+  std::vector<ModalResponse> modal_;
+};
+
+std::string choose_method(const DriveSpec& d, std::size_t count, std::string& reason) {
+  if (d.method != "auto") {
+    reason = "asked for";
+    return d.method;
+  }
+  if (count <= static_cast<std::size_t>(kDirectAutoLimit)) {
+    reason =
+        fmt::format("auto: {} frequencies (<= {}), exact sparse solves", count, kDirectAutoLimit);
+    return "direct";
+  }
+  reason = fmt::format("auto: {} frequencies (> {}), modal superposition", count, kDirectAutoLimit);
+  return "modal";
+}
+
+// The drive point's response: for a force spread over several nodes, the force-weighted mean.
+std::complex<double> drive_value(const Eigen::VectorXcd& x, const Eigen::VectorXd& f) {
+  return x.dot(f.cast<std::complex<double>>()) / f.sum();
+}
+
+FrfTable frequency_response(const DriveSpec& d, const DriveLocator& locate, const DriveLoad& load,
+                            Solver& solver, const ModalResult& modal) {
+  FrfTable t;
+  t.frequencies_hz = range_frequencies(*d.range);
+  t.points = {"drive"};
+  t.where = {load.where};
+  std::vector<Eigen::Index> probe;
+  for (std::size_t k = 0; k < d.probes.size(); ++k) {
+    const NodeId id = locate.at_fraction(d.lattice, d.probes[k].first, d.probes[k].second);
+    probe.push_back(locate.unknown(id, "--probe"));
+    t.points.push_back(fmt::format("probe{}", k + 1));
+    t.where.push_back(fmt::format("node {}", id + 1));
+  }
+  t.values.resize(static_cast<Eigen::Index>(t.frequencies_hz.size()),
+                  static_cast<Eigen::Index>(t.points.size()));
+  for (std::size_t k = 0; k < t.frequencies_hz.size(); ++k) {
+    const Eigen::VectorXcd x = solver.at(kTwoPi * t.frequencies_hz[k], 0);
+    t.values(k, 0) = drive_value(x, load.force);
+    for (std::size_t p = 0; p < probe.size(); ++p) t.values(k, p + 1) = x[probe[p]];
+  }
+  t.peaks = find_peaks(t, modal);
+  return t;
+}
+
+}  // namespace
+
+DriveOutcome compute_drive(const DriveSpec& d, const NodeModel& nodes,
+                           const GeneralizedProblem& problem, const ModalResult& modal) {
+  DriveOutcome out;
+  const DriveLocator locate(nodes, problem);
+  out.load = locate.load(d);
+  const auto fields = field_frequencies(d, modal);
+  if (fields.empty() && !d.range)
+    throw InputError(
+        kDrive, "--frequency-hz",
+        "say at which frequency: --frequency-hz F, --mode N or --frequency-range A:B:N");
+  const std::size_t count = fields.size() + (d.range ? d.range->count : 0);
+  out.method = choose_method(d, count, out.method_reason);
+  const HarmonicDamping damping(d.damping);
+  Solver solver(out.method, problem, modal, damping, out.load.force);
+  for (double hz : fields) {
+    const double omega = kTwoPi * hz;
+    out.fields.push_back({hz, solver.at(omega, 0), nearest_mode(modal, hz), solver.bound(omega)});
+  }
+  if (d.range) {
+    out.frf = frequency_response(d, locate, out.load, solver, modal);
+    if (out.method == "modal" && !modal.modes.empty() &&
+        d.range->max_hz > modal.modes.back().frequency_hz)
+      out.notes.push_back(fmt::format(
+          "the range reaches {:g} Hz, above the highest computed mode ({:g} Hz): modes above it "
+          "enter only through the static correction; ask for more modes (--modes)",
+          d.range->max_hz, modal.modes.back().frequency_hz));
+  }
+  return out;
+}
+
+}  // namespace chladni

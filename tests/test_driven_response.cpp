@@ -1,0 +1,228 @@
+// Driven response (K − ω²M + iωC) x = f: resonance shapes, the figure at a repeated eigenvalue,
+// reciprocity, modal vs direct within the truncation bound, FRF peaks, and the command line.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "chladni/direct_response.hpp"
+#include "chladni/drive_load.hpp"
+#include "chladni/drive_run.hpp"
+#include "chladni/modal_response.hpp"
+#include "chladni/response_fields.hpp"
+#include "modal_match.hpp"
+#include "support.hpp"
+
+using namespace chladni;
+using namespace chladni::test;
+using std::numbers::pi;
+
+namespace {
+
+double omega_of(const Solved& s, int mode) { return std::sqrt(s.modal.modes[mode - 1].eigenvalue); }
+
+DriveSpec point_drive(double fx, double fy, double zeta) {
+  DriveSpec d;
+  d.at = std::pair{fx, fy};
+  d.damping.zeta = zeta;
+  return d;
+}
+
+Model model_of(const Solved& s) { return build_model(s.scenario, builtin_registry()); }
+
+Eigen::VectorXcd direct_at(const Solved& s, const DampingSpec& damping, double omega,
+                           const Eigen::VectorXd& f) {
+  DirectResponse direct(s.system.problem, HarmonicDamping(damping));
+  return direct.at(omega, f).col(0);
+}
+
+double m_norm(const Eigen::VectorXcd& x, const SparseMatrix& M) {
+  return std::sqrt((x.cwiseAbs2().array() * Eigen::VectorXd(M.diagonal()).array()).sum());
+}
+
+Solved fabric(int modes) {
+  LoadOptions o;
+  o.set = {{"n", "20"}, {"edge_springs", "3"}};
+  o.modes = modes;
+  return solve_file("scenarios/seed/fabric_reinforced.yaml", o);
+}
+
+}  // namespace
+
+TEST_CASE("driving at a simple eigenvalue gives that mode's shape", "[drive]") {
+  const Solved s = solve_file("scenarios/seed/membrane_fixed_50.yaml");
+  const Model model = model_of(s);
+  const DriveLocator locate(model.nodes, s.system.problem);
+  for (int mode : {1, 4}) {
+    const DriveLoad load = locate.load(point_drive(0.3, 0.2, 1e-3));
+    for (const char* method : {"direct", "modal"}) {
+      INFO("mode " << mode << ", " << method);
+      const Eigen::VectorXcd x =
+          std::string(method) == "direct"
+              ? direct_at(s, {1e-3, {}}, omega_of(s, mode), load.force)
+              : ModalResponse(s.system.problem, s.modal, HarmonicDamping({1e-3, {}}), load.force)
+                    .at(omega_of(s, mode));
+      const Eigen::VectorXd shape = response_shape(x, s.system.problem.M);
+      CHECK(mac(shape, s.modal.vectors.col(mode - 1), s.system.problem.M) >= 0.999);
+    }
+  }
+}
+
+TEST_CASE("at a repeated eigenvalue the figure is φa(p)φa + φb(p)φb", "[drive][repeated]") {
+  const int n = 50;
+  const Solved s = solve_file("scenarios/seed/membrane_fixed_50.yaml");
+  REQUIRE(s.modal.modes[1].multiplicity == 2);
+  const Model model = model_of(s);
+  const DriveLocator locate(model.nodes, s.system.problem);
+  const Eigen::VectorXd a = membrane_mode(n, 1, 2), b = membrane_mode(n, 2, 1);
+  for (const auto& [fx, fy] : {std::pair{0.3, 0.7}, std::pair{0.15, 0.4}, std::pair{0.62, 0.81}}) {
+    const DriveLoad load = locate.load(point_drive(fx, fy, 1e-3));
+    const Eigen::Index p = locate.unknown(load.nodes.front(), "test");
+    const Eigen::VectorXd expected = a[p] * a + b[p] * b;
+    const Eigen::VectorXcd x = direct_at(s, {1e-3, {}}, omega_of(s, 2), load.force);
+    INFO("drive at (" << fx << ", " << fy << ")");
+    CHECK(mac(response_shape(x, s.system.problem.M), expected, s.system.problem.M) >= 0.999);
+  }
+}
+
+TEST_CASE("reciprocity: the response at b to a force at a is that at a to a force at b",
+          "[drive]") {
+  const Solved s = fabric(20);
+  const Model model = model_of(s);
+  const DriveLocator locate(model.nodes, s.system.problem);
+  const Eigen::Index a = locate.unknown(locate.at_fraction("", 0.2, 0.35), "a");
+  const Eigen::Index b = locate.unknown(locate.at_fraction("", 0.7, 0.9), "b");
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(s.system.problem.unknowns(), 2);
+  F(a, 0) = F(b, 1) = 1;
+  const double omega = 0.5 * (omega_of(s, 3) + omega_of(s, 4));
+  DirectResponse direct(s.system.problem, HarmonicDamping({0.02, {}}));
+  const Eigen::MatrixXcd X = direct.at(omega, F);
+  CHECK(std::abs(X(b, 0) - X(a, 1)) <= 1e-10 * std::abs(X(b, 0)));
+  const HarmonicDamping modal_damping({0.02, {}});
+  const auto xa = ModalResponse(s.system.problem, s.modal, modal_damping, F.col(0)).at(omega);
+  const auto xb = ModalResponse(s.system.problem, s.modal, modal_damping, F.col(1)).at(omega);
+  CHECK(std::abs(xa[b] - xb[a]) <= 1e-10 * std::abs(xa[b]));
+}
+
+TEST_CASE("direct and modal agree within the truncation bound, which falls with more modes",
+          "[drive][bound]") {
+  const DampingSpec rayleigh{0.0, std::pair{0.5, 1e-7}};  // the same C for both methods
+  double last_bound = INFINITY, last_error = INFINITY;
+  for (int modes : {6, 12, 24, 48}) {
+    const Solved s = fabric(modes);
+    const Model model = model_of(s);
+    const DriveLoad load =
+        DriveLocator(model.nodes, s.system.problem).load(point_drive(0.3, 0.6, 0));
+    const double omega = 0.5 * (omega_of(s, 2) + omega_of(s, 3));
+    const ModalResponse modal(s.system.problem, s.modal, HarmonicDamping(rayleigh), load.force);
+    const Eigen::VectorXcd exact = direct_at(s, rayleigh, omega, load.force);
+    const double error = m_norm(exact - modal.at(omega), s.system.problem.M);
+    const double bound = modal.truncation_bound(omega);
+    INFO(modes << " modes: error " << error << ", bound " << bound);
+    CHECK(error <= bound * (1 + 1e-6) + 1e-12 * m_norm(exact, s.system.problem.M));
+    CHECK(bound < last_bound);
+    CHECK(error < last_error);
+    last_bound = bound;
+    last_error = error;
+  }
+}
+
+TEST_CASE("FRF peaks lie at the computed eigenfrequencies", "[drive][frf]") {
+  const Solved s = fabric(12);
+  const Model model = model_of(s);
+  // Light damping: a resonance stands well above its neighbours' background, which would
+  // otherwise shift the local maximum of |x| off ω_k.
+  DriveSpec d = point_drive(0.3, 0.6, 2e-4);
+  d.probes = {{0.8, 0.25}};
+  const double top = s.modal.modes[9].frequency_hz;
+  d.range = FrequencyRange{0.5 * s.modal.modes[0].frequency_hz, top, 1500};
+  const DriveOutcome o = compute_drive(d, model.nodes, s.system.problem, s.modal);
+  REQUIRE(o.frf);
+  CHECK(o.method == "modal");
+  CHECK(o.frf->points == std::vector<std::string>{"drive", "probe1"});
+  const double step = (d.range->max_hz - d.range->min_hz) / (d.range->count - 1);
+  REQUIRE(o.frf->peaks.size() >= 4);
+  for (const FrfPeak& p : o.frf->peaks) {
+    REQUIRE_FALSE(p.modes.empty());
+    const double f = s.modal.modes[p.modes.front() - 1].frequency_hz;
+    INFO("peak at " << p.frequency_hz << " Hz, mode " << p.modes.front() << " at " << f << " Hz");
+    CHECK(std::fabs(p.frequency_hz - f) <= step);
+  }
+}
+
+TEST_CASE("a bow: the force spread evenly over an edge", "[drive]") {
+  const Solved s = solve_file("scenarios/seed/membrane_fixed_50.yaml");
+  const Model model = model_of(s);
+  const Scenario sc = load_scenario_text(R"(
+nodes: {sheet: {type: lattice, nx: 50, ny: 50}}
+components: [{type: membrane_patch, on: sheet}]
+drive: {over: sheet.bottom, mode: 1, force: 2}
+)", "bow.yaml", builtin_registry());
+  const DriveOutcome o = compute_drive(*sc.drive, model.nodes, s.system.problem, s.modal);
+  CHECK(o.load.nodes.size() == 50);
+  CHECK(o.load.force.sum() == Approx(2.0));
+  REQUIRE(o.fields.size() == 1);
+  CHECK(o.fields[0].nearest_mode == 1);
+  CHECK(mac(response_shape(o.fields[0].x, s.system.problem.M), s.modal.vectors.col(0),
+            s.system.problem.M) >= 0.99);
+}
+
+TEST_CASE("a drive: section is validated strictly", "[drive][scenario]") {
+  const std::string base = R"(
+nodes: {sheet: {type: lattice, nx: 10, ny: 10}}
+components: [{type: membrane_patch, on: sheet}]
+)";
+  const Scenario ok = load_scenario_text(base + "drive: {at: [0.3, 0.7], mode: 3, zeta: 0.02}\n",
+                                         "t.yaml", builtin_registry());
+  REQUIRE(ok.drive);
+  CHECK(ok.drive->mode == 3);
+  CHECK(ok.drive->damping.zeta == 0.02);
+  CHECK_THROWS_AS(
+      load_scenario_text(base + "drive: {at: [0.3, 0.7], moed: 3}\n", "t.yaml", builtin_registry()),
+      InputError);
+  CHECK_THROWS_AS(
+      load_scenario_text(base + "drive: {at: [1.3, 0.7]}\n", "t.yaml", builtin_registry()),
+      InputError);
+  const Scenario bow = load_scenario_text(
+      base + "drive: {over: sheet.bottom, frequency_range: {from: 0, to: 0.1, count: 5}}\n",
+      "t.yaml", builtin_registry());
+  REQUIRE(bow.drive);
+  REQUIRE(bow.drive->over);
+  CHECK(bow.drive->range->count == 5);
+}
+
+TEST_CASE("chladni drive writes fields, figures, frf.csv and the gallery", "[drive][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / "chladni_drive_cli";
+  auto run = [&](const std::string& args) {
+    fs::remove_all(out);
+    const std::string cmd = std::string(CHLADNI_BINARY) + " drive " + args + " --out " +
+                            out.string() + " > /dev/null 2>&1";
+    return WEXITSTATUS(std::system(cmd.c_str()));
+  };
+  REQUIRE(run(source_path("scenarios/seed/membrane_fixed_50.yaml") + " --at 0.3,0.7 --mode 3") ==
+          0);
+  for (const char* f :
+       {"summary.json", "eigenvalues.csv", "response.vtu", "index.html",
+        "response/response_001_sheet_amplitude.csv", "figures/response_001_sheet_gray.png",
+        "figures/response_001_sheet_sand.png", "figures/response_001_sheet_motion.gif",
+        "figures/mode_002_sheet_sand.png", "figures/mode_003_sheet_sand.png"})
+    CHECK(fs::exists(out / f));
+  REQUIRE(
+      run(source_path("scenarios/seed/fabric_reinforced.yaml") +
+          " --set n=20 --at 0.5,0.02 --probe 0.3,0.3 --probe 0.5,0.5 --frequency-range 0:10:50") ==
+      0);
+  std::ifstream csv(out / "frf.csv");
+  std::string header;
+  std::getline(csv, header);
+  CHECK(header == "point,frequency_hz,amplitude,phase");
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  CHECK(rows == 50 * 3);
+  CHECK(fs::exists(out / "figures/frf.png"));
+  CHECK(run(source_path("scenarios/seed/membrane_fixed_50.yaml") + " --mode 3") == 2);  // no place
+  fs::remove_all(out);
+}
