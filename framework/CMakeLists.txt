@@ -32,6 +32,9 @@ add_library(chladni_framework SHARED
   src/output_directory.cpp
   src/run_pipeline.cpp
   src/figure_outputs.cpp
+  src/problem_size.cpp
+  src/resource_guard.cpp
+  src/finite_check.cpp
   src/plugin_loader.cpp
   src/scenario_plugins.cpp
 )

@@ -12,6 +12,7 @@ packages=(
   libcairo2-dev libpng-dev libgif-dev fonts-dejavu-core    # figures and animations
   petsc-dev slepc-dev openmpi-bin libopenmpi-dev           # the distributed slepc backend
   catch2 chromium                                          # tests (chromium opens the gallery)
+  clang libclang-rt-14-dev llvm                            # sanitizer build and libFuzzer
 )
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(octave python3-scipy python3-numpy hyperfine time)

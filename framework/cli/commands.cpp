@@ -8,6 +8,7 @@
 #include "chladni/assembler.hpp"
 #include "chladni/figure_outputs.hpp"
 #include "chladni/model.hpp"
+#include "chladni/resource_guard.hpp"
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_loader.hpp"
 
@@ -42,6 +43,14 @@ void print_table(const RunOutcome& out) {
   }
 }
 
+// How far the modes that did come back are from being eigenpairs.
+std::string residual_summary(const ModalResult& modal) {
+  if (modal.modes.empty()) return "no mode came back";
+  double worst = 0;
+  for (const auto& m : modal.modes) worst = std::max(worst, m.residual);
+  return fmt::format("{} mode(s) came back, largest residual {:.2e}", modal.modes.size(), worst);
+}
+
 void print_times(const RunOutcome& out) {
   const auto& t = out.times;
   fmt::print(
@@ -69,11 +78,16 @@ int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args) 
     if (out.modal.cluster_cut)
       fmt::print("note: the last cluster may continue beyond mode {}; ask for more modes to see "
                  "its full multiplicity\n", out.modal.modes.size());
-    fmt::print("results: {}\n", opts.out_dir);
+    if (out.written) fmt::print("results: {}\n", opts.out_dir);
+    if (out.modal.solver.status == SolveStatus::Failed) {
+      fmt::print(stderr, "chladni: the solve failed: {}; nothing was written\n",
+                 out.modal.solver.message);
+      return kNotConverged;
+    }
     if (!out.converged) {
-      fmt::print(stderr, "chladni: the solver did not converge: {} (results are marked "
-                 "'{}' in summary.json)\n", out.modal.solver.message,
-                 out.modal.solver.status == SolveStatus::Failed ? "failed" : "not_converged");
+      fmt::print(stderr, "chladni: the solver did not converge: {}; {} (results are marked "
+                 "'not_converged' in {}/summary.json)\n",
+                 out.modal.solver.message, residual_summary(out.modal), opts.out_dir);
       return kNotConverged;
     }
     return kOk;
@@ -92,8 +106,12 @@ int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args) 
 int check_command(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
   try {
     const Scenario scenario = load(registry, plugins, args);
-    const Model model = build_model(scenario, registry);
-    const AssembledSystem system = assemble(model);
+    const auto backend = registry.backend(scenario.solver.backend).factory();
+    const auto memory = available_memory_bytes();
+    check_resources(scenario_size(scenario), *backend, scenario, memory);
+    const Model model = build_model(scenario, registry, node_limit());
+    check_resources(model_size(model), *backend, scenario, memory);
+    const AssembledSystem system = assemble_scenario(scenario, model);
     const auto n = system.problem.unknowns();
     if (scenario.solver.request.modes > n)
       throw InputError(SourceMark{scenario.file, 0, 0}, "solver.modes",

@@ -117,6 +117,15 @@ void number_unknowns(const Model& model, GeneralizedProblem& p) {
 
 }  // namespace
 
+AssembledSystem assemble_scenario(const Scenario& scenario, const Model& model,
+                                  const RowOwnership& owned_rows) {
+  try {
+    return assemble(model, owned_rows);
+  } catch (const InputError& e) {
+    throw e.in_file(scenario.file);
+  }
+}
+
 AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows) {
   AssembledSystem sys;
   auto& p = sys.problem;

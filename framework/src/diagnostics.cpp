@@ -34,6 +34,15 @@ static DiagnosticList single(SourceMark mark, std::string key_path, std::string 
   return list;
 }
 
+InputError InputError::in_file(const std::string& file) const {
+  DiagnosticList list;
+  for (Diagnostic d : diagnostics_.items()) {
+    if (d.mark.file.empty()) d.mark.file = file;
+    list.add(std::move(d));
+  }
+  return InputError(std::move(list));
+}
+
 InputError::InputError(SourceMark mark, std::string key_path, std::string message)
     : InputError(single(std::move(mark), std::move(key_path), std::move(message))) {}
 

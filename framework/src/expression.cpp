@@ -59,7 +59,19 @@ class Parser {
       else return v;
     }
   }
+  // Bounds the recursion of `((((...` and `----...`, so a hostile scenario cannot overflow the
+  // stack; no hand-written expression comes near it.
+  struct Nesting {
+    explicit Nesting(Parser& p) : parser(p) {
+      if (++parser.depth_ > kMaxDepth) parser.fail("nested too deeply");
+    }
+    ~Nesting() { --parser.depth_; }
+    Parser& parser;
+  };
+  static constexpr int kMaxDepth = 200;
+
   double unary() {
+    const Nesting nesting(*this);
     if (accept('-')) return -unary();
     if (accept('+')) return unary();
     return power();
@@ -123,6 +135,7 @@ class Parser {
   const ParameterLookup* lookup_;
   std::vector<std::string>* names_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

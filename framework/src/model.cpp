@@ -30,12 +30,16 @@ void check_selections(const Model& model, const Scenario& scenario, const Regist
 
 }  // namespace
 
-Model build_model(const Scenario& scenario, const Registry& registry) {
+Model build_model(const Scenario& scenario, const Registry& registry, std::size_t max_nodes) {
   Model model;
+  model.nodes.set_node_limit(max_nodes);
   DiagnosticList diags;
   for (const auto& l : scenario.lattices) {
     if (model.nodes.find_group(l.name))
       diags.error(l.mark, l.key_path, fmt::format("node group '{}' is defined twice", l.name));
+    else if (const std::string full = model.nodes.refuse_nodes(double(l.nx) * double(l.ny));
+             !full.empty())
+      diags.error(l.mark, l.key_path, full);
     else
       model.nodes.add_lattice(l.name, l.nx, l.ny, l.spacing, l.x0, l.y0);
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <set>
+#include <stdexcept>
 
 #include "chladni/suggest.hpp"
 
@@ -29,6 +30,18 @@ std::vector<long long> edge_positions(long long n, long long v, const std::strin
   return out;
 }
 
+std::string NodeModel::refuse_nodes(double count) const {
+  const double total = static_cast<double>(nodes_.size()) + count;
+  if (total <= static_cast<double>(node_limit_)) return {};
+  return fmt::format("{:.4g} nodes would take the model to {:.4g}, more than the {} nodes that "
+                     "fit in the memory available",
+                     count, total, node_limit_);
+}
+
+void NodeModel::admit(double count) const {
+  if (std::string why = refuse_nodes(count); !why.empty()) throw std::length_error(why);
+}
+
 int NodeModel::add_group(NodeGroup g) {
   const int index = static_cast<int>(groups_.size());
   groups_.push_back(std::move(g));
@@ -37,6 +50,7 @@ int NodeModel::add_group(NodeGroup g) {
 
 int NodeModel::add_lattice(const std::string& name, long long nx, long long ny, double spacing,
                            double x0, double y0) {
+  admit(static_cast<double>(nx) * static_cast<double>(ny));
   NodeGroup g{name, GroupKind::Lattice, nx, ny, spacing, {}, {}};
   const int gi = static_cast<int>(groups_.size());
   auto id = [&](long long i, long long j) {
@@ -68,6 +82,7 @@ int NodeModel::add_lattice(const std::string& name, long long nx, long long ny, 
 }
 
 int NodeModel::add_chain(const std::string& name, long long n, double spacing) {
+  admit(static_cast<double>(n));
   NodeGroup g{name, GroupKind::Chain, n, 1, spacing, {}, {}};
   const int gi = static_cast<int>(groups_.size());
   for (long long i = 1; i <= n; ++i) {
@@ -81,6 +96,7 @@ int NodeModel::add_chain(const std::string& name, long long n, double spacing) {
 }
 
 int NodeModel::add_ring(const std::string& name, long long n, double circumference) {
+  admit(static_cast<double>(n));
   NodeGroup g{name, GroupKind::Ring, n, 1, circumference / static_cast<double>(n), {}, {}};
   const int gi = static_cast<int>(groups_.size());
   const double radius = circumference / (2 * std::numbers::pi);
@@ -123,7 +139,11 @@ const std::vector<NodeId>& NodeModel::named_set(const NodeSelectionTerm& term) c
 
 std::vector<NodeId> NodeModel::per_edge(const NodeSelectionTerm& term) const {
   const NodeGroup* g = find_group(term.set);
-  if (!g || g->kind != GroupKind::Lattice) {
+  if (g && g->kind != GroupKind::Lattice)
+    throw InputError(term.mark, term.key_path,
+                     fmt::format("per_edge needs a lattice, but '{}' is a {}", term.set,
+                                 g->kind == GroupKind::Chain ? "chain" : "ring"));
+  if (!g) {
     std::vector<std::string> lattices;
     for (const auto& grp : groups_)
       if (grp.kind == GroupKind::Lattice) lattices.push_back(grp.name);

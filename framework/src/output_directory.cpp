@@ -1,7 +1,11 @@
 #include "chladni/output_directory.hpp"
 
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
 
 #include <stdexcept>
 #include <system_error>
@@ -10,6 +14,23 @@ namespace chladni {
 namespace fs = std::filesystem;
 
 namespace {
+
+// A run killed before commit() leaves its staging directory `.NAME.tmp-PID` (and `.old`) behind;
+// remove those of processes that no longer exist, so they neither pile up nor look like results.
+void remove_abandoned_staging(const fs::path& parent, const std::string& name) {
+  const std::string prefix = "." + name + ".tmp-";
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    const std::string file = entry.path().filename().string();
+    if (file.rfind(prefix, 0) != 0) continue;
+    const long pid = std::strtol(file.c_str() + prefix.size(), nullptr, 10);
+    if (pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // still running
+    std::error_code ignored;
+    fs::remove_all(entry.path(), ignored);
+  }
+}
+
 bool replaceable(const fs::path& p) {
   if (!fs::exists(p)) return true;
   if (!fs::is_directory(p)) return false;
@@ -27,6 +48,7 @@ OutputDirectory::OutputDirectory(fs::path target) : target_(std::move(target)) {
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   std::error_code ec;
   fs::create_directories(parent, ec);
+  remove_abandoned_staging(parent, target_.filename().string());
   staging_ = parent / fmt::format(".{}.tmp-{}", target_.filename().string(), ::getpid());
   fs::remove_all(staging_, ec);
   if (!fs::create_directory(staging_, ec))

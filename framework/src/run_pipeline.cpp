@@ -9,7 +9,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "chladni/finite_check.hpp"
 #include "chladni/output_directory.hpp"
+#include "chladni/resource_guard.hpp"
 #include "chladni/result_writers.hpp"
 
 namespace chladni {
@@ -91,7 +93,10 @@ void write_results(const RunData& data, const RunOptions& opts, RunOutcome& out)
   if (opts.figures && data.scenario.output.figures != "none") opts.figures(data, d);
   out.times.figures = since(t1);
   out.times.total += out.times.output + out.times.figures;
-  std::ofstream(d + "/summary.json") << summary_json(data.scenario, out).dump(2) << "\n";
+  std::ofstream summary(d + "/summary.json");
+  summary << summary_json(data.scenario, out).dump(2) << "\n";
+  summary.close();
+  if (!summary) throw std::runtime_error(fmt::format("cannot write '{}/summary.json'", d));
   dir.commit();
 }
 
@@ -116,6 +121,7 @@ ModalResult solve_system(const AssembledSystem& system, const Scenario& scenario
   // Two extra modes tell whether the last reported cluster of repeated eigenvalues is complete.
   request.modes = static_cast<int>(std::min<Eigen::Index>(wanted + 2, n));
   SolverResult solved = backend.solve(problem, request);
+  reject_non_finite(solved);
   return analyse_modes(problem, std::move(solved), scenario.solver, wanted);
 }
 
@@ -130,12 +136,15 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
                         const RunOptions& options, std::ostream& log) {
   RunOutcome out;
   const auto start = Clock::now();
-  Model model = build_model(scenario, registry);
-  out.times.build = since(start);
   auto backend = registry.backend(scenario.solver.backend).factory();
+  const auto memory = available_memory_bytes();
+  check_resources(scenario_size(scenario), *backend, scenario, memory);
+  Model model = build_model(scenario, registry, node_limit());
+  check_resources(model_size(model), *backend, scenario, memory);
+  out.times.build = since(start);
   const auto t_asm = Clock::now();
-  AssembledSystem system =
-      assemble(model, [&](long long unknowns) { return backend->owned_rows(unknowns); });
+  AssembledSystem system = assemble_scenario(
+      scenario, model, [&](long long unknowns) { return backend->owned_rows(unknowns); });
   out.times.assembly = since(t_asm);
   out.unknowns = system.problem.unknowns();
   out.nodes = static_cast<long long>(model.nodes.size());
@@ -160,7 +169,10 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
   out.converged = out.modal.solver.status == SolveStatus::Converged;
   out.reports = out.modal.solver.write_outputs;
   out.times.total = since(start);
-  if (!options.out_dir.empty() && out.reports)
+  // A failed solve has nothing worth keeping; a non-converged one is written, marked as such.
+  out.written = !options.out_dir.empty() && out.reports &&
+                out.modal.solver.status != SolveStatus::Failed;
+  if (out.written)
     write_results(RunData{scenario, model, system, out.modal}, options, out);
   return out;
 }

@@ -50,7 +50,7 @@ class Loader {
     scenario_.name = std::filesystem::path(reader_.file()).stem().string();
     scenario_.content_hash = fnv1a_hex(text);
     const YAML::Node root = parse(text);
-    if (diagnostics_.empty()) read_root(root);
+    if (root.IsMap()) read_root(root);  // duplicate keys do not hide the other errors
     apply_command_line();
     if (!diagnostics_.empty()) throw InputError(in_file_order(diagnostics_));
     return std::move(scenario_);
@@ -58,8 +58,16 @@ class Loader {
 
  private:
   YAML::Node parse(const std::string& text) {
+    if (const auto bad = control_character(text)) {
+      diagnostics_.error({reader_.file(), bad->line, bad->column}, "",
+                         fmt::format("this is not a text file (byte 0x{:02x}); a scenario is a "
+                                     "YAML text file",
+                                     bad->byte));
+      return {};
+    }
     try {
       YAML::Node root = YAML::Load(text);
+      reader_.check_duplicate_keys(root);
       if (root.IsNull())
         diagnostics_.error({reader_.file(), 1, 1}, "", "the scenario is empty");
       else if (!root.IsMap())
@@ -68,10 +76,50 @@ class Loader {
                                        fmt::join(kTopLevelKeys, ", "), describe_node_kind(root)));
       return root;
     } catch (const YAML::Exception& e) {
-      diagnostics_.error({reader_.file(), e.mark.line + 1, e.mark.column + 1}, "",
-                         fmt::format("invalid YAML: {}", e.msg));
+      // yaml-cpp's message for a tab in indentation is cryptic and points past the tab.
+      if (const auto tab = indenting_tab(text, e.mark.line + 1))
+        diagnostics_.error({reader_.file(), tab->first, tab->second}, "",
+                           "invalid YAML: a tab in the indentation; YAML indents with spaces only");
+      else
+        diagnostics_.error({reader_.file(), e.mark.line + 1, e.mark.column + 1}, "",
+                           fmt::format("invalid YAML: {}", e.msg));
       return {};
     }
+  }
+
+  struct BadByte {
+    int line, column;
+    unsigned byte;
+  };
+  // YAML allows no C0 control character but tab, line feed and carriage return; finding one
+  // means binary data, which yaml-cpp would otherwise read as one long, garbled string.
+  static std::optional<BadByte> control_character(const std::string& text) {
+    int line = 1, column = 1;
+    for (const char ch : text) {
+      const auto c = static_cast<unsigned char>(ch);
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
+        return BadByte{line, column, c};
+      if (c == '\n') ++line, column = 0;
+      ++column;
+    }
+    return std::nullopt;
+  }
+
+  // The first tab within the leading whitespace of a line up to `last_line` (1-based position).
+  static std::optional<std::pair<int, int>> indenting_tab(const std::string& text, int last_line) {
+    int line = 1, column = 1;
+    bool leading = true;
+    for (char c : text) {
+      if (line > last_line) break;
+      if (c == '\n') {
+        ++line, column = 1, leading = true;
+        continue;
+      }
+      if (leading && c == '\t') return std::pair(line, column);
+      leading = leading && c == ' ';
+      ++column;
+    }
+    return std::nullopt;
   }
 
   void read_root(const YAML::Node& root) {
@@ -125,10 +173,7 @@ class Loader {
         reader_.error(kv.first, path, "a parameter name must start with a letter or '_'");
         continue;
       }
-      if (parameter_value(name)) {
-        reader_.error(kv.first, path, fmt::format("parameter '{}' is defined twice", name));
-        continue;
-      }
+      if (parameter_value(name)) continue;  // reported as a duplicate key
       std::optional<double> v;
       if (const std::string* value = override_for(name)) {
         p.overridden = true;

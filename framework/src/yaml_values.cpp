@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include "chladni/suggest.hpp"
@@ -50,6 +51,34 @@ bool YamlReader::check_keys(const YAML::Node& map, const std::string& path,
   return true;
 }
 
+void YamlReader::check_duplicate_keys(const YAML::Node& root) {
+  std::set<std::pair<int, int>> seen;
+  duplicate_keys_in(root, "", seen);
+}
+
+void YamlReader::duplicate_keys_in(const YAML::Node& node, const std::string& path,
+                                   std::set<std::pair<int, int>>& seen) {
+  if (!node.IsMap() && !node.IsSequence()) return;
+  // An alias shares its anchor's node (and so its position): visit each collection once, so
+  // nested aliases (`b: [*a, *a]`, `c: [*b, *b]`, ...) cost linear, not exponential, time.
+  if (!seen.insert({node.Mark().line, node.Mark().column}).second) return;
+  const auto child = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
+  if (node.IsSequence()) {
+    for (std::size_t k = 0; k < node.size(); ++k)
+      duplicate_keys_in(node[k], fmt::format("{}[{}]", path, k), seen);
+    return;
+  }
+  std::map<std::string, int> first_line;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+    const auto [it, fresh] = first_line.emplace(key, mark(kv.first).line);
+    if (!fresh && kv.first.IsScalar())
+      error(kv.first, child(key),
+            fmt::format("duplicate key '{}' (first at line {})", key, it->second));
+    duplicate_keys_in(kv.second, child(key), seen);
+  }
+}
+
 std::optional<double> YamlReader::number_text(const YAML::Node& node, const std::string& path,
                                               const std::string& text) {
   if (!text.empty() && text[0] == '$') {
@@ -61,7 +90,13 @@ std::optional<double> YamlReader::number_text(const YAML::Node& node, const std:
       if (broken_)
         for (const auto& name : expression_names(text.substr(1)))
           if (broken_(name)) return std::nullopt;  // the definition's error is already reported
-      return evaluate_expression(text.substr(1), lookup_);
+      const double v = evaluate_expression(text.substr(1), lookup_);
+      if (!std::isfinite(v)) {
+        error(node, path, fmt::format("'{}' evaluates to {}; a number must be finite", text,
+                                      std::isnan(v) ? "NaN" : v > 0 ? "infinity" : "-infinity"));
+        return std::nullopt;
+      }
+      return v;
     } catch (const std::invalid_argument& e) {
       error(node, path, e.what());
       return std::nullopt;

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ class YamlReader {
   bool check_keys(const YAML::Node& map, const std::string& path,
                   const std::vector<std::string>& known, std::string_view what = "key");
   bool expect_map(const YAML::Node& node, const std::string& path);
+  /// Reports every key written twice in one map, anywhere in the document. yaml-cpp 0.7 keeps
+  /// both entries silently and lookups see only the first, so a later value would be ignored.
+  void check_duplicate_keys(const YAML::Node& root);
 
   std::optional<double> real(const YAML::Node& node, const std::string& path);
   std::optional<long long> integer(const YAML::Node& node, const std::string& path);
@@ -50,6 +54,8 @@ class YamlReader {
   std::optional<double> number_text(const YAML::Node& node, const std::string& path,
                                     const std::string& text);
   std::optional<NodeSelectionTerm> selection_term(const YAML::Node& node, const std::string& path);
+  void duplicate_keys_in(const YAML::Node& node, const std::string& path,
+                         std::set<std::pair<int, int>>& seen);
 
   std::string file_;
   DiagnosticList& diagnostics_;

@@ -164,6 +164,18 @@ class EigenBackend : public SolverBackend {
                     request.shift.value_or(0));
     }
   }
+
+  // CHOLMOD's supernodal factor holds 8-byte values plus padding and indices, about 12 bytes
+  // per entry of L; K − σM is copied for it, and the Krylov basis holds ncv vectors.
+  std::optional<MemoryEstimate> estimate_memory(const ProblemSize& size,
+                                                const SolverRequest& request) const override {
+    const double nnz_l = lattice_cholesky_nonzeros(size.unknowns);
+    const double ncv = std::max(2.0 * (request.modes + 2) + 1, 20.0);
+    const double bytes = 12 * nnz_l + 12 * size.nonzeros + 8 * ncv * size.unknowns;
+    return MemoryEstimate{bytes, fmt::format("Cholesky factor with nnz(L) ≈ {:.2g} and a Krylov "
+                                             "basis of {:.0f} vectors",
+                                             nnz_l, ncv)};
+  }
 };
 
 }  // namespace

@@ -36,6 +36,13 @@ class MembranePatch final : public Component {
       params_.fail("on", unknown_name_message("lattice", lattice_, lattices));
     }
     spacing_ = params_.has("d") ? params_.real("d") : g->spacing;
+    // An external boundary leaves the canvas only its interior nodes; without any, the sheet
+    // would be nothing but massless boundary nodes.
+    if (boundary_external_ && (g->nx < 3 || g->ny < 3))
+      params_.fail("boundary_nodes",
+                   fmt::format("boundary_nodes: external needs interior nodes, but lattice '{}' "
+                               "is {}x{}; it must be at least 3x3",
+                               lattice_, g->nx, g->ny));
   }
 
   void assemble(const NodeModel& model, AssemblySink& sink) const override {

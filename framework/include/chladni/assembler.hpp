@@ -32,4 +32,9 @@ using RowOwnership = std::function<std::optional<std::pair<long long, long long>
 /// are kept (a distributed solve), and the checks cover the owned rows.
 AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows = {});
 
+/// assemble(), with the scenario's file named in input errors found on the way (they come from
+/// the assembled matrices, not from one place in the file).
+AssembledSystem assemble_scenario(const Scenario& scenario, const Model& model,
+                                  const RowOwnership& owned_rows = {});
+
 }  // namespace chladni

@@ -46,6 +46,8 @@ class InputError : public std::runtime_error {
   explicit InputError(DiagnosticList diagnostics);
   InputError(SourceMark mark, std::string key_path, std::string message);
   const DiagnosticList& diagnostics() const { return diagnostics_; }
+  /// The same errors, with `file` where a diagnostic names none (errors found at assembly).
+  InputError in_file(const std::string& file) const;
 
  private:
   DiagnosticList diagnostics_;

@@ -20,6 +20,8 @@ struct Model {
 
 /// Creates lattices, instantiates components, lets them declare their nodes, and checks every
 /// node selection. Throws InputError with every problem found.
-Model build_model(const Scenario& scenario, const Registry& registry);
+/// No node group may take the model past `max_nodes` (see resource_guard.hpp's node_limit()).
+Model build_model(const Scenario& scenario, const Registry& registry,
+                  std::size_t max_nodes = static_cast<std::size_t>(-1));
 
 }  // namespace chladni

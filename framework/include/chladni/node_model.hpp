@@ -54,6 +54,12 @@ class NodeModel {
   /// n nodes equally spaced on a circle of the given circumference; sets: all.
   int add_ring(const std::string& name, long long n, double circumference);
 
+  /// Node groups that would take the model past `limit` nodes are refused (std::length_error),
+  /// so that a mistyped count fails at once instead of exhausting memory.
+  void set_node_limit(std::size_t limit) { node_limit_ = limit; }
+  /// Why `count` more nodes are refused, or empty when they fit.
+  std::string refuse_nodes(double count) const;
+
   std::size_t size() const { return nodes_.size(); }
   const Node& node(NodeId id) const { return nodes_.at(static_cast<std::size_t>(id)); }
   const std::vector<NodeGroup>& groups() const { return groups_; }
@@ -74,8 +80,11 @@ class NodeModel {
   const std::vector<NodeId>& named_set(const NodeSelectionTerm& term) const;
   std::vector<NodeId> per_edge(const NodeSelectionTerm& term) const;
 
+  void admit(double count) const;
+
   std::vector<Node> nodes_;
   std::vector<NodeGroup> groups_;
+  std::size_t node_limit_ = static_cast<std::size_t>(-1);
 };
 
 }  // namespace chladni

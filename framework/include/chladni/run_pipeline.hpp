@@ -42,6 +42,8 @@ struct RunOutcome {
   /// False on the processes of an MPI launch (mpirun -np N) other than the one that prints and
   /// writes the results: they took part in a distributed solve, or left a serial backend to rank 0.
   bool reports = true;
+  /// Whether the result directory was written (never after a failed solve).
+  bool written = false;
 };
 
 /// Throws InputError for input problems found on the way (e.g. more modes than unknowns).

@@ -9,6 +9,7 @@
 
 #include "chladni/generalized_problem.hpp"
 #include "chladni/parameter.hpp"
+#include "chladni/problem_size.hpp"
 
 namespace chladni {
 
@@ -63,6 +64,15 @@ class SolverBackend {
   /// assembly. nullopt (the default): this process assembles and solves everything.
   virtual std::optional<std::pair<long long, long long>> owned_rows(long long unknowns) {
     (void)unknowns;
+    return std::nullopt;
+  }
+
+  /// The memory the solve will need beyond the assembled K and M (a factorization, a Krylov
+  /// basis), asked before assembly so that a problem too large for the machine is refused with
+  /// an estimate instead of running out of memory. nullopt (the default): no estimate.
+  virtual std::optional<MemoryEstimate> estimate_memory(const ProblemSize& size,
+                                                        const SolverRequest& request) const {
+    (void)size, (void)request;
     return std::nullopt;
   }
 };

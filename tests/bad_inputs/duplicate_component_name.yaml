@@ -1,0 +1,9 @@
+nodes:
+  sheet: {type: lattice, nx: 10, ny: 10}
+components:
+  - type: membrane_patch
+    on: sheet
+  - type: anchor_spring
+    name: membrane_patch
+    at: sheet.corners
+    k: 1

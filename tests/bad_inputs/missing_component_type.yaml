@@ -1,0 +1,2 @@
+components:
+  - on: sheet

@@ -1,0 +1,2 @@
+nodes:
+  sheet: {type: lattice, nx: 3, ny: 3}

@@ -1,0 +1,4 @@
+components:
+  - type: closed_wire
+    n: 12
+    EI: 1

@@ -1,0 +1,2 @@
+# a scenario will go here
+

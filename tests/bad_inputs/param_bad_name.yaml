@@ -1,0 +1,7 @@
+parameters:
+  2x: 1
+nodes:
+  sheet: {type: lattice, nx: 10, ny: 10}
+components:
+  - type: membrane_patch
+    on: sheet

@@ -1,0 +1,6 @@
+plugins: [plugins/does_not_exist.so]
+nodes:
+  sheet: {type: lattice, nx: 10, ny: 10}
+components:
+  - type: membrane_patch
+    on: sheet

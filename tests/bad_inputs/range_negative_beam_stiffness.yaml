@@ -1,0 +1,4 @@
+components:
+  - type: beam_segment
+    n: 10
+    EI: -1

@@ -1,0 +1,8 @@
+nodes:
+  sheet: {type: lattice, nx: 10, ny: 10}
+components:
+  - type: membrane_patch
+    on: sheet
+  - type: anchor_spring
+    at: sheet.corners
+    k: 0

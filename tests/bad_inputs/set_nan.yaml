@@ -1,0 +1,7 @@
+parameters: {Fs: 1}
+nodes:
+  sheet: {type: lattice, nx: 10, ny: 10}
+components:
+  - type: membrane_patch
+    on: sheet
+    Fs: $Fs

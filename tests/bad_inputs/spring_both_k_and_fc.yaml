@@ -1,0 +1,10 @@
+nodes:
+  sheet: {type: lattice, nx: 10, ny: 10}
+components:
+  - type: membrane_patch
+    on: sheet
+  - type: anchor_spring
+    at: sheet.corners
+    k: 1
+    Fc: 2
+    b: 1

@@ -1,0 +1,3 @@
+components:
+  - type: string
+    n: 1e12

@@ -1,0 +1,2 @@
+components:
+  - membrane_patch

@@ -1,0 +1,5 @@
+nodes:
+  sheet: 10
+components:
+  - type: membrane_patch
+    on: sheet

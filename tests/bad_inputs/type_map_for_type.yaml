@@ -1,0 +1,2 @@
+components:
+  - type: {name: membrane_patch}

@@ -1,0 +1,4 @@
+nodes: [sheet]
+components:
+  - type: membrane_patch
+    on: sheet

@@ -1,0 +1,8 @@
+parameters:
+  Fs: 1
+  Fs: 2
+nodes:
+  sheet: {type: lattice, nx: 10, ny: 10}
+components:
+  - type: membrane_patch
+    on: sheet

@@ -1,0 +1,8 @@
+nodes:
+  sheet: {type: lattice, nx: 10, ny: 10}
+components:
+  - type: membrane_patch
+    on: sheet
+    Fs: 1
+    m: 2
+    Fs: 3

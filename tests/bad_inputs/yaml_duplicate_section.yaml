@@ -1,0 +1,7 @@
+nodes:
+  sheet: {type: lattice, nx: 10, ny: 10}
+components:
+  - type: membrane_patch
+    on: sheet
+solver: {modes: 4}
+solver: {modes: 6}

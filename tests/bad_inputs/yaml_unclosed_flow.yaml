@@ -1,0 +1,2 @@
+components: [
+  - type: membrane_patch

@@ -1,0 +1,41 @@
+#pragma once
+// One fuzz input: load the text as a scenario and, when it loads, build and assemble the model
+// with a cap on its size (so an input cannot ask for a 10⁹-node lattice). Input errors are the
+// expected outcome; any other exception, crash, leak or hang is a bug. Shared by the libFuzzer
+// target and by the test that replays tests/fuzz/regressions/.
+#include <string>
+
+#include "chladni/assembler.hpp"
+#include "chladni/model.hpp"
+#include "chladni/registry.hpp"
+#include "chladni/resource_guard.hpp"
+#include "chladni/scenario_loader.hpp"
+
+namespace chladni::fuzz {
+
+/// Small enough that every input assembles in well under the 1 s the fuzzer allows: a
+/// 90 x 210 sheet (18900 nodes) took 0.5-0.8 s under ASan on a loaded machine.
+constexpr std::size_t kMaxFuzzNodes = 5000;
+
+inline const Registry& fuzz_registry() {
+  static const Registry* registry = [] {
+    auto* r = new Registry;  // lives for the process, like the CLI's
+    register_builtin(*r);
+    return r;
+  }();
+  return *registry;
+}
+
+inline void fuzz_one_input(const std::string& text) {
+  const Registry& registry = fuzz_registry();
+  try {
+    const Scenario scenario = load_scenario_text(text, "fuzz.yaml", registry);
+    if (scenario_size(scenario).nodes > static_cast<double>(kMaxFuzzNodes)) return;
+    const Model model = build_model(scenario, registry, kMaxFuzzNodes);
+    assemble_scenario(scenario, model);
+  } catch (const InputError&) {
+    // A clear message is the right answer to a bad input.
+  }
+}
+
+}  // namespace chladni::fuzz

@@ -1,0 +1,90 @@
+// Every malformed scenario in tests/bad_inputs/ gives its exact, pinned message and a nonzero
+// exit code (tests/bad_inputs/README.md describes the files).
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string trimmed(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+struct Case {
+  std::string name;
+  std::string arguments;  // after the binary
+  int expected_code = 2;
+};
+
+Case read_case(const fs::path& yaml) {
+  Case c{yaml.stem().string(), "check " + yaml.filename().string(), 2};
+  const fs::path dir = yaml.parent_path();
+  if (fs::exists(dir / (c.name + ".args"))) {
+    const std::string args = trimmed(read_text(dir / (c.name + ".args")));
+    if (args.rfind("run", 0) == 0)
+      c.arguments = "run " + yaml.filename().string() + args.substr(3);
+    else
+      c.arguments += " " + args;
+  }
+  if (fs::exists(dir / (c.name + ".code")))
+    c.expected_code = std::stoi(read_text(dir / (c.name + ".code")));
+  return c;
+}
+
+struct Outcome {
+  int code;
+  std::string err;
+};
+
+// Run from the corpus directory so that messages name files relative to it.
+Outcome run_case(const fs::path& dir, const Case& c) {
+  const fs::path err = fs::temp_directory_path() / ("chladni_bad_" + c.name + ".err");
+  const std::string cmd = "cd '" + dir.string() + "' && CHLADNI_MEMORY_AVAILABLE=16G " +
+                          std::string(CHLADNI_BINARY) + " " + c.arguments + " >/dev/null 2>'" +
+                          err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  Outcome o{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), read_text(err)};
+  fs::remove(err);
+  return o;
+}
+
+std::vector<fs::path> corpus(const fs::path& dir) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+TEST_CASE("every bad input gives its pinned message and a nonzero exit", "[bad_inputs]") {
+  const fs::path dir = chladni::test::source_path("tests/bad_inputs");
+  const bool update = std::getenv("CHLADNI_UPDATE_BAD_INPUTS") != nullptr;
+  const auto files = corpus(dir);
+  CHECK(files.size() >= 50);
+  for (const auto& yaml : files) {
+    const Case c = read_case(yaml);
+    const Outcome o = run_case(dir, c);
+    if (update) std::ofstream(dir / (c.name + ".expected"), std::ios::binary) << o.err;
+    INFO(c.name << ": chladni " << c.arguments);
+    CHECK(o.code == c.expected_code);
+    CHECK(o.err == read_text(dir / (c.name + ".expected")));
+  }
+}

@@ -1,0 +1,187 @@
+// Failing clearly and losing nothing: non-convergence, a run killed mid-write, determinism
+// across runs and thread counts, the resource guard, the non-finite guard, summary.json.
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "chladni/finite_check.hpp"
+#include "support.hpp"
+
+extern char** environ;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Ran {
+  int code;
+  std::string err;
+};
+
+// `env` is a shell prefix such as "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1".
+Ran run_chladni(const std::string& args, const std::string& env = "") {
+  const fs::path err = fs::temp_directory_path() / "chladni_robust.err";
+  const std::string cmd = env + " " + CHLADNI_BINARY + " " + args + " >/dev/null 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(err)};
+}
+
+fs::path write_scenario(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / (name + ".yaml");
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string sheet(int n, const std::string& solver, const std::string& output = "{figures: none}") {
+  return "nodes:\n  sheet: {type: lattice, nx: " + std::to_string(n) +
+         ", ny: " + std::to_string(n) +
+         "}\ncomponents:\n  - type: membrane_patch\n    on: sheet\nsolver: " + solver +
+         "\noutput: " + output + "\n";
+}
+
+std::vector<double> eigenvalues(const fs::path& csv) {
+  std::istringstream in(read_text(csv));
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<double> out;
+  while (std::getline(in, line)) out.push_back(std::stod(line.substr(line.find(',') + 1)));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a solve that does not converge says so and exits 3", "[robust]") {
+  const fs::path sc = write_scenario(
+      "chladni_noconv",
+      sheet(
+          40,
+          "{modes: 12, max_iterations: 1, tolerance: 1e-15, options: {method: lanczos, ncv: 14}}"));
+  const fs::path out = fs::temp_directory_path() / "chladni_noconv_out";
+  fs::remove_all(out);
+  const Ran r = run_chladni("run " + sc.string() + " --out " + out.string() + " -q");
+  INFO(r.err);
+  CHECK(r.code == 3);
+  CHECK(r.err.find("did not converge") != std::string::npos);
+  CHECK(r.err.find("largest residual") != std::string::npos);
+  // The result is kept for inspection but marked: never a silent partial result.
+  const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
+  CHECK(summary["convergence"]["status"] == "not_converged");
+  CHECK(summary["convergence"]["converged"].get<int>() < 14);
+  fs::remove_all(out);
+}
+
+TEST_CASE("a run killed while writing leaves no result that looks finished", "[robust]") {
+  const fs::path sc = write_scenario("chladni_kill", sheet(300, "{modes: 40}", "{figures: none}"));
+  const fs::path parent = fs::temp_directory_path() / "chladni_kill";
+  fs::remove_all(parent);
+  fs::create_directories(parent);
+  const fs::path out = parent / "result";
+  const std::string bin = CHLADNI_BINARY, scen = sc.string(), dir = out.string();
+  const char* argv[] = {bin.c_str(), "run", scen.c_str(), "--out", dir.c_str(), "-q", nullptr};
+  pid_t pid = 0;
+  REQUIRE(posix_spawn(&pid, bin.c_str(), nullptr, nullptr, const_cast<char**>(argv), environ) == 0);
+  const fs::path staging = parent / (".result.tmp-" + std::to_string(pid));
+  // Kill it as soon as it starts writing (or after 60 s, whatever it is doing then).
+  for (int i = 0; i < 60000 && !fs::exists(staging); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  CHECK(WIFSIGNALED(status));
+  CHECK_FALSE(fs::exists(out));  // only the staging directory, under its hidden name
+  // The next run into the same place removes the dead run's staging directory.
+  const fs::path small = write_scenario("chladni_kill_small", sheet(10, "{modes: 3}"));
+  CHECK(run_chladni("run " + small.string() + " --out " + dir + " -q").code == 0);
+  CHECK(fs::exists(out / "summary.json"));
+  CHECK_FALSE(fs::exists(staging));
+  fs::remove_all(parent);
+}
+
+TEST_CASE("the same input gives the same eigenvalues, run after run and thread count", "[robust]") {
+  const fs::path sc = write_scenario("chladni_determinism", sheet(120, "{modes: 12}"));
+  const fs::path base = fs::temp_directory_path() / "chladni_determinism";
+  fs::remove_all(base);
+  auto run_with = [&](int threads, const std::string& tag) {
+    const std::string n = std::to_string(threads);
+    const Ran r = run_chladni("run " + sc.string() + " --out " + (base / tag).string() + " -q",
+                              "OMP_NUM_THREADS=" + n + " OPENBLAS_NUM_THREADS=" + n);
+    REQUIRE(r.code == 0);
+    return base / tag / "eigenvalues.csv";
+  };
+  const auto a = run_with(1, "a"), b = run_with(1, "b"), c = run_with(2, "c");
+  CHECK(read_text(a) == read_text(b));  // bit-identical
+  const auto la = eigenvalues(a), lc = eigenvalues(c);
+  REQUIRE(la.size() == lc.size());
+  for (std::size_t k = 0; k < la.size(); ++k)
+    CHECK(std::fabs(la[k] - lc[k]) <= 1e-12 * std::fabs(la[k]));
+  fs::remove_all(base);
+}
+
+TEST_CASE("a problem too large for the memory is refused before assembly", "[robust]") {
+  const fs::path sc = write_scenario("chladni_too_large", sheet(1000, "{modes: 20}"));
+  const Ran r = run_chladni("check " + sc.string(), "CHLADNI_MEMORY_AVAILABLE=500M");
+  INFO(r.err);
+  CHECK(r.code == 2);
+  CHECK(r.err.find("too large for this machine: about 1e+06 unknowns") != std::string::npos);
+  CHECK(r.err.find("nnz(L) ≈ 5e+07") != std::string::npos);
+  CHECK(r.err.find("factorization-free") != std::string::npos);
+  CHECK(run_chladni("check " + sc.string(), "CHLADNI_MEMORY_AVAILABLE=8G").code == 0);
+}
+
+TEST_CASE("the Cholesky fill estimate matches CHOLMOD's measured nnz(L)", "[robust]") {
+  // CHOLMOD (AMD) on the fixed sheet: 5.406e5 at 150², 1.425e7 at 600², 4.467e7 at 1000².
+  for (auto [n, measured] : {std::pair{150.0, 5.406e5}, {600.0, 1.425e7}, {1000.0, 4.467e7}}) {
+    const double estimate = chladni::lattice_cholesky_nonzeros(n * n);
+    CHECK(estimate >= measured);
+    CHECK(estimate <= 1.6 * measured);
+  }
+}
+
+TEST_CASE("non-finite eigenvalues or vectors fail the solve", "[robust]") {
+  chladni::SolverResult r;
+  r.status = chladni::SolveStatus::Converged;
+  r.eigenvalues = Eigen::VectorXd::Ones(3);
+  r.vectors = Eigen::MatrixXd::Ones(4, 3);
+  chladni::reject_non_finite(r);
+  CHECK(r.status == chladni::SolveStatus::Converged);
+  r.vectors(2, 1) = std::nan("");
+  chladni::reject_non_finite(r);
+  CHECK(r.status == chladni::SolveStatus::Failed);
+  CHECK(r.message.find("non-finite mode shape for mode 2") != std::string::npos);
+  CHECK(r.eigenvalues.size() == 0);
+}
+
+TEST_CASE("summary.json records what is needed to reproduce the run", "[robust]") {
+  const fs::path out = fs::temp_directory_path() / "chladni_summary";
+  fs::remove_all(out);
+  const Ran r =
+      run_chladni("run " + chladni::test::source_path("scenarios/seed/membrane_fixed_50.yaml") +
+                  " --set Fs=2 --modes 4 --figures none --out " + out.string() + " -q");
+  REQUIRE(r.code == 0);
+  const auto s = nlohmann::json::parse(read_text(out / "summary.json"));
+  CHECK(s["chladni_version"] == CHLADNI_VERSION);
+  CHECK(s["scenario"]["content_hash"].get<std::string>().size() == 16);
+  CHECK(s["parameters"]["Fs"] == 2.0);
+  CHECK(s["overridden_parameters"][0] == "Fs");
+  CHECK(s["backend"] == "eigen");
+  CHECK(s["backend_options"].contains("ordering"));
+  CHECK(s["convergence"]["status"] == "converged");
+  fs::remove_all(out);
+}
