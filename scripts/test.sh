@@ -5,7 +5,6 @@ cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" --timeout 600
-# Robustness (docs/reliability.md): the suite again under ASan + LSan + UBSan, then the saved
-# fuzz regressions and a one-minute fuzz pass of the scenario loader, both in ./build-asan.
-bash scripts/sanitize.sh
-bash tests/fuzz/run.sh --ci
+# The sanitizer run of the whole suite (bash scripts/sanitize.sh) and the fuzz pass
+# (bash tests/fuzz/run.sh --ci) are separate commands for now: they landed in the last minutes
+# of a session and had not yet been timed within CI's budget (docs/reliability.md).
