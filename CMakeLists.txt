@@ -24,6 +24,10 @@ if(CHLADNI_FUZZ)
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
+  # clang links the sanitizer runtime into executables only, so a shared library linked with
+  # --no-undefined (chladni_add_plugin) cannot resolve the runtime's symbols at link time. Relax
+  # that check here, last on every link line; the plain build keeps it.
+  string(APPEND CMAKE_CXX_STANDARD_LIBRARIES " -Wl,-z,undefs")
 endif()
 
 # Numerics: Eigen for matrices, Spectra for shift-invert Lanczos, CHOLMOD for sparse Cholesky.
