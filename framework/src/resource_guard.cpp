@@ -13,9 +13,10 @@
 namespace chladni {
 namespace {
 
-// Measured with `chladni check` (peak RSS) on 600² and 1000² fixed sheets: about 560 bytes per
-// node for the node model and its sets, the triplets of K and M, and the compressed matrices.
-constexpr double kAssemblyBytesPerNode = 600;
+// Peak RSS of `chladni check` on fixed sheets: 261 MB at 600², 643 MB at 1000², i.e. about 650
+// bytes per node for the node model and its sets, the triplets of K and M and the compressed
+// matrices (the process's own ~20 MB included).
+constexpr double kAssemblyBytesPerNode = 650;
 // A 5-point lattice node has 5 entries in K; chains and rings have 3 and 5.
 constexpr double kNonzerosPerNode = 5;
 
