@@ -10,10 +10,13 @@
 
 #include "backend_dense/dense_backend.hpp"
 #include "backend_eigen/eigen_backend.hpp"
+#include "solver_checks.hpp"
 
 namespace {
 
 using namespace chladni;
+using chladni::test::worst_relative_error;
+using chladni::test::worst_residual;
 using Triplets = std::vector<Eigen::Triplet<double>>;
 
 const double kPi = std::acos(-1.0);
@@ -102,24 +105,6 @@ Eigen::VectorXd grid_eigenvalues(int nx, int ny, bool free_edges, int count) {
       l.push_back(4 - 2 * std::cos(i * kPi / px) - 2 * std::cos(j * kPi / py));
   std::sort(l.begin(), l.end());
   return Eigen::Map<Eigen::VectorXd>(l.data(), count);
-}
-
-double worst_residual(const GeneralizedProblem& p, const SolverResult& r) {
-  double norm_k = 0;
-  for (Eigen::Index j = 0; j < p.K.cols(); ++j)
-    norm_k = std::max(norm_k, p.K.col(j).cwiseAbs().sum());
-  double worst = 0;
-  for (Eigen::Index k = 0; k < r.vectors.cols(); ++k) {
-    const Eigen::VectorXd x = r.vectors.col(k);
-    const Eigen::VectorXd res = p.K * x - r.eigenvalues[k] * (p.M * x);
-    worst = std::max(worst, res.norm() / (norm_k * x.norm()));
-  }
-  return worst;
-}
-
-double worst_relative_error(const Eigen::VectorXd& got, const Eigen::VectorXd& expected) {
-  REQUIRE(got.size() == expected.size());
-  return ((got - expected).array().abs() / expected.array().abs()).maxCoeff();
 }
 
 void check_converged(const GeneralizedProblem& p, const SolverResult& r, Eigen::Index modes) {
