@@ -20,6 +20,16 @@ add_library(chladni_framework SHARED
   src/canonical_basis.cpp
   src/lattice_mirrors.cpp
   src/drive_section.cpp
+  src/sweep_section.cpp
+  src/sweep_spec.cpp
+  src/sweep_plan.cpp
+  src/sweep_runner.cpp
+  src/sweep_tracks.cpp
+  src/sweep_outputs.cpp
+  src/sweep_figures.cpp
+  src/mode_tracking.cpp
+  src/npy_matrix.cpp
+  src/blas_threads.cpp
   src/harmonic_damping.cpp
   src/modal_response.cpp
   src/direct_response.cpp

@@ -4,9 +4,11 @@
 #include <cairo.h>
 #include <gif_lib.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chladni/figures.hpp>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -42,11 +44,15 @@ fig::LatticeField membrane(long long nx, long long ny, int p, int q) {
   return f;
 }
 
-// A PNG read back with Cairo, as luminance in [0, 1].
+// A PNG read back with Cairo, as luminance in [0, 1] and as 0xRRGGBB pixels.
 struct Image {
   int width = 0, height = 0;
   std::vector<double> lum;
+  std::vector<std::uint32_t> rgb;
   double at(int x, int y) const { return lum[static_cast<std::size_t>(y) * width + x]; }
+  std::uint32_t rgb_at(int x, int y) const {
+    return rgb[static_cast<std::size_t>(y) * width + x] & 0xffffff;
+  }
 };
 
 Image load_png(const fs::path& path) {
@@ -58,6 +64,7 @@ Image load_png(const fs::path& path) {
   const int stride = cairo_image_surface_get_stride(s);
   const unsigned char* data = cairo_image_surface_get_data(s);
   img.lum.resize(static_cast<std::size_t>(img.width) * img.height);
+  img.rgb.resize(img.lum.size());
   for (int y = 0; y < img.height; ++y) {
     const auto* row = reinterpret_cast<const std::uint32_t*>(data + y * stride);
     for (int x = 0; x < img.width; ++x) {
@@ -65,6 +72,7 @@ Image load_png(const fs::path& path) {
       const double r = (p >> 16 & 0xff) / 255.0, g = (p >> 8 & 0xff) / 255.0,
                    b = (p & 0xff) / 255.0;
       img.lum[static_cast<std::size_t>(y) * img.width + x] = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+      img.rgb[static_cast<std::size_t>(y) * img.width + x] = p;
     }
   }
   cairo_surface_destroy(s);
@@ -108,9 +116,35 @@ int whitest_row(const Image& img, const Inner& r) {
 // Pixel index c covers [c, c+1); its centre is c + 0.5.
 double centre_offset(int pixel, double target) { return std::abs(pixel + 0.5 - target); }
 
+// A colour as the 0xRRGGBB pixel the PNG writer stores for it.
+std::uint32_t packed(fig::Rgb c) {
+  auto byte = [](double v) { return static_cast<std::uint32_t>(std::lround(255.0 * v)); };
+  return byte(c.r) << 16 | byte(c.g) << 8 | byte(c.b);
+}
+
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// An n-by-n identity MAC matrix: modes matched one to one, nothing in between.
+fig::HeatMap identity_map(long long n) {
+  fig::HeatMap map{"MAC", "modes at point 2", "modes at point 1", n, n, {}, {}};
+  map.values.assign(static_cast<std::size_t>(n * n), 0.0);
+  for (long long k = 0; k < n; ++k) map.values[k * n + k] = 1.0;
+  return map;
+}
+
+// Pixel centre of cell (r, c) as render_heat_map lays it out.
+std::pair<int, int> cell_centre(const fig::PlotArea& a, const fig::HeatMap& map, long long r,
+                                long long c) {
+  return {static_cast<int>(a.x + (c + 0.5) * a.width / map.cols),
+          static_cast<int>(a.y + (r + 0.5) * a.height / map.rows)};
+}
+
+int count_colour(const Image& img, std::uint32_t colour) {
+  return static_cast<int>(std::count_if(img.rgb.begin(), img.rgb.end(),
+                                        [&](std::uint32_t p) { return (p & 0xffffff) == colour; }));
 }
 
 }  // namespace
@@ -367,4 +401,98 @@ TEST_CASE("degenerate fields still render", "[figures]") {
   }
   CHECK_NOTHROW(fig::render_line_plot({}, opt, (dir / "l.png").string()));
   CHECK_NOTHROW(fig::render_ring({{0.0}, {1}, "one"}, opt, (dir / "r.png").string()));
+}
+
+TEST_CASE("line plot: log x axis leaves out x <= 0 and markers show single points", "[figures]") {
+  const auto dir = scratch_dir("logx");
+  const fig::FigureOptions opt{320, 280};
+  fig::LineFigure with_gaps{"sweep", "h", "f", {{"mode 1", {-1, 0, 0.1, 1, 10}, {5, 6, 1, 2, 3}}}};
+  with_gaps.log_x = true;
+  fig::LineFigure positive = with_gaps;
+  positive.series[0] = {"mode 1", {0.1, 1, 10}, {1, 2, 3}};
+  fig::render_line_plot(with_gaps, opt, (dir / "gaps.png").string());
+  fig::render_line_plot(positive, opt, (dir / "positive.png").string());
+  // Left out means not drawn and not counted in the axis ranges: the same image.
+  CHECK(slurp(dir / "gaps.png") == slurp(dir / "positive.png"));
+
+  fig::LineFigure all_gaps = with_gaps;
+  all_gaps.series[0].x = {0, -2};
+  all_gaps.labels = {{0, 1, "at zero"}};
+  all_gaps.marked_x = {0};
+  CHECK_NOTHROW(fig::render_line_plot(all_gaps, opt, (dir / "empty.png").string()));
+
+  // A one-point series has no line; only its marker shows the series colour (tableau blue).
+  fig::LineFigure single{"one point", "h", "f", {{"", {2}, {40}}}};
+  single.log_x = true;
+  fig::render_line_plot(single, opt, (dir / "bare.png").string());
+  single.markers = true;
+  fig::render_line_plot(single, opt, (dir / "dot.png").string());
+  fig::render_line_plot(single, opt, (dir / "dot_again.png").string());
+  const std::uint32_t blue = packed({0.122, 0.467, 0.706});
+  CHECK(count_colour(load_png(dir / "bare.png"), blue) == 0);
+  CHECK(count_colour(load_png(dir / "dot.png"), blue) > 10);
+  CHECK(slurp(dir / "dot.png") == slurp(dir / "dot_again.png"));
+}
+
+TEST_CASE("heat map: identity MAC matrix is yellow on the diagonal, purple off it", "[figures]") {
+  const auto dir = scratch_dir("heat_identity");
+  const fig::FigureOptions opt{400, 360};
+  fig::HeatMap map = identity_map(4);
+  map.marked = {{1, 1}, {9, 9}};  // the second is out of range and skipped
+  fig::render_heat_map(map, opt, (dir / "mac.png").string());
+  const Image img = load_png(dir / "mac.png");
+  REQUIRE(img.width == 400);
+  REQUIRE(img.height == 360);
+
+  const fig::PlotArea a = fig::heat_map_plot_area(opt, 4, 4);
+  REQUIRE(a.width > 0);
+  // A square matrix in a nearly square space gets nearly square cells.
+  CHECK(std::abs(static_cast<double>(a.width) / a.height - 1.0) < 0.05);
+  const auto [x00, y00] = cell_centre(a, map, 0, 0);
+  const auto [x01, y01] = cell_centre(a, map, 0, 1);
+  CHECK(img.rgb_at(x00, y00) == packed(fig::viridis(1.0)));
+  CHECK(img.rgb_at(x01, y01) == packed(fig::viridis(0.0)));
+  // Row 0 is at the top: the bottom-left cell (3, 0) is off the diagonal.
+  const auto [x30, y30] = cell_centre(a, map, 3, 0);
+  CHECK(img.rgb_at(x30, y30) == packed(fig::viridis(0.0)));
+
+  // The marked cell keeps its colour in the middle and has a red outline inside its edges.
+  const auto [x11, y11] = cell_centre(a, map, 1, 1);
+  CHECK(img.rgb_at(x11, y11) == packed(fig::viridis(1.0)));
+  const int left_edge = a.x + a.width / 4;
+  int red = 0;
+  for (int x = left_edge; x < x11; ++x) {
+    const std::uint32_t p = img.rgb_at(x, y11);
+    if ((p >> 16 & 0xff) > 180 && (p >> 8 & 0xff) < 120 && (p & 0xff) < 120) ++red;
+  }
+  CHECK(red >= 1);
+}
+
+TEST_CASE("heat map: deterministic, rejects malformed input, names unwritable paths", "[figures]") {
+  const auto dir = scratch_dir("heat_misc");
+  fig::HeatMap map = identity_map(30);  // more than 25 modes: thinned tick labels
+  map.values[31] = 0.5;
+  map.values[2] = std::nan("");
+  map.marked = {{0, 0}, {1, 1}};
+  const fig::FigureOptions opt{320, 280};
+  fig::render_heat_map(map, opt, (dir / "a.png").string());
+  fig::render_heat_map(map, opt, (dir / "b.png").string());
+  CHECK(!slurp(dir / "a.png").empty());
+  CHECK(slurp(dir / "a.png") == slurp(dir / "b.png"));
+  CHECK_NOTHROW(fig::render_heat_map(identity_map(1), {64, 64}, (dir / "one.png").string()));
+  fig::HeatMap strip{"strip", "", "", 2, 40, std::vector<double>(80, 0.3), {}};
+  CHECK_NOTHROW(fig::render_heat_map(strip, {200, 160}, (dir / "strip.png").string()));
+
+  fig::HeatMap short_values = identity_map(3);
+  short_values.values.pop_back();
+  fig::HeatMap no_rows{"", "", "", 0, 3, {}, {}};
+  fig::HeatMap negative{"", "", "", -1, -1, {1.0}, {}};
+  CHECK_THROWS_AS(fig::render_heat_map(short_values, opt, "/tmp/never.png"), std::invalid_argument);
+  CHECK_THROWS_AS(fig::render_heat_map(no_rows, opt, "/tmp/never.png"), std::invalid_argument);
+  CHECK_THROWS_AS(fig::render_heat_map(negative, opt, "/tmp/never.png"), std::invalid_argument);
+
+  const std::string path = "/nonexistent_chladni_dir/sub/h.png";
+  using Catch::Matchers::Contains;
+  CHECK_THROWS_WITH(fig::render_heat_map(map, opt, path), Contains(path));
+  CHECK_THROWS_AS(fig::render_heat_map(map, opt, path), std::runtime_error);
 }

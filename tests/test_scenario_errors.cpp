@@ -41,7 +41,7 @@ TEST_CASE("a mistyped key is named with a did-you-mean", "[errors]") {
         "start_vector, start_scale, cluster_tolerance, zero_tolerance, basis, options)\n");
   CHECK(errors_of(kGood + "solvr: {modes: 3}\n") ==
         "bad.yaml:8:1: error: solvr: unknown section 'solvr'; did you mean 'solver'? (valid: "
-        "name, description, parameters, nodes, components, fixed, solver, output, plugins, drive)\n");
+        "name, description, parameters, nodes, components, fixed, solver, output, plugins, drive, sweep)\n");
 }
 
 TEST_CASE("a wrong type is named", "[errors]") {
@@ -82,7 +82,7 @@ TEST_CASE("unparseable YAML is reported with its position", "[errors]") {
   CHECK(errors_of("") == "bad.yaml:1:1: error: the scenario is empty\n");
   CHECK(errors_of("just a string") ==
         "bad.yaml:1:1: error: a scenario must be a map of sections (name, description, "
-        "parameters, nodes, components, fixed, solver, output, plugins, drive), got 'just a string'\n");
+        "parameters, nodes, components, fixed, solver, output, plugins, drive, sweep), got 'just a string'\n");
 }
 
 TEST_CASE("every error of a file is reported at once, in file order", "[errors]") {

@@ -9,6 +9,7 @@
 #include "chladni/registry.hpp"
 #include "commands.hpp"
 #include "drive_command.hpp"
+#include "sweep_command.hpp"
 
 namespace {
 
@@ -96,6 +97,28 @@ int main(int argc, char** argv) {
   drive_cmd->add_option("--figure-size", drive.figure_size, "Figure size in pixels")
       ->check(CLI::Range(64, 4096));
 
+  cli::SweepArgs sweep;
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep", "Solve a scenario over a grid or zip of parameter values and track its modes");
+  add_scenario_options(sweep_cmd, sweep);
+  sweep_cmd->add_option("--over", sweep.over,
+                        "Sweep NAME over VALUES: 1,10,100 | FROM:TO:STEP | lin:FROM:TO:COUNT | "
+                        "log:FROM:TO:COUNT (repeatable; replaces the scenario's sweep.over)");
+  sweep_cmd->add_option("--combine", sweep.combine, "grid (every combination) or zip")
+      ->check(CLI::IsMember({"grid", "zip"}));
+  sweep_cmd->add_option("--out", sweep.out, "Output directory (default: out/<scenario name>_sweep)");
+  sweep_cmd->add_option("--jobs,-j", sweep.jobs, "Points solved at once on this process "
+                        "(default: the cores, divided among MPI processes)")
+      ->check(CLI::Range(1, 256));
+  sweep_cmd->add_option("--figures", sweep.figures, "Figures of each point: none, chladni or all")
+      ->check(CLI::IsMember({"none", "chladni", "all"}));
+  sweep_cmd->add_option("--figure-size", sweep.figure_size, "Figure size in pixels")
+      ->check(CLI::Range(64, 4096));
+  sweep_cmd->add_flag("--no-reuse", sweep.no_reuse,
+                      "Start every point afresh (no reused factorization analysis or start modes)");
+  sweep_cmd->add_flag("--dry-run", sweep.dry_run, "List the points and exit");
+  sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress output");
+
   cli::ScenarioArgs check;
   auto* check_cmd = app.add_subcommand("check", "Validate a scenario and report every error");
   add_scenario_options(check_cmd, check);
@@ -116,6 +139,8 @@ int main(int argc, char** argv) {
   if (*run_cmd) return cli::run_command(registry, plugins, run);
   if (*drive_cmd && run.backend_arguments.empty())
     return cli::drive_command(registry, plugins, drive);
+  if (*sweep_cmd && run.backend_arguments.empty())
+    return cli::sweep_command(registry, plugins, sweep);
   if (!run.backend_arguments.empty()) {
     fmt::print(stderr, "chladni: backend options such as {} apply to `chladni run` only\n",
                run.backend_arguments.front());

@@ -70,6 +70,7 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
       {"convergence", {{"status", status_name(m.solver.status)}, {"converged", m.solver.converged},
                        {"iterations", m.solver.iterations}, {"operations", m.solver.operations},
                        {"shift", m.solver.shift}, {"max_residual", max_res},
+                       {"reused", m.solver.reused},
                        {"message", m.solver.message}}},
       {"basis", {{"requested", sc.solver.basis}, {"used", m.basis}, {"note", m.basis_note},
                  {"symmetries", m.symmetries}}},
@@ -92,6 +93,7 @@ void write_results(const RunData& data, const RunOptions& opts, RunOutcome& out)
   const auto t1 = Clock::now();
   if (opts.figures && data.scenario.output.figures != "none") opts.figures(data, d);
   out.times.figures = since(t1);
+  if (opts.extra_outputs) opts.extra_outputs(data, d);
   out.times.total += out.times.output + out.times.figures;
   std::ofstream summary(d + "/summary.json");
   summary << summary_json(data.scenario, out).dump(2) << "\n";
@@ -136,7 +138,9 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
                         const RunOptions& options, std::ostream& log) {
   RunOutcome out;
   const auto start = Clock::now();
-  auto backend = registry.backend(scenario.solver.backend).factory();
+  std::unique_ptr<SolverBackend> own_backend;
+  SolverBackend* backend = options.backend;
+  if (!backend) backend = (own_backend = registry.backend(scenario.solver.backend).factory()).get();
   const auto memory = available_memory_bytes();
   check_resources(scenario_size(scenario), *backend, scenario, memory);
   Model model = build_model(scenario, registry, node_limit());

@@ -10,6 +10,7 @@
 
 #include "chladni/suggest.hpp"
 #include "drive_section.hpp"
+#include "sweep_section.hpp"
 #include "scenario_plugins.hpp"
 #include "yaml_values.hpp"
 
@@ -19,7 +20,7 @@ namespace {
 const std::vector<std::string> kTopLevelKeys = {"name",       "description", "parameters",
                                                 "nodes",      "components",  "fixed",
                                                 "solver",     "output",      "plugins",
-                                                "drive"};
+                                                "drive",      "sweep"};
 const std::vector<std::string> kSolverKeys = {
     "backend",     "modes",         "tolerance",         "max_iterations", "shift",
     "seed",        "start_vector",  "start_scale",       "cluster_tolerance",
@@ -138,6 +139,8 @@ class Loader {
     read_solver(root["solver"]);
     read_output(root["output"]);
     scenario_.drive = read_drive_section(reader_, root["drive"]);
+    scenario_.sweep = read_sweep_section(reader_, root["sweep"]);
+    if (scenario_.sweep) check_sweep_parameters(*scenario_.sweep, parameter_names(), diagnostics_);
   }
 
   std::optional<double> parameter_value(std::string_view name) const {

@@ -15,6 +15,14 @@ Eigen::VectorXd make_start_vector(Eigen::Index n, const SolverRequest& request) 
     for (Eigen::Index i = 0; i < n; ++i)
       v[i] = static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5;
   }
+  const Eigen::MatrixXd& basis = request.start_basis;
+  if (basis.rows() == n && basis.cols() > 0 && request.start_vector != "ones") {
+    Eigen::VectorXd lean = Eigen::VectorXd::Zero(n);
+    for (Eigen::Index k = 0; k < basis.cols(); ++k)
+      if (const double norm = basis.col(k).norm(); norm > 0) lean += basis.col(k) / norm;
+    if (const double norm = lean.norm(); norm > 0 && v.norm() > 0)
+      v = lean / norm + v / v.norm();
+  }
   return v * request.start_scale;
 }
 

@@ -129,7 +129,11 @@ std::optional<long long> YamlReader::integer(const YAML::Node& node, const std::
   const auto v = real(node, path);
   if (!v) return std::nullopt;
   if (std::floor(*v) != *v || std::fabs(*v) > 9e15) {
-    error(node, path, fmt::format("expected an integer, got {}", node.Scalar()));
+    const std::string& text = node.Scalar();
+    // "$edge_springs" alone does not tell the user which value it had (e.g. a sweep point's).
+    error(node, path, text.starts_with('$')
+                          ? fmt::format("expected an integer, got {} = {}", text, *v)
+                          : fmt::format("expected an integer, got {}", text));
     return std::nullopt;
   }
   return static_cast<long long>(*v);

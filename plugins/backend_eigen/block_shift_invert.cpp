@@ -105,7 +105,7 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
                                  const BlockSolveOptions& options) {
   const Eigen::Index n = problem.unknowns();
   const double sigma = request.shift ? *request.shift : automatic_shift(problem);
-  CholeskyShiftInvert op(problem.K, problem.M, options.method, options.ordering);
+  CholeskyShiftInvert op(problem.K, problem.M, options.method, options.ordering, options.cache);
   const auto factor_start = Clock::now();
   op.set_shift(sigma);
   const double factor_seconds = seconds_since(factor_start);
@@ -130,6 +130,7 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
   r.shift = sigma;
   r.factorization_seconds = factor_seconds;
   r.iteration_seconds = seconds_since(iteration_start);
+  if (op.reused_analysis()) r.reused = "symbolic factorization";
   collect(out, sigma, r);
   r.status = out.converged ? SolveStatus::Converged : SolveStatus::NotConverged;
   if (!out.converged)

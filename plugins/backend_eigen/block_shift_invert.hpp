@@ -10,6 +10,7 @@ struct BlockSolveOptions {
   FactorMethod method = FactorMethod::Cholmod;
   FactorOrdering ordering = FactorOrdering::Auto;
   long long block_size = 0;  ///< 0 = automatic
+  SymbolicCache* cache = nullptr;  ///< the backend's, reused between solves; optional
 };
 
 SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const SolverRequest& request,

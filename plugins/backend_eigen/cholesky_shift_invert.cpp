@@ -67,15 +67,37 @@ bool usable_pivots(const EigenLDLT& ldlt) {
 
 }  // namespace
 
+struct SymbolicCache::State {
+  std::shared_ptr<CholmodLLT> cholmod;  // analysed for `outer`/`inner` with `ordering`
+  std::vector<SparseMatrix::StorageIndex> outer, inner;
+  FactorOrdering ordering = FactorOrdering::Auto;
+
+  bool matches(const SparseMatrix& A, FactorOrdering o) const {
+    return cholmod && o == ordering && outer.size() == std::size_t(A.cols() + 1) &&
+           inner.size() == std::size_t(A.nonZeros()) &&
+           std::equal(outer.begin(), outer.end(), A.outerIndexPtr()) &&
+           std::equal(inner.begin(), inner.end(), A.innerIndexPtr());
+  }
+  void keep(const std::shared_ptr<CholmodLLT>& f, const SparseMatrix& A, FactorOrdering o) {
+    cholmod = f, ordering = o;
+    outer.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.cols() + 1);
+    inner.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+  }
+};
+
+SymbolicCache::SymbolicCache() : state(std::make_unique<State>()) {}
+SymbolicCache::~SymbolicCache() = default;
+
 struct CholeskyShiftInvert::Factors {
-  std::unique_ptr<CholmodLLT> cholmod;
+  std::shared_ptr<CholmodLLT> cholmod;
   std::unique_ptr<EigenLLT> llt;
   std::unique_ptr<EigenLDLT> ldlt;
 };
 
 CholeskyShiftInvert::CholeskyShiftInvert(const SparseMatrix& K, const SparseMatrix& M,
-                                         FactorMethod method, FactorOrdering ordering)
-    : K_(K), M_(M), method_(method), ordering_(ordering) {}
+                                         FactorMethod method, FactorOrdering ordering,
+                                         SymbolicCache* cache)
+    : K_(K), M_(M), method_(method), ordering_(ordering), cache_(cache) {}
 
 CholeskyShiftInvert::~CholeskyShiftInvert() = default;
 
@@ -100,14 +122,22 @@ bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A) {
     factors_->llt.reset();
     return false;
   }
-  auto& f = factors_->cholmod = std::make_unique<CholmodLLT>();
-  configure_ordering(f->cholmod(), ordering_);
-  f->analyzePattern(A);
+  const bool reuse = cache_ && cache_->state->matches(A, ordering_);
+  auto& f = factors_->cholmod = reuse ? cache_->state->cholmod : std::make_shared<CholmodLLT>();
+  reused_ = reuse;
+  if (reuse) {
+    ++cache_->reuses;
+  } else {
+    configure_ordering(f->cholmod(), ordering_);
+    f->analyzePattern(A);
+  }
   if (f->cholmod().status >= CHOLMOD_OK) f->factorize(A);
+  if (cache_ && !reuse && f->cholmod().status >= CHOLMOD_OK) cache_->state->keep(f, A, ordering_);
   const cholmod_common& c = f->cholmod();
   if (c.status < CHOLMOD_OK) {  // out of memory or a CHOLMOD error, not an indefinite matrix
     error_ = fmt::format("CHOLMOD failed with status {}", c.status);
     factors_->cholmod.reset();
+    if (cache_) cache_->state->cholmod.reset();
     return false;
   }
   description_ = fmt::format("CHOLMOD supernodal LLᵀ, {} ordering, nnz(L) = {:.3g}",

@@ -13,13 +13,29 @@ namespace chladni {
 enum class FactorMethod { Cholmod, Simplicial };
 enum class FactorOrdering { Auto, Amd, Metis, Nesdis };
 
+/// What a backend keeps between solves of pencils with one sparsity pattern (a sweep's points):
+/// CHOLMOD's symbolic analysis (ordering and supernodes), so the next factorization is numeric
+/// only. Opaque here, to keep CHOLMOD's headers out of this one.
+class SymbolicCache {
+ public:
+  SymbolicCache();
+  ~SymbolicCache();
+  SymbolicCache(const SymbolicCache&) = delete;
+  SymbolicCache& operator=(const SymbolicCache&) = delete;
+  struct State;
+  std::unique_ptr<State> state;
+  int reuses = 0;  ///< factorizations that skipped the analysis
+};
+
 class CholeskyShiftInvert {
  public:
   using Scalar = double;  // required by Spectra
 
   /// Keeps references to K and M; they must outlive the operator.
+  /// With a cache, a CHOLMOD analysis of the same pattern and ordering is reused, and this
+  /// one's is kept for the next operator.
   CholeskyShiftInvert(const SparseMatrix& K, const SparseMatrix& M, FactorMethod method,
-                      FactorOrdering ordering);
+                      FactorOrdering ordering, SymbolicCache* cache = nullptr);
   ~CholeskyShiftInvert();
   CholeskyShiftInvert(const CholeskyShiftInvert&) = delete;
   CholeskyShiftInvert& operator=(const CholeskyShiftInvert&) = delete;
@@ -41,6 +57,8 @@ class CholeskyShiftInvert {
   const std::string& error() const { return error_; }
   /// Which factorization is in use, e.g. "CHOLMOD supernodal LLᵀ, METIS ordering".
   const std::string& description() const { return description_; }
+  /// Whether the factorization reused the cache's symbolic analysis.
+  bool reused_analysis() const { return reused_; }
 
  private:
   struct Factors;  // the factorization objects; keeps CHOLMOD's headers out of this one
@@ -51,9 +69,11 @@ class CholeskyShiftInvert {
   const SparseMatrix& M_;
   FactorMethod method_;
   FactorOrdering ordering_;
+  SymbolicCache* cache_;
   std::unique_ptr<Factors> factors_;
   std::optional<double> sigma_;
   bool ok_ = false;
+  bool reused_ = false;
   std::string error_;
   std::string description_;
 };

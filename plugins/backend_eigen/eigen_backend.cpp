@@ -110,18 +110,19 @@ void collect(const Lanczos& eigs, const CholeskyShiftInvert& op, SolverResult& r
 }
 
 SolverResult solve_lanczos(const GeneralizedProblem& problem, const SolverRequest& request,
-                           const Options& opt) {
+                           const Options& opt, SymbolicCache& cache) {
   const Eigen::Index n = problem.unknowns();
   const Eigen::Index nev = request.modes;
   const double sigma = request.shift ? *request.shift : automatic_shift(problem);
   SolverResult r;
   r.shift = sigma;
 
-  CholeskyShiftInvert op(problem.K, problem.M, opt.method, opt.ordering);
+  CholeskyShiftInvert op(problem.K, problem.M, opt.method, opt.ordering, &cache);
   const auto factor_start = Clock::now();
   op.set_shift(sigma);  // Spectra's constructor calls it again; the operator factors only once
   r.factorization_seconds = seconds_since(factor_start);
   if (!op.ok()) return failed(op.error(), sigma);
+  if (op.reused_analysis()) r.reused = "symbolic factorization";
 
   Spectra::SparseSymMatProd<double> mass(problem.M);
   Lanczos eigs(op, mass, nev, choose_ncv(opt.ncv, nev, n), sigma);
@@ -143,10 +144,10 @@ bool use_block(const Options& opt, Eigen::Index n, Eigen::Index nev) {
 }
 
 SolverResult solve_sparse(const GeneralizedProblem& problem, const SolverRequest& request,
-                          const Options& opt) {
+                          const Options& opt, SymbolicCache& cache) {
   if (!use_block(opt, problem.unknowns(), request.modes))
-    return solve_lanczos(problem, request, opt);
-  return solve_block_lanczos(problem, request, {opt.method, opt.ordering, opt.block_size});
+    return solve_lanczos(problem, request, opt, cache);
+  return solve_block_lanczos(problem, request, {opt.method, opt.ordering, opt.block_size, &cache});
 }
 
 class EigenBackend : public SolverBackend {
@@ -158,7 +159,7 @@ class EigenBackend : public SolverBackend {
       return failed(fmt::format("modes must be >= 1 (got {})", request.modes), 0);
     try {
       if (n < kMinLanczosUnknowns || request.modes > n - 1) return solve_small(problem, request);
-      return solve_sparse(problem, request, read_options(request.options));
+      return solve_sparse(problem, request, read_options(request.options), cache_);
     } catch (const std::exception& e) {  // Spectra throws on, e.g., a zero start vector
       return failed(fmt::format("the eigen backend failed: {}", e.what()),
                     request.shift.value_or(0));
@@ -176,6 +177,12 @@ class EigenBackend : public SolverBackend {
                                              "basis of {:.0f} vectors",
                                              nnz_l, ncv)};
   }
+
+ private:
+  // A backend object serves one run, or every point of one sweep worker: there the pattern of
+  // K − σM rarely changes (anchor springs only add to the diagonal), so CHOLMOD's analysis is
+  // done once.
+  SymbolicCache cache_;
 };
 
 }  // namespace

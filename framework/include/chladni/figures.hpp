@@ -91,11 +91,38 @@ struct LineFigure {
   /// Logarithmic y axis (ticks at powers of ten); values <= 0 are left out of the curve.
   bool log_y = false;
   std::vector<PointLabel> labels;  ///< drawn as a dot with the text above it
+  /// Logarithmic x axis (ticks at powers of ten); points with x <= 0 are left out of the curve.
+  bool log_x = false;
+  /// A filled dot at every data point, so that curves of one or a few points (sweeps) show up.
+  bool markers = false;
 };
 
 /// Axes with numbered ticks, grid, legend and one colour per series.
 void render_line_plot(const LineFigure& figure, const FigureOptions& options,
                       const std::string& png_path);
+
+/// A matrix of values in [0, 1] drawn as coloured cells (viridis), e.g. the MAC matrix between
+/// the modes of two neighbouring sweep points: rows = modes of one point, columns = the other.
+/// Non-finite values are drawn gray; values outside [0, 1] are clamped.
+struct HeatMap {
+  std::string title;
+  std::string xlabel;  ///< e.g. "modes at point 4"
+  std::string ylabel;  ///< e.g. "modes at point 3"
+  long long rows = 0, cols = 0;
+  std::vector<double> values;  ///< row-major, values[r*cols + c], row 0 drawn at the top
+  /// 0-based (row, col) cells outlined, e.g. the chosen assignment; out-of-range cells are skipped.
+  std::vector<std::pair<long long, long long>> marked;
+};
+
+/// Where render_heat_map puts the cells of a rows-by-cols map: cell (r, c) covers
+/// [x + c·width/cols, x + (c+1)·width/cols) × [y + r·height/rows, y + (r+1)·height/rows).
+/// Cells are square-ish (aspect at most 3:2) and the area is centred in the space left by the
+/// title, tick labels and colour bar.
+PlotArea heat_map_plot_area(const FigureOptions& options, long long rows, long long cols);
+
+/// Title on top, cells with 1-based tick labels (thinned out on large maps), axis labels, a
+/// viridis colour bar 0..1 on the right and marked cells outlined in red on white.
+void render_heat_map(const HeatMap& map, const FigureOptions& options, const std::string& png_path);
 
 /// Values around a closed ring of n nodes: node 1 at angle 0, counter-clockwise.
 struct RingField {

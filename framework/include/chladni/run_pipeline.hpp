@@ -32,6 +32,12 @@ using FigureMaker = std::function<void(const RunData&, const std::string& dir)>;
 struct RunOptions {
   std::string out_dir;      ///< empty: solve only, write nothing
   FigureMaker figures;      ///< optional; called when scenario.output.figures != "none"
+  /// Writes more files into the result directory before it is committed (a sweep's mode
+  /// vectors); optional.
+  FigureMaker extra_outputs;
+  /// A backend kept from an earlier run (a sweep's worker), so it can reuse what does not change
+  /// between runs; nullptr: a new one from the registry.
+  SolverBackend* backend = nullptr;
 };
 
 struct RunOutcome {

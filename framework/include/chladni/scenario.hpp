@@ -8,6 +8,7 @@
 #include "chladni/node_selection.hpp"
 #include "chladni/parameter.hpp"
 #include "chladni/solver_backend.hpp"
+#include "chladni/sweep_spec.hpp"
 
 namespace chladni {
 
@@ -77,6 +78,7 @@ struct Scenario {
   SolverSpec solver;
   OutputSpec output;
   std::optional<DriveSpec> drive;  ///< `drive:`, used by `chladni drive`
+  std::optional<SweepSpec> sweep;  ///< `sweep:`, used by `chladni sweep`
 };
 
 }  // namespace chladni

@@ -22,6 +22,9 @@ struct SolverRequest {
   std::uint64_t seed = 1;        ///< seed of the start vector
   std::string start_vector = "random";  ///< "random" (seeded) or "ones" (MATLAB's default)
   double start_scale = 1.0;      ///< multiplies the start vector (the seed's Figure 16 experiment)
+  /// Modes of a nearby problem (the previous point of a sweep), unknowns × k; empty: none. The
+  /// start vector then leans towards them (make_start_vector), which saves Lanczos restarts.
+  Eigen::MatrixXd start_basis;
   ParamSet options;              ///< backend-specific options, validated against its schema
   /// Backend options from the command line, as tokens (e.g. "-eps_tol", "1e-12"); applied after
   /// `options`, so the command line wins. Backends without such options ignore them.
@@ -43,6 +46,9 @@ struct SolverResult {
   double shift = 0;             ///< the shift actually used
   double factorization_seconds = 0;
   double iteration_seconds = 0;
+  /// What the backend reused from its previous solve (e.g. "symbolic factorization"); empty:
+  /// nothing.
+  std::string reused;
 
   // Set by a backend that solved a distributed problem (see SolverBackend::owned_rows), where
   // this process's K and M hold only its own rows and `vectors` is filled on the first process
@@ -77,7 +83,10 @@ class SolverBackend {
   }
 };
 
-/// Creates a start vector of length n as the request describes (deterministic for a seed).
+/// Creates a start vector of length n as the request describes (deterministic for a seed). With
+/// a start_basis of n rows, it is the sum of the basis vectors (each scaled to unit length) plus
+/// the seeded random vector scaled to the same length: the random half keeps every eigenvector
+/// present, so a mode that the basis lacks (one entering from above) is still found.
 Eigen::VectorXd make_start_vector(Eigen::Index n, const SolverRequest& request);
 
 /// A shift strictly below the spectrum of a positive semi-definite pencil, so that K - σM is

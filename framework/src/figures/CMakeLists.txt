@@ -10,6 +10,7 @@ add_library(chladni_figures STATIC
   surface_figure.cpp
   line_figures.cpp
   ring_figure.cpp
+  heat_map.cpp
   animation_gif.cpp
   gallery_html.cpp)
 add_library(chladni::figures ALIAS chladni_figures)

@@ -53,13 +53,25 @@ Range data_range(const LineFigure& fig, bool x_axis) {
   return r;
 }
 
-// A log-y figure is drawn as a linear one of log10(y); non-positive values become gaps (NaN).
-LineFigure to_log_y(const LineFigure& fig) {
+double log10_or_gap(double v) { return v > 0.0 ? std::log10(v) : std::nan(""); }
+
+// A figure with log axes is drawn as a linear one of log10(x) and/or log10(y); non-positive
+// values become gaps (NaN), which the curve, label and spring code already skip.
+LineFigure to_log_axes(const LineFigure& fig) {
   LineFigure out = fig;
-  auto lg = [](double v) { return v > 0.0 ? std::log10(v) : std::nan(""); };
-  for (auto& sr : out.series)
-    for (double& v : sr.y) v = lg(v);
-  for (auto& l : out.labels) l.y = lg(l.y);
+  for (auto& sr : out.series) {
+    if (fig.log_x) std::transform(sr.x.begin(), sr.x.end(), sr.x.begin(), log10_or_gap);
+    if (fig.log_y) std::transform(sr.y.begin(), sr.y.end(), sr.y.begin(), log10_or_gap);
+    // A point left out at x <= 0 must not stretch the y range either.
+    for (std::size_t i = 0; fig.log_x && i < std::min(sr.x.size(), sr.y.size()); ++i)
+      if (std::isnan(sr.x[i])) sr.y[i] = std::nan("");
+  }
+  for (auto& l : out.labels) {
+    if (fig.log_x) l.x = log10_or_gap(l.x);
+    if (fig.log_y) l.y = log10_or_gap(l.y);
+  }
+  if (fig.log_x)
+    std::transform(out.marked_x.begin(), out.marked_x.end(), out.marked_x.begin(), log10_or_gap);
   return out;
 }
 
@@ -84,15 +96,15 @@ struct Axes {
   double py(double v) const { return a.y + a.height - (v - y.lo) / (y.hi - y.lo) * a.height; }
 };
 
-// Tick label of the y axis: the value, or 10^value on a log axis (at whole decades only).
-std::string y_tick_label(double t, bool log_y) {
-  if (!log_y) return fmt::format("{:g}", t);
+// Tick label: the value, or 10^value on a log axis (at whole decades only).
+std::string tick_label(double t, bool log) {
+  if (!log) return fmt::format("{:g}", t);
   return fmt::format("1e{:d}", static_cast<int>(std::lround(t)));
 }
 
-std::vector<double> y_ticks(Range r, bool log_y) {
+std::vector<double> axis_ticks(Range r, bool log) {
   std::vector<double> ticks = nice_ticks(r, 6);
-  if (!log_y) return ticks;
+  if (!log) return ticks;
   std::vector<double> decades;
   for (double t : ticks)
     if (std::abs(t - std::round(t)) < 1e-9) decades.push_back(std::round(t));
@@ -105,7 +117,7 @@ void draw_axes(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
   const double font = 11 * s + 2;
   cairo_save(cr);
   cairo_set_line_width(cr, 1.0);
-  for (double t : nice_ticks(ax.x, 6)) {
+  for (double t : axis_ticks(ax.x, fig.log_x)) {
     const double x = std::round(ax.px(t)) + 0.5;
     detail::set_colour(cr, kGrid);
     cairo_move_to(cr, x, ax.a.y);
@@ -115,10 +127,10 @@ void draw_axes(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
     cairo_move_to(cr, x, ax.a.y + ax.a.height);
     cairo_line_to(cr, x, ax.a.y + ax.a.height + 5 * s);
     cairo_stroke(cr);
-    detail::draw_text(cr, fmt::format("{:g}", t), x, ax.a.y + ax.a.height + 9 * s, font, 0.5, 0.0,
+    detail::draw_text(cr, tick_label(t, fig.log_x), x, ax.a.y + ax.a.height + 9 * s, font, 0.5, 0.0,
                       kInk);
   }
-  for (double t : y_ticks(ax.y, fig.log_y)) {
+  for (double t : axis_ticks(ax.y, fig.log_y)) {
     const double y = std::round(ax.py(t)) + 0.5;
     detail::set_colour(cr, t == 0.0 && !fig.log_y ? Rgb{0.70, 0.70, 0.73} : kGrid);
     cairo_move_to(cr, ax.a.x, y);
@@ -128,7 +140,7 @@ void draw_axes(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
     cairo_move_to(cr, ax.a.x - 5 * s, y);
     cairo_line_to(cr, ax.a.x, y);
     cairo_stroke(cr);
-    detail::draw_text(cr, y_tick_label(t, fig.log_y), ax.a.x - 8 * s, y, font, 1.0, 0.5, kInk);
+    detail::draw_text(cr, tick_label(t, fig.log_y), ax.a.x - 8 * s, y, font, 1.0, 0.5, kInk);
   }
   detail::set_colour(cr, kInk);
   cairo_rectangle(cr, ax.a.x - 0.5, ax.a.y - 0.5, ax.a.width + 1.0, ax.a.height + 1.0);
@@ -142,28 +154,36 @@ void draw_axes(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
   cairo_restore(cr);
 }
 
-void draw_series(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
-  cairo_save(cr);
-  cairo_rectangle(cr, ax.a.x, ax.a.y, ax.a.width, ax.a.height);
-  cairo_clip(cr);
-  cairo_set_line_width(cr, std::max(1.2, 2.0 * s));
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (std::size_t k = 0; k < fig.series.size(); ++k) {
-    const auto& sr = fig.series[k];
-    const std::size_t n = std::min(sr.x.size(), sr.y.size());
-    bool pen_down = false;  // NaN breaks the line instead of drawing to (0, 0)
-    cairo_new_path(cr);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(sr.x[i]) || !std::isfinite(sr.y[i])) {
-        pen_down = false;
-        continue;
-      }
-      (pen_down ? cairo_line_to : cairo_move_to)(cr, ax.px(sr.x[i]), ax.py(sr.y[i]));
-      pen_down = true;
+void draw_curve(cairo_t* cr, const Axes& ax, const LineSeries& sr) {
+  const std::size_t n = std::min(sr.x.size(), sr.y.size());
+  bool pen_down = false;  // NaN breaks the line instead of drawing to (0, 0)
+  cairo_new_path(cr);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(sr.x[i]) || !std::isfinite(sr.y[i])) {
+      pen_down = false;
+      continue;
     }
-    detail::set_colour(cr, kSeries[k % kSeries.size()]);
-    cairo_stroke(cr);
+    (pen_down ? cairo_line_to : cairo_move_to)(cr, ax.px(sr.x[i]), ax.py(sr.y[i]));
+    pen_down = true;
   }
+  cairo_stroke(cr);
+}
+
+double marker_radius(double s) { return std::max(2.5, 3.5 * s); }
+
+// One filled path of dots: a curve of a single point has no line to stroke at all.
+void draw_points(cairo_t* cr, const Axes& ax, const LineSeries& sr, double s) {
+  const std::size_t n = std::min(sr.x.size(), sr.y.size());
+  cairo_new_path(cr);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(sr.x[i]) || !std::isfinite(sr.y[i])) continue;
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, ax.px(sr.x[i]), ax.py(sr.y[i]), marker_radius(s), 0, 2 * M_PI);
+  }
+  cairo_fill(cr);
+}
+
+void draw_springs(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
   const double y0 = ax.y.lo <= 0.0 && 0.0 <= ax.y.hi ? ax.py(0.0) : ax.a.y + ax.a.height;
   for (double x : fig.marked_x) {
     if (!std::isfinite(x) || x < ax.x.lo || x > ax.x.hi) continue;
@@ -178,6 +198,20 @@ void draw_series(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
     cairo_set_dash(cr, nullptr, 0, 0.0);
     detail::draw_spring_marker(cr, X, y0, s);
   }
+}
+
+void draw_series(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
+  cairo_save(cr);
+  cairo_rectangle(cr, ax.a.x, ax.a.y, ax.a.width, ax.a.height);
+  cairo_clip(cr);
+  cairo_set_line_width(cr, std::max(1.2, 2.0 * s));
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (std::size_t k = 0; k < fig.series.size(); ++k) {
+    detail::set_colour(cr, kSeries[k % kSeries.size()]);
+    draw_curve(cr, ax, fig.series[k]);
+    if (fig.markers) draw_points(cr, ax, fig.series[k], s);
+  }
+  draw_springs(cr, ax, fig, s);
   cairo_restore(cr);
 }
 
@@ -227,6 +261,10 @@ void draw_legend(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
       cairo_move_to(cr, x + 8 * s, cy);
       cairo_line_to(cr, x + 8 * s + swatch, cy);
       cairo_stroke(cr);
+      if (fig.markers) {
+        cairo_arc(cr, x + 8 * s + swatch / 2, cy, marker_radius(s), 0, 2 * M_PI);
+        cairo_fill(cr);
+      }
     } else {
       detail::draw_spring_marker(cr, x + 8 * s + swatch / 2, cy, s);
     }
@@ -240,7 +278,8 @@ void draw_legend(cairo_t* cr, const Axes& ax, const LineFigure& fig, double s) {
 
 void render_line_plot(const LineFigure& linear_or_log, const FigureOptions& options,
                       const std::string& png_path) {
-  const LineFigure figure = linear_or_log.log_y ? to_log_y(linear_or_log) : linear_or_log;
+  const LineFigure figure =
+      linear_or_log.log_x || linear_or_log.log_y ? to_log_axes(linear_or_log) : linear_or_log;
   Canvas canvas(options.width, options.height);
   cairo_t* cr = canvas.cr();
   const double s = detail::layout_scale(options.width, options.height);
@@ -248,7 +287,9 @@ void render_line_plot(const LineFigure& linear_or_log, const FigureOptions& opti
   const int left = static_cast<int>(78 * s), top = static_cast<int>(56 * s);
   const PlotArea a{left, top, options.width - left - static_cast<int>(24 * s),
                    options.height - top - static_cast<int>(66 * s)};
-  const Axes ax{a, widen(data_range(figure, true), 0.0), widen(data_range(figure, false), 0.08)};
+  // Markers at the ends of the x range would be cut in half by the frame without some padding.
+  const double x_pad = figure.markers ? 0.04 : 0.0;
+  const Axes ax{a, widen(data_range(figure, true), x_pad), widen(data_range(figure, false), 0.08)};
   draw_axes(cr, ax, figure, s);
   draw_series(cr, ax, figure, s);
   draw_labels(cr, ax, figure, s);

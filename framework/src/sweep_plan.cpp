@@ -1,0 +1,99 @@
+#include "chladni/sweep_plan.hpp"
+
+#include <fmt/format.h>
+
+#include <map>
+
+namespace chladni {
+namespace {
+
+/// Diagnostics from many points are mostly the same mistake; show this many points in full.
+constexpr std::size_t kPointsReported = 5;
+
+std::string fnv1a_hex(const std::string& bytes) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ULL;
+  return fmt::format("{:016x}", h);
+}
+
+// Everything a point's result depends on; the output settings too, since they decide which
+// files the point directory holds.
+std::string point_key(const Scenario& sc) {
+  std::string text = fmt::format("chladni {}\n{}\n", CHLADNI_VERSION, sc.content_hash);
+  for (const auto& p : sc.parameters) text += fmt::format("{}={}\n", p.name, exact_text(p.value));
+  const auto& s = sc.solver;
+  text += fmt::format("{} {} {} {} {} {} {}\n", s.backend, s.request.modes,
+                      exact_text(s.request.tolerance), s.request.max_iterations, s.request.seed,
+                      s.basis, s.request.start_vector);
+  for (const auto& [k, v] : s.request.options.as_strings()) text += fmt::format("{}={}\n", k, v);
+  text += fmt::format("{} {} {} {}\n", sc.output.figures, sc.output.figure_size, sc.output.vtk,
+                      sc.output.mode_csv);
+  return fnv1a_hex(text);
+}
+
+SweepSpec choose_spec(const Scenario& base, const std::vector<SweepAxis>& over,
+                      std::optional<SweepCombine> combine) {
+  SweepSpec spec = base.sweep.value_or(SweepSpec{});
+  if (!base.sweep) spec.mark = SourceMark{base.file, 0, 0};
+  if (!over.empty()) spec.axes = over;  // the command line replaces the file's axes
+  if (combine) spec.combine = *combine;
+  return spec;
+}
+
+void report_point(DiagnosticList& out, const SweepSpec& spec, const SweepPoint& p,
+                  const InputError& e) {
+  for (auto d : e.diagnostics().items()) {
+    d.message = fmt::format("at sweep point {} ({}): {}", p.index + 1, point_label(spec, p.values),
+                            d.message);
+    out.add(std::move(d));
+  }
+}
+
+}  // namespace
+
+std::string exact_text(double value) { return fmt::format("{}", value); }
+
+std::string point_label(const SweepSpec& spec, const std::vector<double>& values) {
+  std::string label;
+  for (std::size_t a = 0; a < spec.axes.size(); ++a)
+    label += fmt::format("{}{}={}", a ? ", " : "", spec.axes[a].name, exact_text(values[a]));
+  return label;
+}
+
+SweepPlan plan_sweep(const std::string& scenario_file, const Registry& registry,
+                     const LoadOptions& options, const std::vector<SweepAxis>& over,
+                     std::optional<SweepCombine> combine,
+                     const std::function<void(Scenario&)>& adjust) {
+  const Scenario base = load_scenario(scenario_file, registry, options);
+  SweepPlan plan{choose_spec(base, over, combine), {}, scenario_file, base.name};
+  DiagnosticList problems;
+  std::vector<std::string> declared;
+  for (const auto& p : base.parameters) declared.push_back(p.name);
+  check_sweep_parameters(plan.spec, declared, problems);
+  validate_sweep(plan.spec, kMaxSweepPoints, problems);
+  if (!problems.empty()) throw InputError(problems);
+
+  std::size_t failing = 0;
+  for (const SweepPoint& p : expand_sweep(plan.spec)) {
+    LoadOptions point_options = options;
+    for (std::size_t a = 0; a < plan.spec.axes.size(); ++a)
+      point_options.set.emplace_back(plan.spec.axes[a].name, exact_text(p.values[a]));
+    try {
+      Scenario sc = load_scenario(scenario_file, registry, point_options);
+      if (adjust) adjust(sc);
+      const std::string key = point_key(sc);
+      plan.points.push_back({p, std::move(sc), key, fmt::format("points/point_{:04}", p.index + 1),
+                             point_label(plan.spec, p.values)});
+    } catch (const InputError& e) {
+      if (++failing <= kPointsReported) report_point(problems, plan.spec, p, e);
+    }
+  }
+  if (failing > kPointsReported)
+    problems.error(plan.spec.mark, "sweep",
+                   fmt::format("... and {} more points fail the same way or another",
+                               failing - kPointsReported));
+  if (!problems.empty()) throw InputError(problems);
+  return plan;
+}
+
+}  // namespace chladni
