@@ -31,6 +31,17 @@ if(CHLADNI_WITH_SLEPC)
   endif()
 endif()
 
+# A sweep under mpirun: the points are spread over 2 processes and the table equals the serial one.
+find_package(Python3 COMPONENTS Interpreter)
+if(CHLADNI_WITH_MPI AND Python3_Interpreter_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME sweep_mpirun_np2
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/compare_mpi_sweep.py
+      ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:chladni>
+      ${PROJECT_SOURCE_DIR}/scenarios/seed/membrane_fixed_50.yaml
+      ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpirun 2)
+  set_tests_properties(sweep_mpirun_np2 PROPERTIES TIMEOUT 300)
+endif()
+
 # Fixture plugins for test_plugins.cpp, built with chladni_add_plugin like any user's plugin: one
 # that works and one for each way loading can fail.
 set(CHLADNI_FIXTURE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins)

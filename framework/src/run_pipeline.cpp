@@ -153,7 +153,7 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
   out.unknowns = system.problem.unknowns();
   out.nodes = static_cast<long long>(model.nodes.size());
   out.nonzeros = system.problem.K.nonZeros();
-  if (!system.owned_rows && launcher_rank() > 0) {
+  if (!system.owned_rows && launcher_rank() > 0 && !options.solve_alone) {
     // Every process of `mpirun -np N` runs this; a serial backend would solve N times and race
     // to write one directory, so only rank 0 does the work.
     fmt::print(log, "{}: backend '{}' is not distributed; rank {} leaves the solve to rank 0\n",

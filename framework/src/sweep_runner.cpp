@@ -76,6 +76,7 @@ PointRun run_point(const SweepPlan& plan, const SweepPlanPoint& p, const Registr
     run.out_dir = (fs::path(options.out_dir) / p.dir).string();
     run.figures = options.figures;
     run.extra_outputs = point_files(p, plan.spec);
+    run.solve_alone = true;
     if (options.reuse) {
       if (!worker.backend) worker.backend = registry.backend(scenario.solver.backend).factory();
       run.backend = worker.backend.get();

@@ -38,6 +38,9 @@ struct RunOptions {
   /// A backend kept from an earlier run (a sweep's worker), so it can reuse what does not change
   /// between runs; nullptr: a new one from the registry.
   SolverBackend* backend = nullptr;
+  /// This process solves on its own even when an MPI launcher started several (a sweep spreads
+  /// its points over them); false: a serial backend is left to the first process.
+  bool solve_alone = false;
 };
 
 struct RunOutcome {
