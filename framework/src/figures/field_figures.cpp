@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "figure_internal.hpp"
 
@@ -28,8 +29,30 @@ double node_y(const PlotArea& a, long long ny, double j) {
   return a.y + a.height - (j - 1.0) / span(ny) * a.height;
 }
 
+// Where a pixel column (or row) falls between lattice nodes: the lower node and the fraction
+// towards the next, computed once per column and row instead of once per pixel.
+struct Stop {
+  long long lower;
+  double fraction;
+};
+
+std::vector<Stop> stops(int pixels, long long nodes, bool upward) {
+  std::vector<Stop> out(static_cast<std::size_t>(pixels));
+  const double top = static_cast<double>(nodes - 1);
+  const long long last = std::max(0LL, nodes - 2);
+  for (int p = 0; p < pixels; ++p) {
+    const double pos = upward ? (pixels - p - 0.5) / pixels * top : (p + 0.5) / pixels * top;
+    const double c = std::clamp(pos, 0.0, top);  // as sample_bilinear does
+    const long long lower = std::min(static_cast<long long>(c), last);
+    out[static_cast<std::size_t>(p)] = {lower, c - static_cast<double>(lower)};
+  }
+  return out;
+}
+
 // Fills the plot area pixel by pixel: colour(|u|/max|u|, u) for the bilinear value at each pixel
 // centre. Per-pixel evaluation (not a scaled bitmap) keeps nodal lines exactly where they are.
+// The arithmetic is detail::sample_bilinear's, unrolled over rows and columns (this loop is
+// most of a figure's drawing time).
 template <class ColourOf>
 void paint_field(cairo_t* cr, const LatticeField& f, const PlotArea& a, ColourOf colour_of) {
   cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, a.width, a.height);
@@ -37,14 +60,20 @@ void paint_field(cairo_t* cr, const LatticeField& f, const PlotArea& a, ColourOf
   const int stride = cairo_image_surface_get_stride(img);
   const double m = detail::max_abs(f.values);
   const double inv = m > 0.0 ? 1.0 / m : 0.0;  // an all-zero field is "still" everywhere
+  const std::vector<Stop> columns = stops(a.width, f.nx, false), rows = stops(a.height, f.ny, true);
+  auto byte = [](double v) { return static_cast<std::uint32_t>(255.0 * v + 0.5); };  // v ∈ [0, 1]
   for (int r = 0; r < a.height; ++r) {
-    const double t = (a.height - r - 0.5) / a.height * static_cast<double>(f.ny - 1);
+    const Stop t = rows[static_cast<std::size_t>(r)];
+    const double* low = f.values.data() + t.lower * f.nx;
+    const double* high = f.values.data() + std::min(t.lower + 1, f.ny - 1) * f.nx;
     auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(r) * stride);
     for (int c = 0; c < a.width; ++c) {
-      const double s = (c + 0.5) / a.width * static_cast<double>(f.nx - 1);
-      const double u = detail::sample_bilinear(f, s, t) * inv;
-      const Rgb col = colour_of(std::isfinite(u) ? std::abs(u) : 0.0);
-      auto byte = [](double v) { return static_cast<std::uint32_t>(std::lround(255.0 * v)); };
+      const Stop s = columns[static_cast<std::size_t>(c)];
+      const long long i1 = std::min(s.lower + 1, f.nx - 1);
+      const double bottom = (1.0 - s.fraction) * low[s.lower] + s.fraction * low[i1];
+      const double top = (1.0 - s.fraction) * high[s.lower] + s.fraction * high[i1];
+      const double u = ((1.0 - t.fraction) * bottom + t.fraction * top) * inv;
+      const Rgb col = colour_of(std::isfinite(u) ? std::min(std::abs(u), 1.0) : 0.0);
       row[c] = (byte(col.r) << 16) | (byte(col.g) << 8) | byte(col.b);
     }
   }
