@@ -145,7 +145,8 @@ TEST_CASE("every way a plugin can fail to load is a clear error naming the file"
   }
   SECTION("a plugin that registers nothing") {
     CHECK(load_error(fixture("registers_nothing")) ==
-          "plugin '" + fixture("registers_nothing") + "' registered no component or backend");
+          "plugin '" + fixture("registers_nothing") +
+              "' registered no component, backend or output writer");
   }
   SECTION("a duplicate component name names both origins; the plugin's other entry is not added") {
     CHECK(load_error(fixture("duplicate")) ==
@@ -261,4 +262,51 @@ TEST_CASE("chladni list and run with plugins from the environment and the scenar
   CHECK(ran.code == 0);
   CHECK_THAT(ran.output, Catch::Contains("2.25"));
   CHECK(fs::exists(dir / "out" / "eigenvalues.csv"));
+}
+
+TEST_CASE("a plugin's output writer runs in the result directory; summary.json names origins",
+          "[plugins]") {
+  Registry r = builtins();
+  PluginLoader loader;
+  loader.load(fixture("good"), r);
+  REQUIRE(r.find_writer("fixture_eigenvalue_list"));
+  CHECK(r.find_writer("fixture_eigenvalue_list")->origin == fixture("good"));
+  CHECK(loader.loaded()[0].writers == 1);
+  const fs::path dir = scratch_dir("writer");
+  const Scenario sc =
+      load_scenario_text(std::string(kSpringScenario) +
+                             "output:\n  figures: none\n  writers:\n    - fixture_eigenvalue_list\n"
+                             "    - {type: fixture_eigenvalue_list, file: two.txt, count: 2}\n",
+                         "t.yaml", r);
+  RunOptions opts;
+  opts.out_dir = (dir / "out").string();
+  std::ostringstream log;
+  const RunOutcome out = run_scenario(sc, r, opts, log);
+  REQUIRE(out.written);
+  std::ifstream lowest(dir / "out" / "lowest.txt"), two(dir / "out" / "two.txt");
+  int lines = 0;
+  for (double v; lowest >> v; ++lines) CHECK(v == Approx(9.0 / 4.0).epsilon(1e-12));
+  CHECK(lines == 3);
+  lines = 0;
+  for (double v; two >> v;) ++lines;
+  CHECK(lines == 2);
+  std::stringstream summary;
+  summary << std::ifstream(dir / "out" / "summary.json").rdbuf();
+  CHECK_THAT(summary.str(),
+             Catch::Contains("\"component fixture_ground_springs\": \"" + fixture("good") + "\""));
+  CHECK_THAT(summary.str(), Catch::Contains("\"files\": [\n        \"two.txt\""));
+
+  SECTION("an unknown writer is an input error with a did-you-mean") {
+    try {
+      load_scenario_text(
+          std::string(kSpringScenario) + "output: {writers: [fixture_eigenvalue_lst]}\n", "t.yaml",
+          r);
+      FAIL("no error");
+    } catch (const InputError& e) {
+      CHECK_THAT(e.diagnostics().format(),
+                 Catch::Contains("output.writers[0]: unknown output writer "
+                                 "'fixture_eigenvalue_lst'; did you mean "
+                                 "'fixture_eigenvalue_list'?"));
+    }
+  }
 }

@@ -165,6 +165,12 @@ TEST_CASE("bad sweep specifications are refused before anything runs", "[sweep][
              Contains("components[0].Fs: at sweep point 2 (Fs=-1): must be > 0"));
   CHECK_THAT(plan({"Fs=1,2", "Fs=3"}), Contains("'Fs' is swept twice"));
   CHECK_THAT(plan({}), Contains("nothing to sweep"));
+  CHECK_THAT(errors_of([&] {
+               LoadOptions set;
+               set.set = {{"Fs", "3"}};
+               plan_sweep(base, builtin_registry(), set, {parse_over_option("Fs=1,2")});
+             }),
+             Contains("--set Fs: 'Fs' is swept, so --set Fs=3 would be ignored"));
   // In the file: an empty list, a bad range and an unknown key, all at once, with lines.
   const std::string file = write_file(dir / "s.yaml", std::string(kTwoStrings) + R"(sweep:
   over:
@@ -265,11 +271,17 @@ TEST_CASE("resume: only missing or stale points are computed again", "[sweep][re
     CHECK(again.tracks.rows[k].track == first.tracks.rows[k].track);
   }
   CHECK(!fs::exists(dir / "out/points/.point_0005.tmp-999999999"));
-  // A change that is not swept (the masses) makes every stored point stale.
-  LoadOptions heavier;
-  heavier.set = {{"T", "1"}};
-  const std::string heavy = write_file(dir / "two.yaml", std::string(kTwoStrings) + "# edited\n");
-  const SweepPlan edited = plan_sweep(heavy, builtin_registry(), {}, over);
+  // A comment or a longer sweep: section changes no stored result.
+  const std::string commented = write_file(
+      dir / "two.yaml", std::string(kTwoStrings) + "# a comment\nsweep: {over: {T: [9]}}\n");
+  CHECK(
+      run_plan(plan_sweep(commented, builtin_registry(), {}, over), dir / "out", 2).run.computed ==
+      0);
+  // A change that is not swept (string b's masses) makes every stored point stale.
+  std::string heavier = kTwoStrings;
+  heavier.replace(heavier.find("Fs: $T, m: 1"), 12, "Fs: $T, m: 2");
+  const SweepPlan edited =
+      plan_sweep(write_file(dir / "two.yaml", heavier), builtin_registry(), {}, over);
   CHECK(run_plan(edited, dir / "out", 2).run.computed == 6);
 }
 

@@ -76,8 +76,10 @@ int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args) 
     if (!args.quiet) print_table(out);
     print_times(out);
     if (out.modal.cluster_cut)
-      fmt::print("note: the last cluster may continue beyond mode {}; ask for more modes to see "
-                 "its full multiplicity\n", out.modal.modes.size());
+      fmt::print(
+          "note: the last cluster may continue beyond mode {}; ask for more modes to see "
+          "its full multiplicity\n",
+          out.modal.modes.size());
     if (out.written) fmt::print("results: {}\n", opts.out_dir);
     if (out.modal.solver.status == SolveStatus::Failed) {
       fmt::print(stderr, "chladni: the solve failed: {}; nothing was written\n",
@@ -85,7 +87,8 @@ int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args) 
       return kNotConverged;
     }
     if (!out.converged) {
-      fmt::print(stderr, "chladni: the solver did not converge: {}; {} (results are marked "
+      fmt::print(stderr,
+                 "chladni: the solver did not converge: {}; {} (results are marked "
                  "'not_converged' in {}/summary.json)\n",
                  out.modal.solver.message, residual_summary(out.modal), opts.out_dir);
       return kNotConverged;
@@ -135,29 +138,36 @@ namespace {
 nlohmann::json schema_json(const ParamSchema& schema) {
   nlohmann::json params = nlohmann::json::array();
   for (const auto& p : schema.specs())
-    params.push_back({{"name", p.name}, {"type", std::string(type_name(p.type))},
+    params.push_back({{"name", p.name},
+                      {"type", std::string(type_name(p.type))},
                       {"required", p.required},
                       {"default", p.default_value ? format_value(*p.default_value) : ""},
-                      {"range", p.range_text()}, {"doc", p.doc}});
+                      {"range", p.range_text()},
+                      {"doc", p.doc}});
   return params;
 }
 
 void print_schema(const ParamSchema& schema) {
   for (const auto& p : schema.specs()) {
     const std::string def = p.default_value ? "default " + format_value(*p.default_value)
-                            : p.required   ? "required"
-                                           : "optional";
+                            : p.required    ? "required"
+                                            : "optional";
     const std::string range = p.range_text();
     fmt::print("    {:<14} {:<9} {:<22} {:<18} {}\n", p.name, type_name(p.type), def, range, p.doc);
   }
-  if (schema.allows_extra_keys()) fmt::print("    (other keys are passed through to the backend)\n");
+  if (schema.allows_extra_keys())
+    fmt::print("    (other keys are passed through to the backend)\n");
 }
 
 nlohmann::json plugins_json(const PluginLoader& plugins) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& p : plugins.loaded())
-    list.push_back({{"file", p.file}, {"name", p.name}, {"version", p.version},
-                    {"components", p.components}, {"backends", p.backends}});
+    list.push_back({{"file", p.file},
+                    {"name", p.name},
+                    {"version", p.version},
+                    {"components", p.components},
+                    {"backends", p.backends},
+                    {"writers", p.writers}});
   return list;
 }
 
@@ -165,22 +175,33 @@ void print_plugins(const PluginLoader& plugins) {
   if (plugins.loaded().empty()) return;
   fmt::print("\nPlugins:\n");
   for (const auto& p : plugins.loaded())
-    fmt::print("  {} {} [{}]: {} component(s), {} backend(s)\n", p.name, p.version, p.file,
-               p.components, p.backends);
+    fmt::print("  {} {} [{}]: {} component(s), {} backend(s), {} output writer(s)\n", p.name,
+               p.version, p.file, p.components, p.backends, p.writers);
 }
 
 }  // namespace
 
 int list_command(const Registry& registry, const PluginLoader& plugins, bool json) {
   if (json) {
-    nlohmann::json out{{"components", nlohmann::json::array()}, {"backends", nlohmann::json::array()},
+    nlohmann::json out{{"components", nlohmann::json::array()},
+                       {"backends", nlohmann::json::array()},
+                       {"writers", nlohmann::json::array()},
                        {"plugins", plugins_json(plugins)}};
     for (const auto& c : registry.components())
-      out["components"].push_back({{"name", c.name}, {"description", c.description},
-                                   {"origin", c.origin}, {"parameters", schema_json(c.schema)}});
+      out["components"].push_back({{"name", c.name},
+                                   {"description", c.description},
+                                   {"origin", c.origin},
+                                   {"parameters", schema_json(c.schema)}});
     for (const auto& b : registry.backends())
-      out["backends"].push_back({{"name", b.name}, {"description", b.description},
-                                 {"origin", b.origin}, {"options", schema_json(b.schema)}});
+      out["backends"].push_back({{"name", b.name},
+                                 {"description", b.description},
+                                 {"origin", b.origin},
+                                 {"options", schema_json(b.schema)}});
+    for (const auto& w : registry.writers())
+      out["writers"].push_back({{"name", w.name},
+                                {"description", w.description},
+                                {"origin", w.origin},
+                                {"parameters", schema_json(w.schema)}});
     fmt::print("{}\n", out.dump(2));
     return kOk;
   }
@@ -194,6 +215,13 @@ int list_command(const Registry& registry, const PluginLoader& plugins, bool jso
     fmt::print("  {} [{}]{}\n    {}\n", b.name, b.origin, b.name == "eigen" ? " (default)" : "",
                b.description);
     print_schema(b.schema);
+  }
+  if (!registry.writers().empty()) {
+    fmt::print("\nOutput writers (output.writers):\n");
+    for (const auto& w : registry.writers()) {
+      fmt::print("  {} [{}]\n    {}\n", w.name, w.origin, w.description);
+      print_schema(w.schema);
+    }
   }
   print_plugins(plugins);
   return kOk;

@@ -1,7 +1,7 @@
 // chladni: vibration modes and Chladni figures of fabric, wire, beams and springs.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdlib>
 
 #include "backend_arguments.hpp"
@@ -61,7 +61,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"none", "chladni", "all"}));
   run_cmd->add_option("--figure-size", run.figure_size, "Figure size in pixels")
       ->check(CLI::Range(64, 4096));
-  run_cmd->add_option("--animate", run.animate, "Also animate these modes superposed, e.g. --animate 2,3")
+  run_cmd
+      ->add_option("--animate", run.animate,
+                   "Also animate these modes superposed, e.g. --animate 2,3")
       ->delimiter(',');
   run_cmd->add_flag("--quiet,-q", run.quiet, "Do not print the table of modes");
 
@@ -106,9 +108,12 @@ int main(int argc, char** argv) {
                         "log:FROM:TO:COUNT (repeatable; replaces the scenario's sweep.over)");
   sweep_cmd->add_option("--combine", sweep.combine, "grid (every combination) or zip")
       ->check(CLI::IsMember({"grid", "zip"}));
-  sweep_cmd->add_option("--out", sweep.out, "Output directory (default: out/<scenario name>_sweep)");
-  sweep_cmd->add_option("--jobs,-j", sweep.jobs, "Points solved at once on this process "
-                        "(default: the cores, divided among MPI processes)")
+  sweep_cmd->add_option("--out", sweep.out,
+                        "Output directory (default: out/<scenario name>_sweep)");
+  sweep_cmd
+      ->add_option("--jobs,-j", sweep.jobs,
+                   "Points solved at once on this process "
+                   "(default: the cores, divided among MPI processes)")
       ->check(CLI::Range(1, 256));
   sweep_cmd->add_option("--figures", sweep.figures, "Figures of each point: none, chladni or all")
       ->check(CLI::IsMember({"none", "chladni", "all"}));

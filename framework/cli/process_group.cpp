@@ -27,8 +27,11 @@ SweepProcesses::SweepProcesses() {
   if (launcher_size() <= 1) return;
 #ifdef CHLADNI_WITH_MPI
   int provided = 0;
+  // Worker threads solve points, but only the main thread calls MPI.
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
   mpi_ = true;
+  if (provided < MPI_THREAD_FUNNELED)
+    throw std::runtime_error("the MPI library does not support threads (MPI_THREAD_FUNNELED)");
   MPI_Comm_rank(MPI_COMM_WORLD, &group_.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &group_.size);
   group_.sum_all = [](long long v) {

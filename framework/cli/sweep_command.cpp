@@ -50,7 +50,7 @@ void refuse_distributed_backend(const SweepPlan& plan, const Registry& registry,
                                 const ProcessGroup& group) {
   if (group.size <= 1 || plan.points.empty()) return;
   const std::string& name = plan.points.front().scenario.solver.backend;
-  if (registry.backend(name).factory()->owned_rows(1000))
+  if (registry.backend(name).distributed)
     throw InputError(kCommandLine, "--backend",
                      fmt::format("backend '{}' spreads each solve over the MPI processes, but "
                                  "`mpirun chladni sweep` spreads the points over them; use a "
@@ -106,6 +106,15 @@ int run(Registry& registry, PluginLoader& plugins, const SweepArgs& args, SweepP
   options.out_dir = out;
   options.figures = make_figure_maker();
   options.jobs = args.jobs.value_or(default_jobs(group));
+  const BackendEntry& backend = registry.backend(plan.points.front().scenario.solver.backend);
+  if (!backend.thread_safe && options.jobs > 1) {
+    if (group.rank == 0)
+      fmt::print(stderr,
+                 "note: backend '{}' cannot solve in several threads at once; the points "
+                 "run one at a time (use mpirun to spread them over processes)\n",
+                 backend.name);
+    options.jobs = 1;
+  }
   options.reuse = !args.no_reuse;
   options.group = group;
   options.progress = args.quiet ? nullptr : &std::cerr;

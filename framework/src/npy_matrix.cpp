@@ -45,6 +45,7 @@ Eigen::MatrixXd read_npy(const std::string& path) {
   if (!in || std::string(magic, 6) != std::string(kMagic, 6) || magic[6] != 1)
     throw bad(path, "not a version-1 .npy file");
   const int lo = in.get(), hi = in.get();
+  if (!in) throw bad(path, "is shorter than its header says (an interrupted write?)");
   std::string header(static_cast<std::size_t>(lo | (hi << 8)), '\0');
   in.read(header.data(), static_cast<std::streamsize>(header.size()));
   std::smatch m;

@@ -72,8 +72,8 @@ Registry register_into_scratch(const chladni_plugin_info& info, const std::strin
   } catch (...) {
     fail(file, "failed while registering: an exception that is not a std::exception");
   }
-  if (scratch.components().empty() && scratch.backends().empty())
-    fail(file, "registered no component or backend");
+  if (scratch.components().empty() && scratch.backends().empty() && scratch.writers().empty())
+    fail(file, "registered no component, backend or output writer");
   return scratch;
 }
 
@@ -123,7 +123,8 @@ void PluginLoader::load(const std::string& file, Registry& registry) {
   const chladni_plugin_info& info = plugin_info(handle, file);
   Registry scratch = register_into_scratch(info, file);
   LoadedPlugin record{file, text_or(info.name, "(unnamed)"), text_or(info.version, ""),
-                      scratch.components().size(), scratch.backends().size()};
+                      scratch.components().size(), scratch.backends().size(),
+                      scratch.writers().size()};
   try {
     registry.merge(std::move(scratch));
   } catch (const RegistryError& e) {

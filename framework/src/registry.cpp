@@ -46,13 +46,28 @@ void Registry::add_backend(BackendEntry entry) {
   add_entry(backends_, std::move(entry), "backend", origin_);
 }
 
+void Registry::add_writer(WriterEntry entry) {
+  add_entry(writers_, std::move(entry), "output writer", origin_);
+}
+
 void Registry::merge(Registry other) {
   // Check everything first: all or nothing.
   for (const auto& e : other.components_) check_new(components_, e, "component");
   for (const auto& e : other.backends_) check_new(backends_, e, "backend");
+  for (const auto& e : other.writers_) check_new(writers_, e, "output writer");
   for (auto& e : other.components_) components_.push_back(std::move(e));
   for (auto& e : other.backends_) backends_.push_back(std::move(e));
+  for (auto& e : other.writers_) writers_.push_back(std::move(e));
 }
+
+const WriterEntry* Registry::find_writer(std::string_view name) const {
+  return find_entry(writers_, name);
+}
+const WriterEntry& Registry::writer(std::string_view name) const {
+  if (const auto* e = find_writer(name)) return *e;
+  throw RegistryError(unknown_name_message("output writer", name, writer_names()));
+}
+std::vector<std::string> Registry::writer_names() const { return entry_names(writers_); }
 
 const ComponentEntry* Registry::find_component(std::string_view name) const {
   return find_entry(components_, name);

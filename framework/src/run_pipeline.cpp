@@ -24,11 +24,22 @@ double since(Clock::time_point t) {
 
 std::string status_name(SolveStatus s) {
   switch (s) {
-    case SolveStatus::Converged: return "converged";
-    case SolveStatus::NotConverged: return "not_converged";
-    case SolveStatus::Failed: return "failed";
+    case SolveStatus::Converged:
+      return "converged";
+    case SolveStatus::NotConverged:
+      return "not_converged";
+    case SolveStatus::Failed:
+      return "failed";
   }
   return "?";
+}
+
+nlohmann::json writers_json(const RunOutcome& out) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& [type, files] : out.writer_files)
+    list.push_back(
+        {{"type", type}, {"origin", out.origins.at("writer " + type)}, {"files", files}});
+  return list;
 }
 
 nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
@@ -46,45 +57,86 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
   for (std::size_t k = 0; k < m.modes.size(); ++k) {
     const ModeInfo& i = m.modes[k];
     max_res = std::max(max_res, i.residual);
-    modes.push_back({{"mode", k + 1}, {"eigenvalue", i.eigenvalue}, {"frequency_hz", i.frequency_hz},
-                     {"cluster", i.cluster}, {"multiplicity", i.multiplicity},
-                     {"residual", i.residual}, {"zero_mode", i.zero_mode},
+    modes.push_back({{"mode", k + 1},
+                     {"eigenvalue", i.eigenvalue},
+                     {"frequency_hz", i.frequency_hz},
+                     {"cluster", i.cluster},
+                     {"multiplicity", i.multiplicity},
+                     {"residual", i.residual},
+                     {"zero_mode", i.zero_mode},
                      {"symmetry", i.symmetry}});
   }
   const auto& t = out.times;
-  return json{
-      {"chladni_version", CHLADNI_VERSION},
-      {"scenario", {{"file", sc.file}, {"name", sc.name}, {"description", sc.description},
-                    {"content_hash", sc.content_hash}}},
-      {"parameters", params},
-      {"overridden_parameters", overridden},
-      {"backend", sc.solver.backend},
-      {"backend_options", options},
-      {"unknowns", out.unknowns},
-      {"nodes", out.nodes},
-      {"stiffness_nonzeros", out.nonzeros},
-      {"modes_requested", sc.solver.request.modes},
-      {"times_seconds", {{"build", t.build}, {"assembly", t.assembly},
-                         {"factorization", t.factorization}, {"iteration", t.iteration},
-                         {"output", t.output}, {"figures", t.figures}, {"total", t.total}}},
-      {"convergence", {{"status", status_name(m.solver.status)}, {"converged", m.solver.converged},
-                       {"iterations", m.solver.iterations}, {"operations", m.solver.operations},
-                       {"shift", m.solver.shift}, {"max_residual", max_res},
-                       {"reused", m.solver.reused},
-                       {"message", m.solver.message}}},
-      {"basis", {{"requested", sc.solver.basis}, {"used", m.basis}, {"note", m.basis_note},
-                 {"symmetries", m.symmetries}}},
-      {"zero_modes", m.zero_modes},
-      {"last_cluster_may_continue", m.cluster_cut},
-      {"modes", modes}};
+  return json{{"chladni_version", CHLADNI_VERSION},
+              {"scenario",
+               {{"file", sc.file},
+                {"name", sc.name},
+                {"description", sc.description},
+                {"content_hash", sc.content_hash}}},
+              {"parameters", params},
+              {"overridden_parameters", overridden},
+              {"backend", sc.solver.backend},
+              {"backend_options", options},
+              {"unknowns", out.unknowns},
+              {"nodes", out.nodes},
+              {"stiffness_nonzeros", out.nonzeros},
+              {"modes_requested", sc.solver.request.modes},
+              {"times_seconds",
+               {{"build", t.build},
+                {"assembly", t.assembly},
+                {"factorization", t.factorization},
+                {"iteration", t.iteration},
+                {"output", t.output},
+                {"figures", t.figures},
+                {"total", t.total}}},
+              {"convergence",
+               {{"status", status_name(m.solver.status)},
+                {"converged", m.solver.converged},
+                {"iterations", m.solver.iterations},
+                {"operations", m.solver.operations},
+                {"shift", m.solver.shift},
+                {"max_residual", max_res},
+                {"reused", m.solver.reused},
+                {"message", m.solver.message}}},
+              {"basis",
+               {{"requested", sc.solver.basis},
+                {"used", m.basis},
+                {"note", m.basis_note},
+                {"symmetries", m.symmetries}}},
+              {"origins", out.origins},
+              {"writers", writers_json(out)},
+              {"zero_modes", m.zero_modes},
+              {"last_cluster_may_continue", m.cluster_cut},
+              {"modes", modes}};
 }
 
-void write_results(const RunData& data, const RunOptions& opts, RunOutcome& out) {
+using Writers = std::vector<std::pair<std::string, std::unique_ptr<OutputWriter>>>;
+
+// The scenario's output writers, created before the solve so that a writer that cannot be made
+// fails the run before it costs anything.
+Writers make_writers(const Scenario& scenario, const Registry& registry) {
+  Writers writers;
+  for (const WriterSpec& w : scenario.output.writers)
+    writers.emplace_back(w.type, registry.writer(w.type).factory(w.params));
+  return writers;
+}
+
+std::map<std::string, std::string> origins(const Scenario& sc, const Registry& registry) {
+  std::map<std::string, std::string> o;
+  for (const auto& c : sc.components) o["component " + c.type] = registry.component(c.type).origin;
+  o["backend " + sc.solver.backend] = registry.backend(sc.solver.backend).origin;
+  for (const auto& w : sc.output.writers) o["writer " + w.type] = registry.writer(w.type).origin;
+  return o;
+}
+
+void write_results(const RunData& data, const RunOptions& opts, const Writers& writers,
+                   RunOutcome& out) {
   OutputDirectory dir(opts.out_dir);
   const std::string d = dir.staging().string();
   const auto t0 = Clock::now();
   write_eigenvalues_csv(out.modal, d + "/eigenvalues.csv");
-  if (data.scenario.output.vtk) write_modes_vtu(data.model.nodes, data.system.problem, out.modal, d + "/modes.vtu");
+  if (data.scenario.output.vtk)
+    write_modes_vtu(data.model.nodes, data.system.problem, out.modal, d + "/modes.vtu");
   if (data.scenario.output.mode_csv) {
     std::filesystem::create_directory(d + "/modes");
     write_mode_csvs(data.model.nodes, data.system.problem, out.modal, d + "/modes");
@@ -94,6 +146,8 @@ void write_results(const RunData& data, const RunOptions& opts, RunOutcome& out)
   if (opts.figures && data.scenario.output.figures != "none") opts.figures(data, d);
   out.times.figures = since(t1);
   if (opts.extra_outputs) opts.extra_outputs(data, d);
+  for (const auto& [type, writer] : writers)
+    out.writer_files.emplace_back(type, writer->write(data, d));
   out.times.total += out.times.output + out.times.figures;
   std::ofstream summary(d + "/summary.json");
   summary << summary_json(data.scenario, out).dump(2) << "\n";
@@ -116,9 +170,9 @@ ModalResult solve_system(const AssembledSystem& system, const Scenario& scenario
   const auto n = problem.unknowns();
   SolverRequest request = scenario.solver.request;
   if (request.modes > n)
-    throw InputError(SourceMark{scenario.file, 0, 0}, "solver.modes",
-                     fmt::format("{} modes asked, but the problem has only {} unknowns",
-                                 request.modes, n));
+    throw InputError(
+        SourceMark{scenario.file, 0, 0}, "solver.modes",
+        fmt::format("{} modes asked, but the problem has only {} unknowns", request.modes, n));
   const int wanted = request.modes;
   // Two extra modes tell whether the last reported cluster of repeated eigenvalues is complete.
   request.modes = static_cast<int>(std::min<Eigen::Index>(wanted + 2, n));
@@ -143,6 +197,8 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
   if (!backend) backend = (own_backend = registry.backend(scenario.solver.backend).factory()).get();
   const auto memory = available_memory_bytes();
   check_resources(scenario_size(scenario), *backend, scenario, memory);
+  out.origins = origins(scenario, registry);
+  const Writers writers = make_writers(scenario, registry);
   Model model = build_model(scenario, registry, node_limit());
   check_resources(model_size(model), *backend, scenario, memory);
   out.times.build = since(start);
@@ -174,10 +230,10 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
   out.reports = out.modal.solver.write_outputs;
   out.times.total = since(start);
   // A failed solve has nothing worth keeping; a non-converged one is written, marked as such.
-  out.written = !options.out_dir.empty() && out.reports &&
-                out.modal.solver.status != SolveStatus::Failed;
+  out.written =
+      !options.out_dir.empty() && out.reports && out.modal.solver.status != SolveStatus::Failed;
   if (out.written)
-    write_results(RunData{scenario, model, system, out.modal}, options, out);
+    write_results(RunData{scenario, model, system, out.modal}, options, writers, out);
   return out;
 }
 

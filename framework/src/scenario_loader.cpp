@@ -26,7 +26,8 @@ const std::vector<std::string> kSolverKeys = {
     "seed",        "start_vector",  "start_scale",       "cluster_tolerance",
     "zero_tolerance", "basis", "options"};
 const std::vector<std::string> kLatticeKeys = {"type", "nx", "ny", "spacing", "origin"};
-const std::vector<std::string> kOutputKeys = {"figures", "figure_size", "vtk", "mode_csv"};
+const std::vector<std::string> kOutputKeys = {"figures", "figure_size", "vtk", "mode_csv",
+                                              "writers"};
 
 std::string fnv1a_hex(const std::string& bytes) {
   std::uint64_t h = 1469598103934665603ULL;
@@ -393,6 +394,36 @@ class Loader {
     }
     if (auto v = node["vtk"]) o.vtk = reader_.boolean(v, "output.vtk").value_or(o.vtk);
     if (auto v = node["mode_csv"]) o.mode_csv = reader_.boolean(v, "output.mode_csv").value_or(o.mode_csv);
+    if (auto v = node["writers"]) read_writers(v);
+  }
+
+  // `writers: [name, {type: name, param: value}, ...]`: registered output writers.
+  void read_writers(const YAML::Node& node) {
+    if (!node.IsSequence()) {
+      reader_.error(node, "output.writers", "expected a list of output writers");
+      return;
+    }
+    for (std::size_t k = 0; k < node.size(); ++k) {
+      const std::string path = fmt::format("output.writers[{}]", k);
+      const YAML::Node& n = node[k];
+      const YAML::Node type = n.IsMap() ? n["type"] : n;
+      if (!type) {
+        reader_.error(n, path, fmt::format("missing 'type' (one of: {})",
+                                           fmt::join(registry_.writer_names(), ", ")));
+        continue;
+      }
+      const auto name = reader_.string(type, path + (n.IsMap() ? ".type" : ""));
+      if (!name) continue;
+      const WriterEntry* entry = registry_.find_writer(*name);
+      if (!entry) {
+        reader_.error(type, path, unknown_name_message("output writer", *name, registry_.writer_names()));
+        continue;
+      }
+      ParamSet params = n.IsMap() ? reader_.bind(n, entry->schema, *name, path, {"type"})
+                                  : reader_.bind(YAML::Node(YAML::NodeType::Map), entry->schema,
+                                                 *name, path);
+      scenario_.output.writers.push_back({*name, std::move(params), reader_.mark(n), path});
+    }
   }
 
   void apply_command_line() {

@@ -22,6 +22,17 @@ constexpr std::size_t kMaxSlices = 12;
 /// Legends with more curves than this are unreadable.
 constexpr int kMaxLegend = 10;
 
+// The rows of one point (0-based index).
+struct PointRows {
+  const SweepModeRow *begin_, *end_;
+  const SweepModeRow* begin() const { return begin_; }
+  const SweepModeRow* end() const { return end_; }
+};
+PointRows rows_of(const SweepTracks& tracks, int point) {
+  const SweepModeRow* base = tracks.rows.data();
+  return {base + tracks.first_row[point], base + tracks.first_row[point + 1]};
+}
+
 std::string escape(const std::string& text) {
   std::string out;
   for (char c : text) {
@@ -84,12 +95,11 @@ fig::LineFigure frequency_plot(const SweepPlan& plan, const SweepTracks& tracks,
                                const std::vector<int>& points, const std::string& slice) {
   std::map<int, fig::LineSeries> curves;
   for (int p : points)
-    for (const auto& r : tracks.rows)
-      if (r.point == p + 1) {
-        auto& c = curves[r.track];
-        c.x.push_back(plan.points[p].point.values[axis]);
-        c.y.push_back(r.frequency_hz);
-      }
+    for (const auto& r : rows_of(tracks, p)) {
+      auto& c = curves[r.track];
+      c.x.push_back(plan.points[p].point.values[axis]);
+      c.y.push_back(r.frequency_hz);
+    }
   fig::LineFigure f;
   const std::string& name = plan.spec.axes[axis].name;
   f.title = fmt::format("frequency against {}{}", name, slice.empty() ? "" : " (" + slice + ")");
@@ -115,7 +125,7 @@ std::vector<Image> frequency_figures(const SweepPlan& plan, const SweepTracks& t
   for (std::size_t axis = 0; axis < plan.spec.axes.size(); ++axis) {
     std::size_t drawn = 0;
     for (const auto& [others, points] : slices(plan, axis)) {
-      if (points.size() < 2 || drawn++ == kMaxSlices) continue;
+      if (points.size() < 2 || drawn++ >= kMaxSlices) continue;
       const std::string slice = slice_label(plan, axis, others);
       const std::string file =
           fmt::format("figures/frequency_vs_{}{}.png", file_safe(plan.spec.axes[axis].name),
@@ -144,9 +154,8 @@ std::vector<Image> mac_figures(const SweepPlan& plan, const SweepTracks& tracks,
     map.cols = mac.cols();
     for (Eigen::Index i = 0; i < mac.rows(); ++i)
       for (Eigen::Index j = 0; j < mac.cols(); ++j) map.values.push_back(mac(i, j));
-    for (const auto& r : tracks.rows)
-      if (r.point == p.point.index + 1 && r.match.parent_mode >= 0)
-        map.marked.emplace_back(r.match.parent_mode, r.mode - 1);
+    for (const auto& r : rows_of(tracks, p.point.index))
+      if (r.match.parent_mode >= 0) map.marked.emplace_back(r.match.parent_mode, r.mode - 1);
     const std::string file = fmt::format("figures/mac_point_{:04}.png", p.point.index + 1);
     fig::render_heat_map(map, {size, size}, dir + "/" + file);
     images.push_back({fmt::format("point {} → {}", p.point.parent + 1, p.point.index + 1), file});
@@ -164,12 +173,11 @@ std::string points_table(const SweepPlan& plan, const SweepTracks& tracks, const
     for (double v : p.point.values) h << "<td class=\"num\">" << escape(exact_text(v)) << "</td>";
     double f1 = 0;
     int low = 0, fresh = 0;
-    for (const auto& r : tracks.rows)
-      if (r.point == p.point.index + 1) {
-        if (r.mode == 1) f1 = r.frequency_hz;
-        low += r.match.kind == MatchKind::Low;
-        fresh += r.match.kind == MatchKind::New;
-      }
+    for (const auto& r : rows_of(tracks, p.point.index)) {
+      if (r.mode == 1) f1 = r.frequency_hz;
+      low += r.match.kind == MatchKind::Low;
+      fresh += r.match.kind == MatchKind::New;
+    }
     h << fmt::format("<td class=\"num\">{:.6g}</td><td class=\"num\">{} / {}</td><td>", f1, low,
                      fresh);
     const bool gallery = fs::exists(fs::path(dir) / p.dir / "index.html");

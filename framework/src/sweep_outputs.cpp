@@ -67,6 +67,10 @@ nlohmann::json points_json(const SweepPlan& plan, const SweepRunOutcome& run) {
                          {"parent", p.point.parent + 1}};
     if (static_cast<std::size_t>(p.point.index) < run.points.size()) {
       const PointRun& r = run.points[p.point.index];
+      if (!r.resumed && !r.computed && r.error.empty()) {  // another MPI process's point
+        points.push_back(entry);
+        continue;
+      }
       entry["resumed"] = r.resumed;
       if (r.computed) entry["seconds"] = r.seconds, entry["reused"] = r.reused;
       if (!r.error.empty()) entry["error"] = r.error;

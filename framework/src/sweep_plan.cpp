@@ -1,6 +1,7 @@
 #include "chladni/sweep_plan.hpp"
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
 #include <map>
 
@@ -18,8 +19,8 @@ std::string fnv1a_hex(const std::string& bytes) {
 
 // Everything a point's result depends on; the output settings too, since they decide which
 // files the point directory holds.
-std::string point_key(const Scenario& sc) {
-  std::string text = fmt::format("chladni {}\n{}\n", CHLADNI_VERSION, sc.content_hash);
+std::string point_key(const Scenario& sc, const std::string& model_hash) {
+  std::string text = fmt::format("chladni {}\n{}\n", CHLADNI_VERSION, model_hash);
   for (const auto& p : sc.parameters) text += fmt::format("{}={}\n", p.name, exact_text(p.value));
   const auto& s = sc.solver;
   text += fmt::format("{} {} {} {} {} {} {}\n", s.backend, s.request.modes,
@@ -29,6 +30,14 @@ std::string point_key(const Scenario& sc) {
   text += fmt::format("{} {} {} {}\n", sc.output.figures, sc.output.figure_size, sc.output.vtk,
                       sc.output.mode_csv);
   return fnv1a_hex(text);
+}
+
+// The scenario file without its `sweep:` section and comments, so that extending a sweep or
+// editing a comment does not make the points already computed stale.
+std::string model_hash(const std::string& file) {
+  YAML::Node root = YAML::LoadFile(file);
+  root.remove("sweep");
+  return fnv1a_hex(YAML::Dump(root));
 }
 
 SweepSpec choose_spec(const Scenario& base, const std::vector<SweepAxis>& over,
@@ -70,9 +79,16 @@ SweepPlan plan_sweep(const std::string& scenario_file, const Registry& registry,
   std::vector<std::string> declared;
   for (const auto& p : base.parameters) declared.push_back(p.name);
   check_sweep_parameters(plan.spec, declared, problems);
+  for (const auto& a : plan.spec.axes)
+    for (const auto& [name, value] : options.set)
+      if (name == a.name)
+        problems.error(
+            SourceMark{"<command line>", 0, 0}, "--set " + name,
+            fmt::format("'{}' is swept, so --set {}={} would be ignored", name, name, value));
   validate_sweep(plan.spec, kMaxSweepPoints, problems);
   if (!problems.empty()) throw InputError(problems);
 
+  const std::string model = model_hash(scenario_file);
   std::size_t failing = 0;
   for (const SweepPoint& p : expand_sweep(plan.spec)) {
     LoadOptions point_options = options;
@@ -81,7 +97,7 @@ SweepPlan plan_sweep(const std::string& scenario_file, const Registry& registry,
     try {
       Scenario sc = load_scenario(scenario_file, registry, point_options);
       if (adjust) adjust(sc);
-      const std::string key = point_key(sc);
+      const std::string key = point_key(sc, model);
       plan.points.push_back({p, std::move(sc), key, fmt::format("points/point_{:04}", p.index + 1),
                              point_label(plan.spec, p.values)});
     } catch (const InputError& e) {

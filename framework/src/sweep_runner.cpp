@@ -26,12 +26,19 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+// An earlier sweep leaves sweep.json, or (interrupted) point directories with sweep_point.json.
+bool holds_a_sweep(const fs::path& out) {
+  if (fs::exists(out / "sweep.json")) return true;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out / "points", ec))
+    if (fs::exists(e.path() / kPointKeyFile)) return true;
+  return false;
+}
+
 // A sweep directory is ours when it is new, empty or holds an earlier sweep; never a user's
 // own folder.
 void prepare_directory(const fs::path& out) {
-  if (fs::exists(out) &&
-      (!fs::is_directory(out) ||
-       !(fs::is_empty(out) || fs::exists(out / "sweep.json") || fs::exists(out / "points"))))
+  if (fs::exists(out) && (!fs::is_directory(out) || !(fs::is_empty(out) || holds_a_sweep(out))))
     throw std::runtime_error(fmt::format(
         "output directory '{}' exists and is not a chladni sweep; refusing to write into it",
         out.string()));
@@ -54,7 +61,12 @@ FigureMaker point_files(const SweepPlanPoint& p, const SweepSpec& spec) {
     for (std::size_t a = 0; a < spec.axes.size(); ++a)
       values[spec.axes[a].name] = p.point.values[a];
     std::ofstream out(dir + "/" + kPointKeyFile);
-    out << nlohmann::json{{"point", p.point.index + 1}, {"key", p.key}, {"values", values}}.dump(2)
+    const bool converged = data.modal.solver.status == SolveStatus::Converged;
+    out << nlohmann::json{{"point", p.point.index + 1},
+                          {"key", p.key},
+                          {"values", values},
+                          {"converged", converged}}
+               .dump(2)
         << "\n";
     if (!out) throw std::runtime_error(fmt::format("cannot write '{}/{}'", dir, kPointKeyFile));
   };
@@ -95,6 +107,8 @@ PointRun run_point(const SweepPlan& plan, const SweepPlanPoint& p, const Registr
     result.error = e.diagnostics().format();
   } catch (const std::exception& e) {
     result.error = e.what();
+  } catch (...) {  // a plugin's own exception type must not end the whole sweep
+    result.error = "unknown exception";
   }
   result.seconds = since(start);
   return result;
@@ -159,7 +173,9 @@ bool point_is_complete(const std::string& dir, const std::string& key) {
     if (!fs::exists(d / f)) return false;
   try {
     std::ifstream in(d / kPointKeyFile);
-    return nlohmann::json::parse(in).at("key").get<std::string>() == key;
+    // A point that did not converge is computed again: a rerun may be given more iterations.
+    const auto j = nlohmann::json::parse(in);
+    return j.at("key").get<std::string>() == key && j.value("converged", false);
   } catch (const std::exception&) {
     return false;  // unreadable: computed again
   }

@@ -141,8 +141,16 @@ void validate_sweep(const SweepSpec& spec, long long max_points, DiagnosticList&
                       "nothing to sweep: name at least one parameter (sweep.over or --over)");
     return;
   }
+  // sweep.csv has a column per swept parameter beside these.
+  static const std::set<std::string> reserved = {
+      "point", "mode", "eigenvalue", "frequency_hz", "cluster",    "multiplicity",
+      "track", "mac",  "match",      "parent_point", "parent_mode"};
   std::set<std::string> names;
   for (const auto& a : spec.axes) {
+    if (reserved.count(a.name))
+      diagnostics.error(
+          a.mark, a.key_path,
+          fmt::format("'{}' names a column of sweep.csv; rename the parameter", a.name));
     if (!names.insert(a.name).second)
       diagnostics.error(a.mark, a.key_path, fmt::format("'{}' is swept twice", a.name));
     if (a.values.empty()) diagnostics.error(a.mark, a.key_path, "the list of values is empty");

@@ -66,6 +66,7 @@ SweepTracks track_sweep(const SweepPlan& plan, const std::string& out_dir) {
   std::map<int, PointModes> kept;             // points whose children are still to come
   std::map<int, std::vector<int>> tracks_of;  // point -> track id per mode
   for (const auto& p : plan.points) {
+    result.first_row.push_back(result.rows.size());
     PointModes here = read_point(p, fs::path(out_dir) / p.dir);
     std::vector<int> tracks(here.rows.size());
     const int parent = p.point.parent;
@@ -73,7 +74,7 @@ SweepTracks track_sweep(const SweepPlan& plan, const std::string& out_dir) {
     if (parent >= 0) {
       const PointModes& up = kept.at(parent);
       matches = match_modes(up.modes, here.modes, plan.spec.low_mac);
-      if (up.modes.X.rows() == here.modes.X.rows())
+      if (up.modes.X.rows() == here.modes.X.rows())  // (computed twice: cheap next to a solve)
         result.mac[p.point.index] = mac_matrix(up.modes, here.modes);
     }
     for (std::size_t j = 0; j < here.rows.size(); ++j) {
@@ -93,6 +94,7 @@ SweepTracks track_sweep(const SweepPlan& plan, const std::string& out_dir) {
     for (auto it = kept.begin(); it != kept.end();)
       it = last[it->first] <= p.point.index ? kept.erase(it) : std::next(it);
   }
+  result.first_row.push_back(result.rows.size());
   return result;
 }
 

@@ -123,6 +123,7 @@ bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A) {
     return false;
   }
   const bool reuse = cache_ && cache_->state->matches(A, ordering_);
+  if (cache_ && !reuse) cache_->state->cholmod.reset();  // never two factors at once
   auto& f = factors_->cholmod = reuse ? cache_->state->cholmod : std::make_shared<CholmodLLT>();
   reused_ = reuse;
   if (reuse) {

@@ -110,6 +110,8 @@ BackendEntry slepc_backend_entry() {
   // st_pc_factor_mat_solver_type: mumps; -eps_… options on the command line override them.
   e.schema.allow_extra_keys();
   e.factory = [] { return std::make_unique<SlepcBackend>(); };
+  e.thread_safe = false;  // PETSc's options database and error handler are process-wide
+  e.distributed = true;
   return e;
 }
 

@@ -2,9 +2,11 @@
 // every eigenvalue is k/m) and a backend (Eigen's dense generalized solver), as a user would
 // write them.
 #include <Eigen/Dense>
+#include <fstream>
 
 #include "chladni/plugin_api.hpp"
 #include "chladni/registry.hpp"
+#include "chladni/run_pipeline.hpp"
 
 namespace {
 
@@ -41,6 +43,32 @@ class DenseBackend final : public SolverBackend {
   }
 };
 
+// Writes the lowest `count` eigenvalues, one per line, to `file`.
+class EigenvalueList final : public OutputWriter {
+ public:
+  explicit EigenvalueList(const ParamSet& p)
+      : file_(p.string("file")), count_(p.integer("count")) {}
+  std::vector<std::string> write(const RunData& run, const std::string& dir) const override {
+    std::ofstream out(dir + "/" + file_);
+    for (long long k = 0; k < count_ && k < static_cast<long long>(run.modal.modes.size()); ++k)
+      out << run.modal.modes[static_cast<std::size_t>(k)].eigenvalue << "\n";
+    if (!out) throw std::runtime_error("cannot write " + file_);
+    return {file_};
+  }
+
+ private:
+  std::string file_;
+  long long count_;
+};
+
+WriterEntry eigenvalue_list_entry() {
+  ParamSchema s;
+  s.string("file", "file name in the result directory").otherwise(std::string("lowest.txt"));
+  s.integer("count", "how many eigenvalues").positive().otherwise(3LL);
+  return {"fixture_eigenvalue_list", "the lowest eigenvalues, one per line", s,
+          [](const ParamSet& p) { return std::make_unique<EigenvalueList>(p); }};
+}
+
 ComponentEntry ground_springs_entry() {
   ParamSchema s;
   s.node_set("at", "nodes held by a spring and carrying a mass each");
@@ -58,6 +86,7 @@ BackendEntry dense_entry() {
 void register_fixture(Registry& registry) {
   registry.add_component(ground_springs_entry());
   registry.add_backend(dense_entry());
+  registry.add_writer(eigenvalue_list_entry());
 }
 
 }  // namespace

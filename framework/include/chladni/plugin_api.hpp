@@ -17,7 +17,10 @@ class Registry;
 /// The plugin API this chladni implements. Raise it whenever a header a plugin includes changes
 /// in a way that breaks binary compatibility (a class layout, a virtual function, an entry
 /// struct of the registry), so old plugins are refused instead of crashing.
-#define CHLADNI_PLUGIN_API_VERSION 1
+///   1: the first release.
+///   2: SolverRequest::start_basis, SolverResult::reused, BackendEntry::thread_safe and
+///      ::distributed (sweeps), Registry's output writers.
+#define CHLADNI_PLUGIN_API_VERSION 2
 
 /// The name of the entry point the host looks up with dlsym().
 #define CHLADNI_PLUGIN_ENTRY_SYMBOL "chladni_plugin_entry"

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "chladni/component.hpp"
+#include "chladni/output_writer.hpp"
 #include "chladni/parameter.hpp"
 #include "chladni/solver_backend.hpp"
 
@@ -32,6 +33,11 @@ struct BackendEntry {
   ParamSchema schema;       ///< the backend's options (solver.options)
   BackendFactory factory;   ///< creates one backend per run
   std::string origin = "built-in";  ///< "built-in" or the plugin file it came from
+  /// Whether several instances may solve at once in threads of one process (a sweep's workers);
+  /// false for a library with global state (PETSc), which then runs one point at a time.
+  bool thread_safe = true;
+  /// Whether it spreads each solve over the processes of an MPI launch (owned_rows).
+  bool distributed = false;
 };
 
 /// Thrown for an unknown or duplicate name; the message lists the valid names.
@@ -40,11 +46,12 @@ class RegistryError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Components and backends by name. One object, filled by register_builtin() and by plugins.
+/// Components, backends and output writers by name. One object, filled by register_builtin() and by plugins.
 class Registry {
  public:
   void add_component(ComponentEntry entry);  ///< throws RegistryError on a duplicate name
   void add_backend(BackendEntry entry);      ///< throws RegistryError on a duplicate name
+  void add_writer(WriterEntry entry);        ///< throws RegistryError on a duplicate name
   /// Adds every entry of `other`, or none: a name that is already taken throws RegistryError
   /// before anything is added, so a failing plugin leaves this registry as it was.
   void merge(Registry other);
@@ -55,19 +62,24 @@ class Registry {
 
   const ComponentEntry* find_component(std::string_view name) const;  ///< nullptr if unknown
   const BackendEntry* find_backend(std::string_view name) const;        ///< nullptr if unknown
+  const WriterEntry* find_writer(std::string_view name) const;          ///< nullptr if unknown
   /// Throw RegistryError with the valid names and a did-you-mean.
   const ComponentEntry& component(std::string_view name) const;
   const BackendEntry& backend(std::string_view name) const;
+  const WriterEntry& writer(std::string_view name) const;
 
   /// Entries in the order they were added.
   const std::vector<ComponentEntry>& components() const { return components_; }
   const std::vector<BackendEntry>& backends() const { return backends_; }
+  const std::vector<WriterEntry>& writers() const { return writers_; }
   std::vector<std::string> component_names() const;  ///< in the order added
   std::vector<std::string> backend_names() const;    ///< in the order added
+  std::vector<std::string> writer_names() const;     ///< in the order added
 
  private:
   std::vector<ComponentEntry> components_;
   std::vector<BackendEntry> backends_;
+  std::vector<WriterEntry> writers_;
   std::string origin_;  ///< empty: entries keep their own origin
 };
 

@@ -1,6 +1,8 @@
 #pragma once
 // One run: build the model, assemble, solve, analyse, write results into one directory.
 #include <functional>
+#include <map>
+#include <vector>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -53,6 +55,11 @@ struct RunOutcome {
   bool reports = true;
   /// Whether the result directory was written (never after a failed solve).
   bool written = false;
+  /// Where each registry entry the run used came from ("built-in" or a plugin file), keyed
+  /// "component <type>", "backend <name>", "writer <type>"; recorded in summary.json.
+  std::map<std::string, std::string> origins;
+  /// Files each output writer of `output.writers` wrote, in the order of that list.
+  std::vector<std::pair<std::string, std::vector<std::string>>> writer_files;
 };
 
 /// Throws InputError for input problems found on the way (e.g. more modes than unknowns).

@@ -6,6 +6,7 @@
 
 #include "chladni/drive_spec.hpp"
 #include "chladni/node_selection.hpp"
+#include "chladni/output_writer.hpp"
 #include "chladni/parameter.hpp"
 #include "chladni/solver_backend.hpp"
 #include "chladni/sweep_spec.hpp"
@@ -54,6 +55,7 @@ struct OutputSpec {
   int figure_size = 640;
   bool vtk = true;
   bool mode_csv = true;
+  std::vector<WriterSpec> writers;  ///< `writers:`, registered output writers to run as well
 };
 
 /// One entry of the top-level `plugins:` list: a plugin file to load before the components are

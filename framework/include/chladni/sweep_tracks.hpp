@@ -22,7 +22,9 @@ struct SweepModeRow {
 };
 
 struct SweepTracks {
-  std::vector<SweepModeRow> rows;
+  std::vector<SweepModeRow> rows;  ///< in point order
+  /// rows[first_row[k], first_row[k + 1]) are point k's (by index); one entry more than points.
+  std::vector<std::size_t> first_row;
   /// Per point (by index): the MAC matrix against its parent (rows: parent's modes), empty for
   /// the first point.
   std::vector<Eigen::MatrixXd> mac;
