@@ -21,15 +21,8 @@ void print_errors(const InputError& e) {
   fmt::print(stderr, "{} error{}; nothing was run.\n", n, n == 1 ? "" : "s");
 }
 
-// The scenario's plugins go into the registry before its components are checked against it.
 Scenario load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
-  plugins.load_references(scenario_plugins(args.scenario), registry);
-  LoadOptions opts;
-  for (const auto& s : args.set) opts.set.push_back(parse_set_option(s));
-  opts.backend = args.backend;
-  opts.modes = args.modes;
-  opts.basis = args.basis;
-  return load_scenario(args.scenario, registry, opts);
+  return load_scenario(args.scenario, registry, prepare_load(registry, plugins, args));
 }
 
 void print_table(const RunOutcome& out) {
@@ -60,6 +53,16 @@ void print_times(const RunOutcome& out) {
 }
 
 }  // namespace
+
+LoadOptions prepare_load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
+  plugins.load_references(scenario_plugins(args.scenario), registry);
+  LoadOptions opts;
+  for (const auto& s : args.set) opts.set.push_back(parse_set_option(s));
+  opts.backend = args.backend;
+  opts.modes = args.modes;
+  opts.basis = args.basis;
+  return opts;
+}
 
 int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args) {
   try {

@@ -6,6 +6,7 @@
 
 #include "chladni/plugin_loader.hpp"
 #include "chladni/registry.hpp"
+#include "chladni/scenario_loader.hpp"
 
 namespace chladni::cli {
 
@@ -34,6 +35,10 @@ struct RunArgs : ScenarioArgs {
   bool quiet = false;
   std::vector<std::string> backend_arguments;  ///< PETSc-style options (-eps_tol 1e-12)
 };
+
+/// Loads the scenario's `plugins:` into the registry (before its components are checked against
+/// it) and returns the load options of the command line (--set, --backend, --modes, --basis).
+LoadOptions prepare_load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args);
 
 // run and check first load the scenario's `plugins:` into the registry.
 int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args);

@@ -100,13 +100,7 @@ void print_outcome(const DriveOutcome& o, double force, const std::string& dir) 
 
 int drive_command(Registry& registry, PluginLoader& plugins, const DriveArgs& args) {
   try {
-    plugins.load_references(scenario_plugins(args.scenario), registry);
-    LoadOptions opts;
-    for (const auto& s : args.set) opts.set.push_back(parse_set_option(s));
-    opts.backend = args.backend;
-    opts.modes = args.modes;
-    opts.basis = args.basis;
-    Scenario sc = load_scenario(args.scenario, registry, opts);
+    Scenario sc = load_scenario(args.scenario, registry, prepare_load(registry, plugins, args));
     if (args.figures) sc.output.figures = *args.figures;
     if (args.figure_size) sc.output.figure_size = *args.figure_size;
     const DriveSpec drive = merged(sc, args);

@@ -20,12 +20,7 @@ namespace {
 const SourceMark kCommandLine{"<command line>", 0, 0};
 
 SweepPlan make_plan(Registry& registry, PluginLoader& plugins, const SweepArgs& args) {
-  plugins.load_references(scenario_plugins(args.scenario), registry);
-  LoadOptions opts;
-  for (const auto& s : args.set) opts.set.push_back(parse_set_option(s));
-  opts.backend = args.backend;
-  opts.modes = args.modes;
-  opts.basis = args.basis;
+  const LoadOptions opts = prepare_load(registry, plugins, args);
   std::vector<SweepAxis> over;
   DiagnosticList problems;
   for (const auto& o : args.over) {

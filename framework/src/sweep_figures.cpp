@@ -33,28 +33,7 @@ PointRows rows_of(const SweepTracks& tracks, int point) {
   return {base + tracks.first_row[point], base + tracks.first_row[point + 1]};
 }
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string escape(const std::string& text) { return fig::html_escape(text); }
 
 std::string file_safe(std::string text) {
   for (char& c : text)

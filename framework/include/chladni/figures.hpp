@@ -174,6 +174,9 @@ struct GalleryPage {
   std::vector<std::pair<std::string, std::string>> links;
 };
 
+/// Escapes text for HTML element content and for quoted attribute values.
+std::string html_escape(const std::string& text);
+
 /// Writes a self-contained index.html (inline CSS, no scripts): a table of mode, λ, f [Hz],
 /// cluster, multiplicity and thumbnails linking to the full images. All text is HTML-escaped.
 void write_gallery_html(const GalleryPage& page, const std::string& html_path);

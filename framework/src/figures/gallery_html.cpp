@@ -8,10 +8,8 @@
 #include "chladni/figures.hpp"
 
 namespace chladni::figures {
-namespace {
 
-// Escapes text for element content and for double- or single-quoted attribute values.
-std::string escape(const std::string& text) {
+std::string html_escape(const std::string& text) {
   std::string out;
   out.reserve(text.size());
   for (char c : text) {
@@ -37,6 +35,10 @@ std::string escape(const std::string& text) {
   }
   return out;
 }
+
+namespace {
+
+std::string escape(const std::string& text) { return html_escape(text); }
 
 constexpr const char* kStyle = R"css(
 body { font-family: system-ui, -apple-system, "Segoe UI", Helvetica, Arial, sans-serif;
