@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The whole test suite under ASan + LSan + UBSan (clang; CMakePresets.json "asan"), in
-# ./build-asan. Leak detection stays on; tests/sanitizers/lsan.supp names the one known leak
-# (fontconfig's). The slepc backend is left out: MPI and PETSc keep their own allocations and are
-# tested by the plain build.
+# ./build-asan, at -O1 with assertions on. Leak detection stays on; tests/sanitizers/lsan.supp
+# names the one known leak (fontconfig's). The slepc backend and MPI are left out: MPI and PETSc
+# keep their own allocations and are tested by the plain build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset asan > build-asan.log 2>&1 || { cat build-asan.log; exit 1; }
 cmake --build --preset asan
-ctest --preset asan -j "$(nproc)"
+ctest --preset asan -j "$(nproc)" --timeout 900

@@ -5,6 +5,10 @@ cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" --timeout 600
-# The sanitizer run of the whole suite (bash scripts/sanitize.sh) and the fuzz pass
-# (bash tests/fuzz/run.sh --ci) are separate commands for now: they landed in the last minutes
-# of a session and had not yet been timed within CI's budget (docs/reliability.md).
+# The same suite under ASan + LSan + UBSan with assertions on, then a one-minute fuzz pass of the
+# scenario loader after replaying every saved crash (docs/reliability.md: about 13 minutes on 2
+# cores). `bash scripts/test.sh --quick` stops after the plain suite.
+if [[ "${1:-}" != "--quick" ]]; then
+  bash scripts/sanitize.sh
+  bash tests/fuzz/run.sh --ci
+fi

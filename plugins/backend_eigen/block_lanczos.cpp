@@ -25,6 +25,7 @@ BlockLanczosResult BlockLanczos::run(Eigen::MatrixXd start) {
   cols_ = s_.block;
   cur_ = 0;
   local_first_ = 0;
+  restarted_ = false;
   result_.cycles = 1;
   while (true) {
     step();
@@ -68,6 +69,7 @@ bool BlockLanczos::rayleigh_ritz() {
     theta_[k] = values[order[static_cast<std::size_t>(k)]];
     S_.col(k) = eig.eigenvectors().col(order[static_cast<std::size_t>(k)]);
   }
+  restarted_ = false;  // S_ is in the present basis
   const Eigen::Index wanted = std::min(s_.wanted, cols_);
   converged_ = 0;
   while (converged_ < wanted) {
@@ -107,6 +109,7 @@ void BlockLanczos::restart(Eigen::MatrixXd& Y) {
   cur_ = k;
   cols_ = k + s_.block;
   ++result_.cycles;
+  restarted_ = true;
 }
 
 void BlockLanczos::rotate_basis(const Eigen::MatrixXd& S) {
@@ -123,7 +126,14 @@ BlockLanczosResult BlockLanczos::finish(bool converged) {
   const Eigen::Index count = converged ? s_.wanted : converged_;
   result_.converged = converged;
   result_.values = theta_.head(count);
-  result_.vectors.noalias() = Q_.leftCols(cols_) * S_.leftCols(count);
+  // S_ holds the Ritz vectors of the last Rayleigh–Ritz step, in the basis it had then. A block
+  // appended since leaves those columns as they were; a thick restart since has already rotated
+  // them into the leading columns (found by the sanitizer build's Eigen assertions: the product
+  // of mismatched sizes here read past the basis when max_iterations ran out).
+  if (restarted_)
+    result_.vectors = Q_.leftCols(count);
+  else
+    result_.vectors.noalias() = Q_.leftCols(S_.rows()) * S_.leftCols(count);
   Q_.resize(0, 0);  // release the basis before the caller copies the vectors out
   return result_;
 }

@@ -62,6 +62,7 @@ class BlockLanczos {
   Eigen::VectorXd theta_;         ///< Ritz values, ordered by decreasing magnitude
   Eigen::MatrixXd S_;             ///< their eigenvectors of H, same order
   Eigen::Index converged_ = 0;    ///< leading Ritz pairs that have converged
+  bool restarted_ = false;        ///< a thick restart since the last Rayleigh–Ritz (S_ applied)
   BlockLanczosResult result_;
 };
 
