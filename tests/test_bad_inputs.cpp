@@ -42,6 +42,8 @@ Case read_case(const fs::path &yaml) {
     const std::string args = trimmed(read_text(dir / (c.name + ".args")));
     if (args.rfind("run", 0) == 0)
       c.arguments = "run " + yaml.filename().string() + args.substr(3);
+    else if (args.rfind("sweep", 0) == 0)
+      c.arguments = "sweep " + yaml.filename().string() + args.substr(5);
     else
       c.arguments += " " + args;
   }
