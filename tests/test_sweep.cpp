@@ -3,6 +3,8 @@
 // and with the closed form of the fixed membrane.
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -27,8 +29,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Per process, so that test runs of several build trees at once do not share files.
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("chladni_sweep_" + name);
+  const fs::path p = fs::temp_directory_path() /
+                     ("chladni_sweep_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
