@@ -23,4 +23,8 @@ cp "$work/fabric_reinforced/figures/mode_005_sheet_sand.png" docs/images/fabric_
 cp "$work/fabric_pinned/figures/mode_005_sheet_sand.png" docs/images/fabric_reinforced_pinned_mode5_sand.png
 cp "$work/wire_four_springs/figures/mode_005_wire_ring.png" docs/images/wire_four_springs_Fc1000_mode5.png
 cp "$work/beam_cantilever/figures/modes_beam.png" docs/images/beam_cantilever_modes.png
+# The seed's sweep, without point figures: its frequency plot against Fc and one MAC matrix.
+"$chladni" sweep scenarios/seed/fabric_reinforced_sweep.yaml --figures none --quiet --out "$work/sweep"
+cp "$work/sweep/figures/frequency_vs_Fc__Fs_1__edge_springs_0.png" docs/images/sweep_frequency_vs_Fc.png
+cp "$work/sweep/figures/mac_point_0004.png" docs/images/sweep_mac_point4.png
 echo "docs/images updated"
