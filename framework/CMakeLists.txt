@@ -6,6 +6,7 @@
 add_library(chladni_framework SHARED
   src/diagnostics.cpp
   src/suggest.cpp
+  src/content_hash.cpp
   src/expression.cpp
   src/parameter.cpp
   src/node_model.cpp

@@ -2,7 +2,6 @@
 // mode tracking through a crossing; resume after an interruption; agreement with single runs
 // and with the closed form of the fixed membrane.
 #include <fmt/format.h>
-
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -31,8 +30,8 @@ namespace {
 
 // Per process, so that test runs of several build trees at once do not share files.
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("chladni_sweep_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path p =
+      fs::temp_directory_path() / ("chladni_sweep_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
@@ -189,6 +188,10 @@ TEST_CASE("bad sweep specifications are refused before anything runs", "[sweep][
       all,
       Contains(
           "s.yaml:12:3: error: sweep.combien: unknown key 'combien'; did you mean 'combine'?"));
+  // Through the command line: exit code 2 and nothing written.
+  const std::string cmd = std::string(CHLADNI_BINARY) + " sweep " + file + " --out " +
+                          (dir / "out").string() + " > /dev/null 2>&1";
+  CHECK(WEXITSTATUS(std::system(cmd.c_str())) == 2);
   CHECK(!fs::exists(dir / "out"));
 }
 

@@ -13,13 +13,13 @@
 #include "chladni/scenario_loader.hpp"
 
 namespace chladni::cli {
-namespace {
-
 void print_errors(const InputError& e) {
   fmt::print(stderr, "{}", e.diagnostics().format());
   const auto n = e.diagnostics().size();
   fmt::print(stderr, "{} error{}; nothing was run.\n", n, n == 1 ? "" : "s");
 }
+
+namespace {
 
 Scenario load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
   return load_scenario(args.scenario, registry, prepare_load(registry, plugins, args));

@@ -36,6 +36,9 @@ struct RunArgs : ScenarioArgs {
   std::vector<std::string> backend_arguments;  ///< PETSc-style options (-eps_tol 1e-12)
 };
 
+/// Prints every diagnostic and "N errors; nothing was run." to stderr.
+void print_errors(const InputError& e);
+
 /// Loads the scenario's `plugins:` into the registry (before its components are checked against
 /// it) and returns the load options of the command line (--set, --backend, --modes, --basis).
 LoadOptions prepare_load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args);

@@ -149,11 +149,7 @@ int sweep_command(Registry& registry, PluginLoader& plugins, const SweepArgs& ar
   try {
     return run(registry, plugins, args, *procs);
   } catch (const InputError& e) {
-    if (first) {  // every process found the same problems; one report is enough
-      fmt::print(stderr, "{}", e.diagnostics().format());
-      const auto n = e.diagnostics().size();
-      fmt::print(stderr, "{} error{}; nothing was run.\n", n, n == 1 ? "" : "s");
-    }
+    if (first) print_errors(e);  // every process found the same problems; one report is enough
     return kInputError;
   } catch (const std::runtime_error& e) {
     fmt::print(stderr, "chladni: {}\n", e.what());

@@ -110,7 +110,7 @@ std::string match_name(MatchKind kind) {
 }
 
 std::vector<ModeMatch> match_modes(const TrackedModes& parent, const TrackedModes& child,
-                                   double low_mac, double new_track_mac) {
+                                   double low_mac, double new_track_mac, Eigen::MatrixXd* mac_out) {
   const Eigen::Index modes = child.X.cols();
   std::vector<ModeMatch> matches(modes);
   if (parent.X.rows() != child.X.rows()) {
@@ -120,6 +120,7 @@ std::vector<ModeMatch> match_modes(const TrackedModes& parent, const TrackedMode
     return matches;
   }
   const Eigen::MatrixXd mac = mac_matrix(parent, child);
+  if (mac_out) *mac_out = mac;
   // Inside a cluster block every entry is equal; the single-vector MAC breaks such ties so that
   // a basis that does separate the modes (the canonical one) is followed.
   const Eigen::MatrixXd score = mac + 1e-3 * vector_mac_matrix(parent, child);

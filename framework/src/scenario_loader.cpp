@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "chladni/content_hash.hpp"
 #include "chladni/suggest.hpp"
 #include "drive_section.hpp"
 #include "sweep_section.hpp"
@@ -28,12 +29,6 @@ const std::vector<std::string> kSolverKeys = {
 const std::vector<std::string> kLatticeKeys = {"type", "nx", "ny", "spacing", "origin"};
 const std::vector<std::string> kOutputKeys = {"figures", "figure_size", "vtk", "mode_csv",
                                               "writers"};
-
-std::string fnv1a_hex(const std::string& bytes) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ULL;
-  return fmt::format("{:016x}", h);
-}
 
 const SourceMark kCommandLine{"<command line>", 0, 0};
 

@@ -1,5 +1,7 @@
 #include "chladni/sweep_plan.hpp"
 
+#include "chladni/content_hash.hpp"
+
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
@@ -10,12 +12,6 @@ namespace {
 
 /// Diagnostics from many points are mostly the same mistake; show this many points in full.
 constexpr std::size_t kPointsReported = 5;
-
-std::string fnv1a_hex(const std::string& bytes) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ULL;
-  return fmt::format("{:016x}", h);
-}
 
 // Everything a point's result depends on; the output settings too, since they decide which
 // files the point directory holds.

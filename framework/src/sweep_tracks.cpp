@@ -73,9 +73,8 @@ SweepTracks track_sweep(const SweepPlan& plan, const std::string& out_dir) {
     std::vector<ModeMatch> matches(here.rows.size());
     if (parent >= 0) {
       const PointModes& up = kept.at(parent);
-      matches = match_modes(up.modes, here.modes, plan.spec.low_mac);
-      if (up.modes.X.rows() == here.modes.X.rows())  // (computed twice: cheap next to a solve)
-        result.mac[p.point.index] = mac_matrix(up.modes, here.modes);
+      matches = match_modes(up.modes, here.modes, plan.spec.low_mac, kNewTrackMac,
+                            &result.mac[p.point.index]);
     }
     for (std::size_t j = 0; j < here.rows.size(); ++j) {
       const ModeMatch& m = matches[j];

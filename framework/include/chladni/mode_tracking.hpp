@@ -45,7 +45,12 @@ struct ModeMatch {
 /// confident; below it is flagged Low; below new_track_mac the mode is taken to be a new one
 /// (it entered the computed window) and starts a new track. Points with different numbers of
 /// unknowns cannot be compared: their modes are matched by order.
+/// Below this MAC a mode is taken to have entered the computed window: it starts a new track.
+inline constexpr double kNewTrackMac = 0.3;
+
+/// `mac`, when given, receives mac_matrix(parent, child) (empty when they cannot be compared).
 std::vector<ModeMatch> match_modes(const TrackedModes& parent, const TrackedModes& child,
-                                   double low_mac, double new_track_mac = 0.3);
+                                   double low_mac, double new_track_mac = kNewTrackMac,
+                                   Eigen::MatrixXd* mac = nullptr);
 
 }  // namespace chladni
