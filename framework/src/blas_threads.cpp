@@ -15,4 +15,10 @@ int set_blas_threads(int threads) {
   return previous;
 }
 
+int blas_thread_count() {
+  using Getter = int (*)();
+  const auto get = reinterpret_cast<Getter>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  return get ? get() : 0;
+}
+
 }  // namespace chladni

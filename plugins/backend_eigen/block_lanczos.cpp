@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <numeric>
 
+#include "backend_eigen/dense_kernels.hpp"
+
 namespace chladni {
 namespace {
 
 /// Rows of the basis rotated at a time on restart: Q·S is formed in place, one row panel at a
 /// time, so that a restart needs no second n x max_basis array.
-constexpr Eigen::Index kRotationRows = 4096;
+constexpr Eigen::Index kRotationRows = 16384;
 
 }  // namespace
 
@@ -114,11 +116,9 @@ void BlockLanczos::restart(Eigen::MatrixXd& Y) {
 
 void BlockLanczos::rotate_basis(const Eigen::MatrixXd& S) {
   const Eigen::Index n = Q_.rows(), k = S.cols();
-  Eigen::MatrixXd panel;
   for (Eigen::Index row = 0; row < n; row += kRotationRows) {
     const Eigen::Index rows = std::min(kRotationRows, n - row);
-    panel.noalias() = Q_.block(row, 0, rows, cols_) * S;
-    Q_.block(row, 0, rows, k) = panel;
+    Q_.block(row, 0, rows, k) = times(Q_.block(row, 0, rows, cols_), S);
   }
 }
 
@@ -133,7 +133,7 @@ BlockLanczosResult BlockLanczos::finish(bool converged) {
   if (restarted_)
     result_.vectors = Q_.leftCols(count);
   else
-    result_.vectors.noalias() = Q_.leftCols(S_.rows()) * S_.leftCols(count);
+    result_.vectors = times(Q_.leftCols(S_.rows()), S_.leftCols(count));
   Q_.resize(0, 0);  // release the basis before the caller copies the vectors out
   return result_;
 }

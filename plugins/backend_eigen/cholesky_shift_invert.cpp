@@ -6,11 +6,19 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <limits>
+#include <thread>
+
+#include "backend_eigen/supernodal_solve.hpp"
+#include "chladni/blas_threads.hpp"
 
 namespace chladni {
 namespace {
 
-using CholmodLLT = Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>;
+/// Eigen's CHOLMOD wrapper, opened up for the factor itself, which our block solves walk.
+class CholmodLLT : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
+ public:
+  const cholmod_factor* factor() const { return m_cholmodFactor; }
+};
 using EigenLLT = Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower>;
 using EigenLDLT = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
 
@@ -59,6 +67,31 @@ void apply(const Solver& solver, Eigen::Index n, const double* x, double* y) {
   Eigen::Map<Eigen::VectorXd>(y, n) = solver.solve(Eigen::Map<const Eigen::VectorXd>(x, n));
 }
 
+/// The supernodal LLᵀ factor as the block solves see it, when it has that form (CHOLMOD may
+/// fall back to a simplicial factor, and a 64-bit-index build would have other index types).
+std::optional<SupernodalFactor> supernodal_view(const cholmod_factor* f) {
+  if (!f || !f->is_super || !f->is_ll || f->itype != CHOLMOD_INT || f->xtype != CHOLMOD_REAL ||
+      f->dtype != CHOLMOD_DOUBLE)
+    return std::nullopt;
+  SupernodalFactor v;
+  v.n = static_cast<int>(f->n);
+  v.nsuper = f->nsuper;
+  v.super = static_cast<const int*>(f->super);
+  v.pi = static_cast<const int*>(f->pi);
+  v.px = static_cast<const int*>(f->px);
+  v.s = static_cast<const int*>(f->s);
+  v.x = static_cast<const double*>(f->x);
+  v.perm = static_cast<const int*>(f->Perm);
+  return v;
+}
+
+/// The solve's threads follow the BLAS's: all cores in a single run, one per worker in a
+/// parallel sweep (sweep_runner sets the BLAS to one thread there).
+int solve_threads() {
+  const int blas = blas_thread_count();
+  return blas > 0 ? blas : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 /// Eigen's LDLᵀ does not pivot: a zero or non-finite pivot means σ is (numerically) an eigenvalue.
 bool usable_pivots(const EigenLDLT& ldlt) {
   const Eigen::VectorXd d = ldlt.vectorD();
@@ -90,6 +123,7 @@ SymbolicCache::~SymbolicCache() = default;
 
 struct CholeskyShiftInvert::Factors {
   std::shared_ptr<CholmodLLT> cholmod;
+  std::unique_ptr<SupernodalSolve> fast;  // our block solves on cholmod's factor, when possible
   std::unique_ptr<EigenLLT> llt;
   std::unique_ptr<EigenLDLT> ldlt;
 };
@@ -143,7 +177,11 @@ bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A) {
   }
   description_ = fmt::format("CHOLMOD supernodal LLᵀ, {} ordering, nnz(L) = {:.3g}",
                              ordering_name(c.method[c.selected].ordering), c.lnz);
-  if (f->info() == Eigen::Success) return true;
+  if (f->info() == Eigen::Success) {
+    if (const auto view = supernodal_view(f->factor()))
+      factors_->fast = std::make_unique<SupernodalSolve>(*view, solve_threads());
+    return true;
+  }
   factors_->cholmod.reset();
   return false;
 }
@@ -163,7 +201,9 @@ void CholeskyShiftInvert::perform_op(const double* x, double* y) const {
     std::fill(y, y + n, std::numeric_limits<double>::quiet_NaN());
     return;
   }
-  if (factors_->cholmod)
+  if (factors_->fast)
+    factors_->fast->solve(x, y);
+  else if (factors_->cholmod)
     apply(*factors_->cholmod, n, x, y);
   else if (factors_->llt)
     apply(*factors_->llt, n, x, y);
@@ -180,7 +220,9 @@ void CholeskyShiftInvert::solve_block(const Eigen::MatrixXd& X, Eigen::MatrixXd&
     Y.setConstant(X.rows(), X.cols(), std::numeric_limits<double>::quiet_NaN());
     return;
   }
-  if (factors_->cholmod)
+  if (factors_->fast)
+    factors_->fast->solve(X, Y);
+  else if (factors_->cholmod)
     Y = factors_->cholmod->solve(X);
   else if (factors_->llt)
     Y = factors_->llt->solve(X);

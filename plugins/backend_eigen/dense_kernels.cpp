@@ -36,4 +36,14 @@ void subtract_product(ConstMatrixRef Q, ConstMatrixRef C, Eigen::MatrixXd& Y) {
   dgemm_("N", "N", &m, &n, &k, &minus_one, Q.data(), &lda, C.data(), &ldb, &one, Y.data(), &ldc);
 }
 
+Eigen::MatrixXd times(ConstMatrixRef Q, ConstMatrixRef S) {
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(Q.rows(), S.cols());
+  if (Q.rows() == 0 || S.cols() == 0 || Q.cols() == 0) return P;
+  const int m = blas_int(Q.rows()), n = blas_int(S.cols()), k = blas_int(Q.cols());
+  const int lda = blas_int(Q.outerStride()), ldb = blas_int(S.outerStride());
+  const double one = 1, zero = 0;
+  dgemm_("N", "N", &m, &n, &k, &one, Q.data(), &lda, S.data(), &ldb, &zero, P.data(), &m);
+  return P;
+}
+
 }  // namespace chladni

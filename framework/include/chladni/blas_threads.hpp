@@ -9,4 +9,7 @@ namespace chladni {
 /// or 0 when the BLAS offers no such control. Looked up at run time, so any BLAS links.
 int set_blas_threads(int threads);
 
+/// The BLAS's present thread count, or 0 when the BLAS in use does not say (not OpenBLAS).
+int blas_thread_count();
+
 }  // namespace chladni
