@@ -128,3 +128,27 @@ TEST_CASE("the single-vector supernodal solve agrees with the block one") {
   solver.solve(Eigen::MatrixXd(x), Y);
   CHECK((Y.col(0) - y).norm() <= 1e-14 * y.norm());
 }
+
+TEST_CASE("supernodal solves split the elimination tree over threads") {
+  for (const int links : {0, 60}) {
+    const Sparse A = test_matrix(80, 70, links, 5);
+    Factor factor(A);
+    const SupernodalFactor f = factor.supernodal();
+    SupernodalSolve serial(f, 1), parallel(f, 2), wider(f, 3);
+    CAPTURE(links, parallel.estimated_ratio(), wider.estimated_ratio());
+    CHECK(serial.estimated_ratio() == 1);
+    CHECK(parallel.estimated_ratio() < 0.8);  // a lattice's tree splits well
+    std::mt19937_64 engine(11);
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    Eigen::MatrixXd X(A.rows(), 6);
+    for (Eigen::Index k = 0; k < X.size(); ++k) X.data()[k] = uniform(engine);
+    Eigen::MatrixXd Y1, Y2, Y3;
+    serial.solve(X, Y1);
+    parallel.solve(X, Y2);
+    wider.solve(X, Y3);
+    const Sparse full = A;
+    CHECK((full * Y2 - X).norm() / X.norm() < 1e-12);
+    CHECK((Y2 - Y1).norm() <= 1e-13 * Y1.norm());
+    CHECK((Y3 - Y1).norm() <= 1e-13 * Y1.norm());
+  }
+}

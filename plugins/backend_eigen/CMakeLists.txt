@@ -5,6 +5,8 @@ target_sources(chladni_builtin PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/eigen_backend.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cholesky_shift_invert.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/supernodal_solve.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/supernodal_schedule.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/worker_team.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/supernodal_kernels_generic.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dense_kernels.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/block_orthogonalizer.cpp

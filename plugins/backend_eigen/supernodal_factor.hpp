@@ -17,15 +17,23 @@ struct SupernodalFactor {
   const int* perm = nullptr;   ///< fill-reducing permutation: row i of L is row perm[i] of A
 };
 
-/// The kernels, for row-major blocks Z (n x width, width 1..8): L·Z' = Z and Lᵀ·Z' = Z in place.
-/// One set per instruction set; supernodal_solve.cpp picks one at run time.
+/// Supernodes to sweep: forward in this order, backward in the reverse one. A list holds whole
+/// subtrees (or ancestors after their descendants), so each sweep meets its dependencies.
+struct SupernodeList {
+  const int* index = nullptr;
+  std::size_t count = 0;
+};
+
+/// The kernels, for row-major blocks Z (rows x width, width 1..8): the listed supernodes' part of
+/// L·Z' = Z and Lᵀ·Z' = Z, in place. One set per instruction set; supernodal_solve.cpp picks one
+/// at run time.
 namespace kernels_generic {
-void forward(const SupernodalFactor& L, double* Z, int width);
-void backward(const SupernodalFactor& L, double* Z, int width);
+void forward(const SupernodalFactor& L, double* Z, int width, SupernodeList list);
+void backward(const SupernodalFactor& L, double* Z, int width, SupernodeList list);
 }  // namespace kernels_generic
 namespace kernels_avx2 {
-void forward(const SupernodalFactor& L, double* Z, int width);
-void backward(const SupernodalFactor& L, double* Z, int width);
+void forward(const SupernodalFactor& L, double* Z, int width, SupernodeList list);
+void backward(const SupernodalFactor& L, double* Z, int width, SupernodeList list);
 }  // namespace kernels_avx2
 
 constexpr int kMaxKernelWidth = 8;

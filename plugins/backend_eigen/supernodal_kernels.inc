@@ -65,9 +65,9 @@ void forward_one(const Supernode& sn, int j, double* Z) {
 }
 
 template <int B>
-void forward_width(const SupernodalFactor& L, double* Z) {
-  for (std::size_t k = 0; k < L.nsuper; ++k) {
-    const Supernode sn = supernode(L, k);
+void forward_width(const SupernodalFactor& L, double* Z, SupernodeList list) {
+  for (std::size_t i = 0; i < list.count; ++i) {
+    const Supernode sn = supernode(L, static_cast<std::size_t>(list.index[i]));
     int j = 0;
     for (; j + 4 <= sn.cols; j += 4) forward_four<B>(sn, j, Z);
     for (; j < sn.cols; ++j) forward_one<B>(sn, j, Z);
@@ -120,9 +120,9 @@ void backward_four(const Supernode& sn, int j, double* Z) {
 }
 
 template <int B>
-void backward_width(const SupernodalFactor& L, double* Z) {
-  for (std::size_t k = L.nsuper; k-- > 0;) {
-    const Supernode sn = supernode(L, k);
+void backward_width(const SupernodalFactor& L, double* Z, SupernodeList list) {
+  for (std::size_t i = list.count; i-- > 0;) {
+    const Supernode sn = supernode(L, static_cast<std::size_t>(list.index[i]));
     // The forward sweep grouped columns 0-3, 4-7, …; the backward one needs the columns after
     // a group solved first, so the leftover columns at the end go first, one at a time.
     int j = sn.cols;
@@ -132,39 +132,47 @@ void backward_width(const SupernodalFactor& L, double* Z) {
 }
 
 template <template <int> class Sweep>
-void dispatch(const SupernodalFactor& L, double* Z, int width) {
+void dispatch(const SupernodalFactor& L, double* Z, int width, SupernodeList list) {
   switch (width) {
     case 1:
-      return Sweep<1>::run(L, Z);
+      return Sweep<1>::run(L, Z, list);
     case 2:
-      return Sweep<2>::run(L, Z);
+      return Sweep<2>::run(L, Z, list);
     case 3:
-      return Sweep<3>::run(L, Z);
+      return Sweep<3>::run(L, Z, list);
     case 4:
-      return Sweep<4>::run(L, Z);
+      return Sweep<4>::run(L, Z, list);
     case 5:
-      return Sweep<5>::run(L, Z);
+      return Sweep<5>::run(L, Z, list);
     case 6:
-      return Sweep<6>::run(L, Z);
+      return Sweep<6>::run(L, Z, list);
     case 7:
-      return Sweep<7>::run(L, Z);
+      return Sweep<7>::run(L, Z, list);
     default:
-      return Sweep<8>::run(L, Z);
+      return Sweep<8>::run(L, Z, list);
   }
 }
 
 template <int B>
 struct Forward {
-  static void run(const SupernodalFactor& L, double* Z) { forward_width<B>(L, Z); }
+  static void run(const SupernodalFactor& L, double* Z, SupernodeList list) {
+    forward_width<B>(L, Z, list);
+  }
 };
 template <int B>
 struct Backward {
-  static void run(const SupernodalFactor& L, double* Z) { backward_width<B>(L, Z); }
+  static void run(const SupernodalFactor& L, double* Z, SupernodeList list) {
+    backward_width<B>(L, Z, list);
+  }
 };
 
 }  // namespace
 
-void forward(const SupernodalFactor& L, double* Z, int width) { dispatch<Forward>(L, Z, width); }
-void backward(const SupernodalFactor& L, double* Z, int width) { dispatch<Backward>(L, Z, width); }
+void forward(const SupernodalFactor& L, double* Z, int width, SupernodeList list) {
+  dispatch<Forward>(L, Z, width, list);
+}
+void backward(const SupernodalFactor& L, double* Z, int width, SupernodeList list) {
+  dispatch<Backward>(L, Z, width, list);
+}
 
 }  // namespace chladni::CHLADNI_KERNELS

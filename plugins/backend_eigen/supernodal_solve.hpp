@@ -1,11 +1,15 @@
 #pragma once
 // (LLᵀ)⁻¹ applied to a block of right-hand sides on a CHOLMOD supernodal factor, with the
-// columns spread over threads: at 10⁶ unknowns a solve with 8 right-hand sides costs 30 ms per
-// vector on two threads against 51 ms for CHOLMOD's own (supernodal_kernels.inc says why).
+// elimination tree's subtrees spread over threads (supernodal_schedule.hpp). Measured on the
+// 2-core machine, 10⁶ unknowns (1000² membrane, AMD), per vector: CHOLMOD's solve 149 / 69 / 51
+// ms with 1 / 4 / 8 right-hand sides; these 150 / 55 / 40 ms on one thread, 88 / 30 / 22 ms on
+// two (the kernels, supernodal_kernels.inc, say why they beat CHOLMOD's on few columns).
 #include <Eigen/Dense>
 #include <vector>
 
 #include "backend_eigen/supernodal_factor.hpp"
+#include "backend_eigen/supernodal_schedule.hpp"
+#include "backend_eigen/worker_team.hpp"
 
 namespace chladni {
 
@@ -22,17 +26,20 @@ class SupernodalSolve {
 
   /// Whether this CPU runs the AVX2 + FMA kernels.
   static bool uses_avx2();
+  /// The schedule's estimated parallel time over the serial one.
+  double estimated_ratio() const { return schedule_.estimated_ratio(); }
 
  private:
-  /// Solves columns [first, first + count) of X into Y with workspace `z`, in chunks the
-  /// kernels take.
-  void solve_columns(const double* X, double* Y, Eigen::Index first, Eigen::Index count,
-                     std::vector<double>& z) const;
+  /// Solves columns [first, first + count) of X into Y, count ≤ kMaxKernelWidth.
+  void solve_chunk(const double* X, double* Y, std::size_t first, int count);
+  void forward(int width);
+  void backward(int width);
 
   SupernodalFactor L_;
-  int threads_;
+  SupernodalSchedule schedule_;
+  WorkerTeam team_;  // one member per thread of the schedule
   bool baseline_;
-  std::vector<std::vector<double>> workspace_;  // one per thread: n x width, row-major
+  std::vector<double> z_;  // (n + private top rows) x width, row-major
 };
 
 }  // namespace chladni

@@ -1,0 +1,50 @@
+#include "backend_eigen/worker_team.hpp"
+
+namespace chladni {
+
+WorkerTeam::WorkerTeam(int size) {
+  for (int t = 1; t < size; ++t) helpers_.emplace_back([this, t] { serve(t); });
+}
+
+WorkerTeam::~WorkerTeam() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  start_.notify_all();
+  for (std::thread& h : helpers_) h.join();
+}
+
+void WorkerTeam::run(const std::function<void(int)>& task) {
+  if (helpers_.empty()) return task(0);
+  {
+    std::lock_guard lock(mutex_);
+    task_ = &task;
+    busy_ = static_cast<int>(helpers_.size());
+    ++generation_;
+  }
+  start_.notify_all();
+  task(0);
+  std::unique_lock lock(mutex_);
+  done_.wait(lock, [this] { return busy_ == 0; });
+  task_ = nullptr;
+}
+
+void WorkerTeam::serve(int member) {
+  unsigned long seen = 0;
+  while (true) {
+    const std::function<void(int)>* task = nullptr;
+    {
+      std::unique_lock lock(mutex_);
+      start_.wait(lock, [&] { return stopping_ || generation_ != seen; });
+      if (stopping_) return;
+      seen = generation_;
+      task = task_;
+    }
+    (*task)(member);
+    std::lock_guard lock(mutex_);
+    if (--busy_ == 0) done_.notify_one();
+  }
+}
+
+}  // namespace chladni

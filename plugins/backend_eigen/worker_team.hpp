@@ -1,0 +1,39 @@
+#pragma once
+// A fixed team of threads that runs one task at a time on all of them: the supernodal solves
+// fork and join four times per block of right-hand sides, and starting threads each time cost
+// more than the solve itself on small problems (measured at 22 500 unknowns: 0.31 → 0.48 ms per
+// vector when the permutations were forked with new threads).
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace chladni {
+
+class WorkerTeam {
+ public:
+  /// `size` ≥ 1 threads in all: this one and size - 1 helpers.
+  explicit WorkerTeam(int size);
+  ~WorkerTeam();
+  WorkerTeam(const WorkerTeam&) = delete;
+  WorkerTeam& operator=(const WorkerTeam&) = delete;
+
+  int size() const { return static_cast<int>(helpers_.size()) + 1; }
+  /// Runs task(t) for t = 0 … size()-1 (t = 0 on the calling thread) and returns when all are
+  /// done. The task must not throw.
+  void run(const std::function<void(int)>& task);
+
+ private:
+  void serve(int member);
+
+  std::vector<std::thread> helpers_;
+  std::mutex mutex_;
+  std::condition_variable start_, done_;
+  const std::function<void(int)>* task_ = nullptr;
+  unsigned long generation_ = 0;
+  int busy_ = 0;
+  bool stopping_ = false;
+};
+
+}  // namespace chladni
