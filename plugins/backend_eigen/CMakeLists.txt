@@ -7,6 +7,7 @@ target_sources(chladni_builtin PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/supernodal_solve.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/supernodal_schedule.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/worker_team.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cpu_features.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/supernodal_kernels_generic.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dense_kernels.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/block_orthogonalizer.cpp
@@ -24,7 +25,5 @@ if(CHLADNI_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|am
   # Source properties are per directory: name the target's, which is not this one.
   set_source_files_properties(${avx2_kernels} TARGET_DIRECTORY chladni_builtin
                               PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/supernodal_solve.cpp
-                              TARGET_DIRECTORY chladni_builtin
-                              PROPERTIES COMPILE_DEFINITIONS CHLADNI_AVX2_KERNELS)
+  target_compile_definitions(chladni_builtin PRIVATE CHLADNI_AVX2_KERNELS)
 endif()

@@ -43,14 +43,23 @@ Eigen::MatrixXd BlockOrthogonalizer::times_mass(const Eigen::MatrixXd& Y) const 
   return M_ * Y;
 }
 
+/// The M-norms of Y's columns. With unit or diagonal masses no n x b temporary is made: at 10⁶
+/// unknowns these passes over the block were a sixth of the orthogonalization.
 Eigen::VectorXd BlockOrthogonalizer::m_norms(const Eigen::MatrixXd& Y) const {
-  const Eigen::MatrixXd MY = times_mass(Y);
-  return Y.cwiseProduct(MY).colwise().sum().transpose().cwiseMax(0.0).cwiseSqrt();
+  Eigen::VectorXd squares;
+  if (identity_mass_)
+    squares = Y.colwise().squaredNorm().transpose();
+  else if (mass_diagonal_.size() > 0)
+    squares = (Y.array().square().colwise() * mass_diagonal_.array()).colwise().sum().transpose();
+  else
+    squares = Y.cwiseProduct(M_ * Y).colwise().sum().transpose();
+  return squares.cwiseMax(0.0).cwiseSqrt();
 }
 
 Eigen::MatrixXd BlockOrthogonalizer::project_out(ConstBasis basis, Eigen::MatrixXd& Y) const {
   if (basis.cols() == 0) return Eigen::MatrixXd(0, Y.cols());
-  const Eigen::MatrixXd C = transpose_times(basis, times_mass(Y));
+  const Eigen::MatrixXd C =
+      identity_mass_ ? transpose_times(basis, Y) : transpose_times(basis, times_mass(Y));
   subtract_product(basis, C, Y);
   return C;
 }
@@ -81,7 +90,8 @@ Eigen::MatrixXd BlockOrthogonalizer::random_columns(Eigen::Index n, Eigen::Index
 Eigen::MatrixXd BlockOrthogonalizer::svqb(Eigen::MatrixXd& Y, const Eigen::VectorXd& drop_below,
                                           int& replaced, double& smallest) {
   const Eigen::Index b = Y.cols();
-  const Eigen::MatrixXd G = transpose_times(Y, times_mass(Y));
+  const Eigen::MatrixXd G =
+      identity_mass_ ? transpose_times(Y, Y) : transpose_times(Y, times_mass(Y));
   Eigen::VectorXd d(b), d_inverse(b);
   for (Eigen::Index j = 0; j < b; ++j) {
     const double norm = std::sqrt(std::max(G(j, j), 0.0));
@@ -101,9 +111,11 @@ Eigen::MatrixXd BlockOrthogonalizer::svqb(Eigen::MatrixXd& Y, const Eigen::Vecto
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(b, b);
   R.topRows(kept) = root.matrix().asDiagonal() * U.transpose() * d_inverse.asDiagonal();
   const Eigen::MatrixXd transform = d.asDiagonal() * U * root.inverse().matrix().asDiagonal();
-  Eigen::MatrixXd out(Y.rows(), b);
-  out.leftCols(kept).noalias() = Y * transform;
-  if (lost > 0) out.rightCols(lost) = random_columns(Y.rows(), lost);
+  Eigen::MatrixXd out = times(Y, transform);  // n x kept, through the BLAS
+  if (lost > 0) {
+    out.conservativeResize(Eigen::NoChange, b);
+    out.rightCols(lost) = random_columns(Y.rows(), lost);
+  }
   Y.swap(out);
   replaced += static_cast<int>(lost);
   return R;

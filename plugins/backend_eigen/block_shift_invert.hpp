@@ -9,7 +9,7 @@ namespace chladni {
 struct BlockSolveOptions {
   FactorMethod method = FactorMethod::Cholmod;
   FactorOrdering ordering = FactorOrdering::Auto;
-  long long block_size = 0;  ///< 0 = automatic
+  long long block_size = 0;        ///< 0 = automatic
   SymbolicCache* cache = nullptr;  ///< the backend's, reused between solves; optional
 };
 

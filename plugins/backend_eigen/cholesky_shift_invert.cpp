@@ -6,10 +6,9 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <limits>
-#include <thread>
 
 #include "backend_eigen/supernodal_solve.hpp"
-#include "chladni/blas_threads.hpp"
+#include "backend_eigen/worker_team.hpp"
 
 namespace chladni {
 namespace {
@@ -83,13 +82,6 @@ std::optional<SupernodalFactor> supernodal_view(const cholmod_factor* f) {
   v.x = static_cast<const double*>(f->x);
   v.perm = static_cast<const int*>(f->Perm);
   return v;
-}
-
-/// The solve's threads follow the BLAS's: all cores in a single run, one per worker in a
-/// parallel sweep (sweep_runner sets the BLAS to one thread there).
-int solve_threads() {
-  const int blas = blas_thread_count();
-  return blas > 0 ? blas : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 /// Eigen's LDLᵀ does not pivot: a zero or non-finite pivot means σ is (numerically) an eigenvalue.
@@ -179,7 +171,7 @@ bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A) {
                              ordering_name(c.method[c.selected].ordering), c.lnz);
   if (f->info() == Eigen::Success) {
     if (const auto view = supernodal_view(f->factor()))
-      factors_->fast = std::make_unique<SupernodalSolve>(*view, solve_threads());
+      factors_->fast = std::make_unique<SupernodalSolve>(*view, default_team_size());
     return true;
   }
   factors_->cholmod.reset();

@@ -22,10 +22,11 @@ using Lanczos = Spectra::SymGEigsShiftSolver<CholeskyShiftInvert, Spectra::Spars
 /// needs nev < ncv <= n) has no room to work.
 constexpr Eigen::Index kMinLanczosUnknowns = 16;
 
-/// From this many unknowns on, "method: auto" picks the block method. At 150² (22500 unknowns)
-/// Spectra and the block method take the same time (the single solves are cheap there); at 600²
-/// the block method was 2-3x faster and at 1000² 1.45x (block_shift_invert.cpp has the numbers).
-constexpr Eigen::Index kBlockUnknowns = 200000;
+/// From this many unknowns on, "method: auto" picks the block method. With the supernodal block
+/// solves (supernodal_solve.hpp) it iterates 2x faster than Spectra at 150² (0.13 s against
+/// 0.25 s, 20 modes) and 300² (0.74 s against 1.5 s); at 50² the two take the same 25 ms, and
+/// below that Spectra's single-vector Krylov space wastes the fewest solves.
+constexpr Eigen::Index kBlockUnknowns = 2500;
 
 enum class Method { Auto, Lanczos, Block };
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "backend_eigen/cpu_features.hpp"
+
 namespace chladni {
 namespace {
 
@@ -12,25 +14,14 @@ struct Kernels {
   Sweep forward, backward;
 };
 
-bool cpu_has_avx2() {
-#if defined(CHLADNI_AVX2_KERNELS) && (defined(__GNUC__) || defined(__clang__))
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-#else
-  return false;
-#endif
-}
-
 const Kernels kGeneric{kernels_generic::forward, kernels_generic::backward};
 
 const Kernels& best_kernels() {
 #ifdef CHLADNI_AVX2_KERNELS
-  static const Kernels chosen =
-      cpu_has_avx2() ? Kernels{kernels_avx2::forward, kernels_avx2::backward} : kGeneric;
-#else
-  static const Kernels chosen = kGeneric;
+  static const Kernels avx2{kernels_avx2::forward, kernels_avx2::backward};
+  if (use_avx2_kernels()) return avx2;
 #endif
-  return chosen;
+  return kGeneric;
 }
 
 }  // namespace

@@ -1,6 +1,15 @@
 #include "backend_eigen/worker_team.hpp"
 
+#include <algorithm>
+
+#include "chladni/blas_threads.hpp"
+
 namespace chladni {
+
+int default_team_size() {
+  const int blas = blas_thread_count();
+  return blas > 0 ? blas : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 WorkerTeam::WorkerTeam(int size) {
   for (int t = 1; t < size; ++t) helpers_.emplace_back([this, t] { serve(t); });

@@ -11,6 +11,11 @@
 
 namespace chladni {
 
+/// The backend's threads follow the BLAS's: all cores in a single run, one per worker in a
+/// parallel sweep (sweep_runner sets the BLAS to one thread there), OPENBLAS_NUM_THREADS when
+/// the user sets it.
+int default_team_size();
+
 class WorkerTeam {
  public:
   /// `size` ≥ 1 threads in all: this one and size - 1 helpers.
