@@ -14,18 +14,20 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// Memory for the Krylov basis (n x max_basis doubles): 100 vectors at 10⁶ unknowns. 20 modes at
+/// Memory for the Krylov basis (n x max_basis doubles): 87 vectors at 10⁶ unknowns. 20 modes at
 /// block width 4 need ~112 without a restart; 1e9 bytes (125 vectors) avoided it but the CLI run
-/// of the 1000² membrane peaked at 2.04 GB (factor ~0.45 GB, model and solve workspace besides),
-/// over the 2 GB target, so one thick restart is the price.
-constexpr double kBasisBytes = 0.8e9;
+/// of the 1000² membrane peaked at 2.04 GB (factor 0.54 GB with CHOLMOD's relaxed supernodes,
+/// model and solve workspace besides), and 0.8e9 still at 2.05 GB; 0.7e9 peaks at 1.94 GB, with
+/// the same 120 operator applications (one thick restart either way).
+constexpr double kBasisBytes = 0.7e9;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// Measured (2 cores shared with other builds, load 5-8, so absolute times are ~1.7x those of
-/// an idle machine; one CHOLMOD solve took 0.24 s instead of 0.145 s), 20 modes, tol 1e-10:
+/// Measured with CHOLMOD's own solves (2 cores shared with other builds, load 5-8, so absolute
+/// times are ~1.7x those of an idle machine; one CHOLMOD solve took 0.24 s instead of 0.145 s),
+/// 20 modes, tol 1e-10 (the supernodal solves since then: docs/performance.md):
 ///
 ///   grid   method        ops  factor  iteration  total  peak RSS
 ///   150²   Spectra        75  0.28 s    1.81 s   2.12 s    37 MB
@@ -35,10 +37,12 @@ double seconds_since(Clock::time_point start) {
 ///   600²   block b=4     108  1.51 s    9.64 s  11.3 s    669 MB
 ///   600²   block b=2      80  1.58 s    8.86 s  10.5 s    574 MB
 ///   1000²  Spectra        75  3.03 s   35.50 s  39.0 s   1.34 GB
-///   1000²  block b=4     112  2.88 s   23.94 s  27.0 s   1.84 GB   (solves 15 s, Gram–Schmidt 10
-///   s) 1000²  block b=2      84  7.28 s   27.84 s  35.3 s     -       (solves 17 s,
-///   Gram–Schmidt 9.5 s) 1000²  block b=8     160  3.71 s  58-134 s    -         - (Gram–Schmidt
-///   2-3x the solves)
+///   1000²  block b=4     112  2.88 s   23.94 s  27.0 s   1.84 GB   (solves 15 s, G–S 10 s)
+///   1000²  block b=2      84  7.28 s   27.84 s  35.3 s     -       (solves 17 s, G–S 9.5 s)
+///   1000²  block b=8     160  3.71 s  58-134 s    -         -      (G–S 2-3x the solves)
+///
+/// Idle, with the supernodal solves on two threads, at 1000²: b = 4 takes 120 applications
+/// (solves 4.3 s, Gram–Schmidt 3.7 s); b = 8 168 (5.6 s, 5.3 s); b = 16 304 (6.3 s, 9.5 s).
 ///
 /// Ops grow with the block (73, 82, 108, 160 for b = 1, 2, 4, 8 at 150²: block Krylov spaces
 /// have lower polynomial degree) while a CHOLMOD solve per vector drops (0.24, 0.17, 0.115,
