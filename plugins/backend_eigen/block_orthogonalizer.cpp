@@ -20,56 +20,25 @@ constexpr double kIllConditioned = 1e-4;
 /// DGKS: a column that kept less than this fraction of its norm in a pass is projected again.
 constexpr double kReorthogonalize = 0.7071;
 
-bool is_diagonal(const SparseMatrix& M) {
-  for (Eigen::Index j = 0; j < M.outerSize(); ++j)
-    for (SparseMatrix::InnerIterator it(M, j); it; ++it)
-      if (it.row() != j && it.value() != 0) return false;
-  return true;
-}
-
 }  // namespace
 
 BlockOrthogonalizer::BlockOrthogonalizer(const SparseMatrix& M, std::uint64_t seed)
-    : M_(M), engine_(seed) {
-  if (!is_diagonal(M)) return;
-  mass_diagonal_ = M.diagonal();
-  identity_mass_ = (mass_diagonal_.array() == 1.0).all();
-}
-
-/// M·Y, with the common diagonal and unit masses done without the sparse product.
-Eigen::MatrixXd BlockOrthogonalizer::times_mass(const Eigen::MatrixXd& Y) const {
-  if (identity_mass_) return Y;
-  if (mass_diagonal_.size() > 0) return mass_diagonal_.asDiagonal() * Y;
-  return M_ * Y;
-}
-
-/// The M-norms of Y's columns. With unit or diagonal masses no n x b temporary is made: at 10⁶
-/// unknowns these passes over the block were a sixth of the orthogonalization.
-Eigen::VectorXd BlockOrthogonalizer::m_norms(const Eigen::MatrixXd& Y) const {
-  Eigen::VectorXd squares;
-  if (identity_mass_)
-    squares = Y.colwise().squaredNorm().transpose();
-  else if (mass_diagonal_.size() > 0)
-    squares = (Y.array().square().colwise() * mass_diagonal_.array()).colwise().sum().transpose();
-  else
-    squares = Y.cwiseProduct(M_ * Y).colwise().sum().transpose();
-  return squares.cwiseMax(0.0).cwiseSqrt();
-}
+    : mass_(M), engine_(seed) {}
 
 Eigen::MatrixXd BlockOrthogonalizer::project_out(ConstBasis basis, Eigen::MatrixXd& Y) const {
   if (basis.cols() == 0) return Eigen::MatrixXd(0, Y.cols());
   const Eigen::MatrixXd C =
-      identity_mass_ ? transpose_times(basis, Y) : transpose_times(basis, times_mass(Y));
+      mass_.identity() ? transpose_times(basis, Y) : transpose_times(basis, mass_.times(Y));
   subtract_product(basis, C, Y);
   return C;
 }
 
 /// One pass against the whole basis; true when the DGKS test asks for another.
 bool BlockOrthogonalizer::global_pass(ConstBasis basis, Eigen::MatrixXd& Y, Coefficients& c) const {
-  const Eigen::VectorXd before = m_norms(Y);
+  const Eigen::VectorXd before = mass_.norms(Y);
   c.C += project_out(basis, Y);
   ++c.passes;
-  const Eigen::VectorXd after = m_norms(Y);
+  const Eigen::VectorXd after = mass_.norms(Y);
   return (after.array() < kReorthogonalize * before.array()).any();
 }
 
@@ -79,7 +48,7 @@ Eigen::MatrixXd BlockOrthogonalizer::random_columns(Eigen::Index n, Eigen::Index
   for (Eigen::Index j = 0; j < count; ++j)
     for (Eigen::Index i = 0; i < n; ++i)
       X(i, j) = static_cast<double>(engine_() >> 11) * 0x1.0p-53 - 0.5;
-  const Eigen::VectorXd norms = m_norms(X);
+  const Eigen::VectorXd norms = mass_.norms(X);
   for (Eigen::Index j = 0; j < count; ++j) X.col(j) /= norms[j];
   return X;
 }
@@ -91,7 +60,7 @@ Eigen::MatrixXd BlockOrthogonalizer::svqb(Eigen::MatrixXd& Y, const Eigen::Vecto
                                           int& replaced, double& smallest) {
   const Eigen::Index b = Y.cols();
   const Eigen::MatrixXd G =
-      identity_mass_ ? transpose_times(Y, Y) : transpose_times(Y, times_mass(Y));
+      mass_.identity() ? transpose_times(Y, Y) : transpose_times(Y, mass_.times(Y));
   Eigen::VectorXd d(b), d_inverse(b);
   for (Eigen::Index j = 0; j < b; ++j) {
     const double norm = std::sqrt(std::max(G(j, j), 0.0));
@@ -126,7 +95,7 @@ BlockOrthogonalizer::Coefficients BlockOrthogonalizer::orthogonalize(ConstBasis 
                                                                      Eigen::MatrixXd& Y) {
   Coefficients c;
   const Eigen::Index cols = basis.cols();
-  const Eigen::VectorXd drop = kDeflation * m_norms(Y);
+  const Eigen::VectorXd drop = kDeflation * mass_.norms(Y);
   c.C = Eigen::MatrixXd::Zero(cols, Y.cols());
   if (local_first > 0)
     c.C.bottomRows(cols - local_first) = project_out(basis.rightCols(cols - local_first), Y);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <random>
 
+#include "backend_eigen/mass_matrix.hpp"
 #include "chladni/generalized_problem.hpp"
 
 namespace chladni {
@@ -38,17 +39,13 @@ class BlockOrthogonalizer {
   Coefficients orthogonalize(ConstBasis basis, Eigen::Index local_first, Eigen::MatrixXd& Y);
 
  private:
-  Eigen::MatrixXd times_mass(const Eigen::MatrixXd& Y) const;
   Eigen::MatrixXd project_out(ConstBasis basis, Eigen::MatrixXd& Y) const;
   bool global_pass(ConstBasis basis, Eigen::MatrixXd& Y, Coefficients& c) const;
   Eigen::MatrixXd svqb(Eigen::MatrixXd& Y, const Eigen::VectorXd& drop_below, int& replaced,
                        double& smallest);
   Eigen::MatrixXd random_columns(Eigen::Index n, Eigen::Index count);
-  Eigen::VectorXd m_norms(const Eigen::MatrixXd& Y) const;
 
-  const SparseMatrix& M_;
-  Eigen::VectorXd mass_diagonal_;  ///< M's diagonal when M is diagonal, else empty
-  bool identity_mass_ = false;
+  MassMatrix mass_;
   std::mt19937_64 engine_;
 };
 

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "backend_eigen/block_lanczos.hpp"
+#include "backend_eigen/mass_matrix.hpp"
 
 namespace chladni {
 namespace {
@@ -125,8 +126,9 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
   Eigen::MatrixXd start = start_block(n, s.block, request);
   if (start.col(0).squaredNorm() == 0) return failed("the start vector is zero", sigma);
 
+  const MassMatrix mass(problem.M);
   const auto apply = [&](BlockLanczos::Block X, Eigen::MatrixXd& Y) {
-    op.solve_block(problem.M * X, Y);
+    op.solve_block(mass.times(X), Y);
   };
   const auto iteration_start = Clock::now();
   const BlockLanczosResult out = BlockLanczos(apply, problem.M, s).run(std::move(start));

@@ -1,6 +1,7 @@
 #include "backend_eigen/supernodal_schedule.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 namespace chladni {
@@ -129,6 +130,7 @@ SupernodalSchedule::SupernodalSchedule(const SupernodalFactor& L, int threads) {
 }
 
 void SupernodalSchedule::serial(const SupernodalFactor& L) {
+  ratio_ = 1;
   own_.assign(1, {});
   top_.resize(L.nsuper);
   std::iota(top_.begin(), top_.end(), 0);
@@ -145,6 +147,12 @@ void SupernodalSchedule::redirect(const SupernodalFactor& L) {
       top_columns_.push_back(c);
     }
   const int count = static_cast<int>(top_columns_.size());
+  const long long rows = static_cast<long long>(L.n) + static_cast<long long>(own_.size()) * count;
+  if (rows > std::numeric_limits<int>::max()) {  // the private rows would overflow the indices
+    top_columns_.clear();
+    serial(L);
+    return;
+  }
   redirected_rows_.assign(L.s, L.s + L.pi[L.nsuper]);
   for (std::size_t t = 0; t < own_.size(); ++t)
     for (int k : own_[t])
