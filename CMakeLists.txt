@@ -56,6 +56,7 @@ add_subdirectory(framework)
 add_subdirectory(framework/src/figures)
 add_subdirectory(plugins)
 add_subdirectory(framework/cli)
+add_subdirectory(bench)
 include(cmake/ChladniInstall.cmake)
 
 if(CHLADNI_BUILD_TESTS)

@@ -192,7 +192,8 @@ BackendEntry eigen_backend_entry() {
   BackendEntry e;
   e.name = "eigen";
   e.description =
-      "sparse shift-invert Lanczos (Spectra) on a sparse Cholesky factorization (CHOLMOD)";
+      "sparse shift-invert block Lanczos (or Spectra's) on a sparse Cholesky factorization "
+      "(CHOLMOD)";
   e.schema
       .choice("ordering", {"auto", "amd", "metis", "nesdis"}, "fill-reducing ordering of CHOLMOD")
       .otherwise(std::string("auto"));
@@ -205,7 +206,7 @@ BackendEntry eigen_backend_entry() {
       .otherwise(0LL);
   e.schema
       .choice("method", {"auto", "lanczos", "block"},
-              "eigensolver: Spectra's Lanczos, block Lanczos (faster on large problems), or auto")
+              "eigensolver: Spectra's Lanczos, block Lanczos, or auto (block from 2500 unknowns)")
       .otherwise(std::string("auto"));
   e.schema.integer("block_size", "block Lanczos block width; 0 = automatic")
       .non_negative()
