@@ -16,33 +16,32 @@ int blas_int(Eigen::Index v) {
   return static_cast<int>(v);
 }
 
+/// C = alpha·op(A)·B + beta·C, op(A) = Aᵀ when `transpose`; C is m x n with leading dimension m.
+void gemm(bool transpose, ConstMatrixRef A, ConstMatrixRef B, double alpha, double beta, double* C,
+          Eigen::Index m, Eigen::Index n) {
+  const Eigen::Index k = transpose ? A.rows() : A.cols();
+  if (m == 0 || n == 0 || k == 0) return;
+  const int mi = blas_int(m), ni = blas_int(n), ki = blas_int(k);
+  const int lda = blas_int(A.outerStride()), ldb = blas_int(B.outerStride());
+  dgemm_(transpose ? "T" : "N", "N", &mi, &ni, &ki, &alpha, A.data(), &lda, B.data(), &ldb, &beta,
+         C, &mi);
+}
+
 }  // namespace
 
 Eigen::MatrixXd transpose_times(ConstMatrixRef Q, ConstMatrixRef Y) {
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(Q.cols(), Y.cols());
-  if (Q.cols() == 0 || Y.cols() == 0 || Q.rows() == 0) return C;
-  const int m = blas_int(Q.cols()), n = blas_int(Y.cols()), k = blas_int(Q.rows());
-  const int lda = blas_int(Q.outerStride()), ldb = blas_int(Y.outerStride());
-  const double one = 1, zero = 0;
-  dgemm_("T", "N", &m, &n, &k, &one, Q.data(), &lda, Y.data(), &ldb, &zero, C.data(), &m);
+  gemm(true, Q, Y, 1, 0, C.data(), C.rows(), C.cols());
   return C;
 }
 
 void subtract_product(ConstMatrixRef Q, ConstMatrixRef C, Eigen::MatrixXd& Y) {
-  if (Q.cols() == 0 || Y.cols() == 0 || Q.rows() == 0) return;
-  const int m = blas_int(Q.rows()), n = blas_int(Y.cols()), k = blas_int(Q.cols());
-  const int lda = blas_int(Q.outerStride()), ldb = blas_int(C.outerStride()), ldc = m;
-  const double one = 1, minus_one = -1;
-  dgemm_("N", "N", &m, &n, &k, &minus_one, Q.data(), &lda, C.data(), &ldb, &one, Y.data(), &ldc);
+  gemm(false, Q, C, -1, 1, Y.data(), Y.rows(), Y.cols());
 }
 
 Eigen::MatrixXd times(ConstMatrixRef Q, ConstMatrixRef S) {
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(Q.rows(), S.cols());
-  if (Q.rows() == 0 || S.cols() == 0 || Q.cols() == 0) return P;
-  const int m = blas_int(Q.rows()), n = blas_int(S.cols()), k = blas_int(Q.cols());
-  const int lda = blas_int(Q.outerStride()), ldb = blas_int(S.outerStride());
-  const double one = 1, zero = 0;
-  dgemm_("N", "N", &m, &n, &k, &one, Q.data(), &lda, S.data(), &ldb, &zero, P.data(), &m);
+  gemm(false, Q, S, 1, 0, P.data(), P.rows(), P.cols());
   return P;
 }
 
