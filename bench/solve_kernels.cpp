@@ -1,7 +1,7 @@
 // The eigen backend's block triangular solves against CHOLMOD's own, on the factor of the
 // 5-point fixed-edge membrane (the seed's type 0, K − σM with unit masses), per right-hand side,
-// for block widths 1..16 and one or two threads. Every result is checked by its residual
-// ‖A·Y − X‖/‖X‖.
+// for block widths 1, 2, 4, 8 and 16 and one or two threads. Every result is checked by its
+// residual ‖A·Y − X‖/‖X‖.
 //
 // usage: build/bin/chladni_bench_solves [n ...]     (default: 150 1000; n x n lattice)
 #include <cholmod.h>

@@ -6,6 +6,7 @@
 #include <Eigen/Sparse>
 #include <catch2/catch.hpp>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "backend_eigen/supernodal_solve.hpp"
@@ -54,6 +55,8 @@ struct Factor {
     cholmod_sparse S = view(lower);
     L = cholmod_analyze(&S, &common);
     cholmod_factorize(&S, L, &common);
+    REQUIRE(common.status == CHOLMOD_OK);
+    REQUIRE(L->minor == L->n);  // positive definite: the whole factor was formed
   }
   ~Factor() {
     cholmod_free_factor(&L, &common);
@@ -95,6 +98,8 @@ TEST_CASE("supernodal block solves match CHOLMOD's for every width and thread co
   const Sparse A = test_matrix(37, 41, 60, 7);
   Factor factor(A);
   REQUIRE(factor.L->is_super);
+  if (!SupernodalSolve::uses_avx2())
+    WARN("this CPU or build has no AVX2 kernels: both passes below run the baseline ones");
   const SupernodalFactor f = factor.supernodal();
   const Sparse full = A;  // both triangles
   std::mt19937_64 engine(3);
@@ -129,6 +134,41 @@ TEST_CASE("the single-vector supernodal solve agrees with the block one") {
   CHECK((Y.col(0) - y).norm() <= 1e-14 * y.norm());
 }
 
+/// Two lattices side by side with no coupling: the elimination tree is a forest.
+Sparse two_sheets(int nx, int ny) {
+  const Sparse a = test_matrix(nx, ny, 0, 1);
+  std::vector<Eigen::Triplet<double>> t;
+  for (int copy = 0; copy < 2; ++copy)
+    for (int k = 0; k < a.outerSize(); ++k)
+      for (Sparse::InnerIterator it(a, k); it; ++it)
+        t.emplace_back(it.row() + copy * a.rows(), it.col() + copy * a.rows(), it.value());
+  Sparse A(2 * a.rows(), 2 * a.rows());
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+TEST_CASE("supernodal solves on a forest split its trees over threads") {
+  const Sparse A = two_sheets(60, 50);
+  Factor factor(A);
+  SupernodalSolve serial(factor.supernodal(), 1), parallel(factor.supernodal(), 2);
+  CHECK(parallel.estimated_ratio() < 0.8);
+  const Eigen::MatrixXd X = Eigen::MatrixXd::Random(A.rows(), 5);
+  Eigen::MatrixXd Y1, Y2;
+  serial.solve(X, Y1);
+  parallel.solve(X, Y2);
+  const Sparse full = A;
+  CHECK((full * Y2 - X).norm() / X.norm() < 1e-12);
+  CHECK((Y2 - Y1).norm() <= 1e-13 * Y1.norm());
+}
+
+TEST_CASE("supernodal solves check the right-hand sides' length") {
+  const Sparse A = test_matrix(20, 20, 0, 1);
+  Factor factor(A);
+  SupernodalSolve solver(factor.supernodal(), 1);
+  Eigen::MatrixXd Y;
+  CHECK_THROWS_AS(solver.solve(Eigen::MatrixXd::Ones(A.rows() + 1, 2), Y), std::invalid_argument);
+}
+
 TEST_CASE("supernodal solves split the elimination tree over threads") {
   for (const int links : {0, 60}) {
     const Sparse A = test_matrix(80, 70, links, 5);
@@ -138,6 +178,7 @@ TEST_CASE("supernodal solves split the elimination tree over threads") {
     CAPTURE(links, parallel.estimated_ratio(), wider.estimated_ratio());
     CHECK(serial.estimated_ratio() == 1);
     CHECK(parallel.estimated_ratio() < 0.8);  // a lattice's tree splits well
+    CHECK(wider.estimated_ratio() < parallel.estimated_ratio());
     std::mt19937_64 engine(11);
     std::uniform_real_distribution<double> uniform(-1, 1);
     Eigen::MatrixXd X(A.rows(), 6);

@@ -2,6 +2,8 @@
 
 #include <dlfcn.h>
 
+#include <atomic>
+
 namespace chladni {
 
 int set_blas_threads(int threads) {
@@ -14,6 +16,13 @@ int set_blas_threads(int threads) {
   set(threads);
   return previous;
 }
+
+namespace {
+std::atomic<int> kernel_budget{0};
+}  // namespace
+
+void set_kernel_thread_budget(int threads) { kernel_budget = threads; }
+int kernel_thread_budget() { return kernel_budget; }
 
 int blas_thread_count() {
   using Getter = int (*)();

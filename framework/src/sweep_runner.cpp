@@ -214,6 +214,8 @@ SweepRunOutcome run_sweep_points(const SweepPlan& plan, const Registry& registry
   const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(todo.size())));
   running = jobs;
   const int blas_threads = jobs > 1 ? set_blas_threads(1) : 0;
+  const int kernel_budget = kernel_thread_budget();
+  if (jobs > 1) set_kernel_thread_budget(1);
   std::vector<std::thread> pool;
   for (int j = 0; j < jobs; ++j) pool.emplace_back(work);
   while (running > 0) {
@@ -222,6 +224,7 @@ SweepRunOutcome run_sweep_points(const SweepPlan& plan, const Registry& registry
   }
   for (auto& t : pool) t.join();
   if (blas_threads > 0) set_blas_threads(blas_threads);
+  set_kernel_thread_budget(kernel_budget);
   progress.finish();
 
   long long computed = 0, resumed = 0, failed = 0, not_converged = 0;

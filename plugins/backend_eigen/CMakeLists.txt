@@ -19,8 +19,12 @@ target_link_libraries(chladni_builtin PRIVATE BLAS::BLAS)
 # The triangular-solve kernels once more for AVX2 + FMA, picked at run time on CPUs that have
 # them (supernodal_solve.cpp), so the binaries stay portable: 1.4x faster at 10⁶ unknowns.
 include(CheckCXXCompilerFlag)
+include(CheckCXXSourceCompiles)
 check_cxx_compiler_flag("-mavx2 -mfma" CHLADNI_COMPILER_HAS_AVX2)
-if(CHLADNI_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+# The target, not the host, must be x86-64 (CMAKE_SYSTEM_PROCESSOR names the host).
+check_cxx_source_compiles("#if !defined(__x86_64__)\n#error not x86-64\n#endif\nint main() {}"
+                          CHLADNI_TARGET_IS_X86_64)
+if(CHLADNI_COMPILER_HAS_AVX2 AND CHLADNI_TARGET_IS_X86_64)
   set(avx2_kernels ${CMAKE_CURRENT_SOURCE_DIR}/supernodal_kernels_avx2.cpp)
   target_sources(chladni_builtin PRIVATE ${avx2_kernels})
   # Source properties are per directory: name the target's, which is not this one.

@@ -114,11 +114,14 @@ void BlockLanczos::restart(Eigen::MatrixXd& Y) {
   restarted_ = true;
 }
 
-void BlockLanczos::rotate_basis(const Eigen::MatrixXd& S) {
+void BlockLanczos::rotate_basis(const Eigen::MatrixXd& S) { rotate_leading(S, cols_); }
+
+/// Q(:, 0:k) ← Q(:, 0:used)·S for S of `used` rows and k ≤ used columns, one row panel at a time.
+void BlockLanczos::rotate_leading(const Eigen::Ref<const Eigen::MatrixXd>& S, Eigen::Index used) {
   const Eigen::Index n = Q_.rows(), k = S.cols();
   for (Eigen::Index row = 0; row < n; row += kRotationRows) {
     const Eigen::Index rows = std::min(kRotationRows, n - row);
-    Q_.block(row, 0, rows, k) = times(Q_.block(row, 0, rows, cols_), S);
+    Q_.block(row, 0, rows, k) = times(Q_.block(row, 0, rows, used), S);
   }
 }
 
@@ -126,15 +129,16 @@ BlockLanczosResult BlockLanczos::finish(bool converged) {
   const Eigen::Index count = converged ? s_.wanted : converged_;
   result_.converged = converged;
   result_.values = theta_.head(count);
-  // S_ holds the Ritz vectors of the last Rayleigh–Ritz step, in the basis it had then. A block
-  // appended since leaves those columns as they were; a thick restart since has already rotated
-  // them into the leading columns (found by the sanitizer build's Eigen assertions: the product
-  // of mismatched sizes here read past the basis when max_iterations ran out).
-  if (restarted_)
-    result_.vectors = Q_.leftCols(count);
-  else
-    result_.vectors = times(Q_.leftCols(S_.rows()), S_.leftCols(count));
-  Q_.resize(0, 0);  // release the basis before the caller copies the vectors out
+  // S_ holds the Ritz vectors of the last Rayleigh–Ritz step, in the basis it had then (its
+  // first S_.rows() columns): a block appended since leaves those columns as they were; a thick
+  // restart since has already rotated them into the leading columns (found by the sanitizer
+  // build's Eigen assertions: a product of mismatched sizes here read past the basis when
+  // max_iterations ran out). The vectors are formed in the basis's leading columns and the
+  // basis is then cut down to them (a realloc that keeps the leading columns in place), so no
+  // second n x count array exists next to the basis: at 10⁶ unknowns that was the run's peak.
+  if (!restarted_) rotate_leading(S_.leftCols(count), S_.rows());
+  Q_.conservativeResize(Eigen::NoChange, count);
+  result_.vectors.swap(Q_);
   return result_;
 }
 

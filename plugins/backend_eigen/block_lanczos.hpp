@@ -47,6 +47,7 @@ class BlockLanczos {
   void append(Eigen::MatrixXd& Y);
   void restart(Eigen::MatrixXd& Y);
   void rotate_basis(const Eigen::MatrixXd& S);
+  void rotate_leading(const Eigen::Ref<const Eigen::MatrixXd>& S, Eigen::Index used);
   Eigen::Index keep_on_restart() const;
   BlockLanczosResult finish(bool converged);
 

@@ -6,6 +6,7 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <limits>
+#include <system_error>
 
 #include "backend_eigen/supernodal_solve.hpp"
 #include "backend_eigen/worker_team.hpp"
@@ -170,8 +171,13 @@ bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A) {
   description_ = fmt::format("CHOLMOD supernodal LLᵀ, {} ordering, nnz(L) = {:.3g}",
                              ordering_name(c.method[c.selected].ordering), c.lnz);
   if (f->info() == Eigen::Success) {
-    if (const auto view = supernodal_view(f->factor()))
-      factors_->fast = std::make_unique<SupernodalSolve>(*view, default_team_size());
+    if (const auto view = supernodal_view(f->factor())) {
+      try {
+        factors_->fast = std::make_unique<SupernodalSolve>(*view, default_team_size());
+      } catch (const std::system_error&) {  // no threads to be had: CHOLMOD's solve serves
+        factors_->fast.reset();
+      }
+    }
     return true;
   }
   factors_->cholmod.reset();

@@ -3,7 +3,8 @@
 namespace chladni {
 
 bool use_avx2_kernels() {
-#if defined(CHLADNI_AVX2_KERNELS) && (defined(__GNUC__) || defined(__clang__))
+#if defined(CHLADNI_AVX2_KERNELS) && defined(__x86_64__) && \
+    (defined(__GNUC__) || defined(__clang__))
   static const bool supported = [] {
     __builtin_cpu_init();
     return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");

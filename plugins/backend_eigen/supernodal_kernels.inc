@@ -4,7 +4,8 @@
 //
 // Why not CHOLMOD's own solve: it calls a BLAS routine per supernode, and a 5-point lattice's
 // factor is mostly small supernodes, where the call overhead dominates (measured at 10⁶
-// unknowns: 51 ms per vector with 8 right-hand sides against 34 ms here). These loops take four
+// unknowns, one thread, permutations included: 54 ms per vector with 8 right-hand sides against
+// 35 ms here; bench/solve_kernels.cpp). These loops take four
 // columns of a supernode at a time, so each row of Z is loaded and stored once per four columns
 // and the four accumulations are independent (no FMA latency chain).
 //
@@ -74,8 +75,8 @@ void forward_width(const SupernodalFactor& L, double* Z, SupernodeList list) {
   }
 }
 
-/// Z(j) ← (Z(j) − Σ_{r>j} L(r, j)·Z(r)) / L(j, j), for the last column of a supernode that is
-/// not part of a group of four.
+/// Z(j) ← (Z(j) − Σ_{r>j} L(r, j)·Z(r)) / L(j, j), for each of the up to three trailing columns
+/// of a supernode that are not part of a group of four.
 template <int B>
 void backward_one(const Supernode& sn, int j, double* Z) {
   double* v = Z + static_cast<std::size_t>(sn.first + j) * B;
@@ -131,6 +132,7 @@ void backward_width(const SupernodalFactor& L, double* Z, SupernodeList list) {
   }
 }
 
+/// width is 1..kMaxKernelWidth: supernodal_solve.cpp cuts blocks into chunks of at most that.
 template <template <int> class Sweep>
 void dispatch(const SupernodalFactor& L, double* Z, int width, SupernodeList list) {
   switch (width) {

@@ -17,6 +17,9 @@ class SupernodalSchedule {
   /// A schedule for `threads` threads; one thread (or a tree that does not split well) gives
   /// the serial schedule: everything in top.
   SupernodalSchedule(const SupernodalFactor& L, int threads);
+  // redirected_ points into this object's own row array.
+  SupernodalSchedule(const SupernodalSchedule&) = delete;
+  SupernodalSchedule& operator=(const SupernodalSchedule&) = delete;
 
   int threads() const { return static_cast<int>(own_.size()); }
   /// Thread t's subtrees, each in postorder.

@@ -1,6 +1,7 @@
 #include "backend_eigen/supernodal_solve.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 #include "backend_eigen/cpu_features.hpp"
@@ -94,6 +95,8 @@ void SupernodalSolve::solve_chunk(const double* X, double* Y, std::size_t first,
 }
 
 void SupernodalSolve::solve(const Eigen::MatrixXd& X, Eigen::MatrixXd& Y) {
+  if (X.rows() != L_.n)
+    throw std::invalid_argument("supernodal solve: right-hand sides of the wrong length");
   Y.resize(X.rows(), X.cols());
   for (Eigen::Index done = 0; done < X.cols(); done += kMaxKernelWidth)
     solve_chunk(X.data(), Y.data(), static_cast<std::size_t>(done),

@@ -1,9 +1,10 @@
 #pragma once
 // (LLᵀ)⁻¹ applied to a block of right-hand sides on a CHOLMOD supernodal factor, with the
 // elimination tree's subtrees spread over threads (supernodal_schedule.hpp). Measured on the
-// 2-core machine, 10⁶ unknowns (1000² membrane, AMD), per vector: CHOLMOD's solve 149 / 69 / 51
-// ms with 1 / 4 / 8 right-hand sides; these 150 / 55 / 40 ms on one thread, 88 / 30 / 22 ms on
-// two (the kernels, supernodal_kernels.inc, say why they beat CHOLMOD's on few columns).
+// 2-core machine, 10⁶ unknowns (1000² membrane, AMD), per vector, permutations included
+// (build/bin/chladni_bench_solves): CHOLMOD's solve 148 / 86 / 54 ms with 1 / 4 / 8 right-hand
+// sides; these 148 / 58 / 35 ms on one thread, 85 / 34 / 20 ms on two (supernodal_kernels.inc
+// says why they beat CHOLMOD's on few columns).
 #include <Eigen/Dense>
 #include <vector>
 

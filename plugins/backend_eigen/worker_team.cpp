@@ -7,21 +7,30 @@
 namespace chladni {
 
 int default_team_size() {
+  if (const int budget = kernel_thread_budget(); budget > 0) return budget;
   const int blas = blas_thread_count();
   return blas > 0 ? blas : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 WorkerTeam::WorkerTeam(int size) {
-  for (int t = 1; t < size; ++t) helpers_.emplace_back([this, t] { serve(t); });
+  try {
+    for (int t = 1; t < size; ++t) helpers_.emplace_back([this, t] { serve(t); });
+  } catch (...) {  // no more threads (a process limit): stop the ones made, then report
+    stop();
+    throw;
+  }
 }
 
-WorkerTeam::~WorkerTeam() {
+WorkerTeam::~WorkerTeam() { stop(); }
+
+void WorkerTeam::stop() {
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;
   }
   start_.notify_all();
   for (std::thread& h : helpers_) h.join();
+  helpers_.clear();
 }
 
 void WorkerTeam::run(const std::function<void(int)>& task) {

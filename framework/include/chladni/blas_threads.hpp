@@ -12,4 +12,10 @@ int set_blas_threads(int threads);
 /// The BLAS's present thread count, or 0 when the BLAS in use does not say (not OpenBLAS).
 int blas_thread_count();
 
+/// The threads a backend's own parallel kernels may use per solve; 0 = no limit set (a backend
+/// then follows the BLAS's count, or the cores). A parallel sweep sets 1 while its workers run,
+/// whatever the BLAS, so that jobs × threads never exceeds the cores.
+void set_kernel_thread_budget(int threads);
+int kernel_thread_budget();
+
 }  // namespace chladni
