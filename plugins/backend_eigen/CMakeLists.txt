@@ -9,6 +9,7 @@ target_sources(chladni_builtin PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/worker_team.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cpu_features.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mass_matrix.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/team_products.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/supernodal_kernels_generic.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dense_kernels.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/block_orthogonalizer.cpp

@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <numeric>
 
-#include "backend_eigen/dense_kernels.hpp"
-
 namespace chladni {
 namespace {
 
@@ -16,7 +14,12 @@ constexpr Eigen::Index kRotationRows = 16384;
 }  // namespace
 
 BlockLanczos::BlockLanczos(Operator op, const SparseMatrix& M, BlockLanczosSettings settings)
-    : op_(std::move(op)), M_(M), s_(settings), orthogonalizer_(M, settings.seed) {}
+    : op_(std::move(op)),
+      M_(M),
+      s_(settings),
+      team_(std::max(1, settings.threads)),
+      products_(team_),
+      orthogonalizer_(M, products_, settings.seed) {}
 
 BlockLanczosResult BlockLanczos::run(Eigen::MatrixXd start) {
   const Eigen::Index n = start.rows();
@@ -121,7 +124,7 @@ void BlockLanczos::rotate_leading(const Eigen::Ref<const Eigen::MatrixXd>& S, Ei
   const Eigen::Index n = Q_.rows(), k = S.cols();
   for (Eigen::Index row = 0; row < n; row += kRotationRows) {
     const Eigen::Index rows = std::min(kRotationRows, n - row);
-    Q_.block(row, 0, rows, k) = times(Q_.block(row, 0, rows, used), S);
+    Q_.block(row, 0, rows, k) = products_.times(Q_.block(row, 0, rows, used), S);
   }
 }
 

@@ -7,6 +7,8 @@
 #include <functional>
 
 #include "backend_eigen/block_orthogonalizer.hpp"
+#include "backend_eigen/team_products.hpp"
+#include "backend_eigen/worker_team.hpp"
 #include "chladni/generalized_problem.hpp"
 
 namespace chladni {
@@ -18,6 +20,7 @@ struct BlockLanczosSettings {
   double tolerance = 1e-10;    ///< ‖residual‖ ≤ tolerance·|ν| for every wanted pair
   int max_restarts = 1000;
   std::uint64_t seed = 1;  ///< seeds the random replacements of deflated columns
+  int threads = 1;         ///< threads of the basis products (the BLAS itself on one)
 };
 
 struct BlockLanczosResult {
@@ -54,6 +57,8 @@ class BlockLanczos {
   Operator op_;
   const SparseMatrix& M_;
   BlockLanczosSettings s_;
+  WorkerTeam team_;
+  TeamProducts products_;
   BlockOrthogonalizer orthogonalizer_;
   Eigen::MatrixXd Q_;  ///< n x max_basis, M-orthonormal in its first cols_ columns
   Eigen::MatrixXd H_;  ///< projected QᵀMWQ; only the lower triangle is kept

@@ -2,8 +2,6 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "backend_eigen/dense_kernels.hpp"
-
 namespace chladni {
 namespace {
 
@@ -22,14 +20,15 @@ constexpr double kReorthogonalize = 0.7071;
 
 }  // namespace
 
-BlockOrthogonalizer::BlockOrthogonalizer(const SparseMatrix& M, std::uint64_t seed)
-    : mass_(M), engine_(seed) {}
+BlockOrthogonalizer::BlockOrthogonalizer(const SparseMatrix& M, const TeamProducts& products,
+                                         std::uint64_t seed)
+    : mass_(M), products_(products), engine_(seed) {}
 
 Eigen::MatrixXd BlockOrthogonalizer::project_out(ConstBasis basis, Eigen::MatrixXd& Y) const {
   if (basis.cols() == 0) return Eigen::MatrixXd(0, Y.cols());
-  const Eigen::MatrixXd C =
-      mass_.identity() ? transpose_times(basis, Y) : transpose_times(basis, mass_.times(Y));
-  subtract_product(basis, C, Y);
+  const Eigen::MatrixXd C = mass_.identity() ? products_.transpose_times(basis, Y)
+                                             : products_.transpose_times(basis, mass_.times(Y));
+  products_.subtract_product(basis, C, Y);
   return C;
 }
 
@@ -59,8 +58,8 @@ Eigen::MatrixXd BlockOrthogonalizer::random_columns(Eigen::Index n, Eigen::Index
 Eigen::MatrixXd BlockOrthogonalizer::svqb(Eigen::MatrixXd& Y, const Eigen::VectorXd& drop_below,
                                           int& replaced, double& smallest) {
   const Eigen::Index b = Y.cols();
-  const Eigen::MatrixXd G =
-      mass_.identity() ? transpose_times(Y, Y) : transpose_times(Y, mass_.times(Y));
+  const Eigen::MatrixXd G = mass_.identity() ? products_.transpose_times(Y, Y)
+                                             : products_.transpose_times(Y, mass_.times(Y));
   Eigen::VectorXd d(b), d_inverse(b);
   for (Eigen::Index j = 0; j < b; ++j) {
     const double norm = std::sqrt(std::max(G(j, j), 0.0));
@@ -80,7 +79,7 @@ Eigen::MatrixXd BlockOrthogonalizer::svqb(Eigen::MatrixXd& Y, const Eigen::Vecto
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(b, b);
   R.topRows(kept) = root.matrix().asDiagonal() * U.transpose() * d_inverse.asDiagonal();
   const Eigen::MatrixXd transform = d.asDiagonal() * U * root.inverse().matrix().asDiagonal();
-  Eigen::MatrixXd out = times(Y, transform);  // n x kept, through the BLAS
+  Eigen::MatrixXd out = products_.times(Y, transform);  // n x kept, through the BLAS
   if (lost > 0) {
     out.conservativeResize(Eigen::NoChange, b);
     out.rightCols(lost) = random_columns(Y.rows(), lost);

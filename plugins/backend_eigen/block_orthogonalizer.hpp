@@ -6,6 +6,7 @@
 #include <random>
 
 #include "backend_eigen/mass_matrix.hpp"
+#include "backend_eigen/team_products.hpp"
 #include "chladni/generalized_problem.hpp"
 
 namespace chladni {
@@ -31,8 +32,8 @@ class BlockOrthogonalizer {
     int passes = 0;     ///< Gram–Schmidt passes over the whole basis
   };
 
-  /// Keeps a reference to M, which must outlive the orthogonalizer.
-  BlockOrthogonalizer(const SparseMatrix& M, std::uint64_t seed);
+  /// Keeps references to M and the products, which must outlive the orthogonalizer.
+  BlockOrthogonalizer(const SparseMatrix& M, const TeamProducts& products, std::uint64_t seed);
 
   /// `basis` must be M-orthonormal; Y is overwritten by Y_out. Columns from `local_first` on
   /// are the recent blocks, projected out first.
@@ -46,6 +47,7 @@ class BlockOrthogonalizer {
   Eigen::MatrixXd random_columns(Eigen::Index n, Eigen::Index count);
 
   MassMatrix mass_;
+  const TeamProducts& products_;
   std::mt19937_64 engine_;
 };
 

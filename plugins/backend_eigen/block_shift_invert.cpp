@@ -9,6 +9,8 @@
 
 #include "backend_eigen/block_lanczos.hpp"
 #include "backend_eigen/mass_matrix.hpp"
+#include "backend_eigen/worker_team.hpp"
+#include "chladni/blas_threads.hpp"
 
 namespace chladni {
 namespace {
@@ -123,6 +125,7 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
   s.tolerance = request.tolerance;
   s.max_restarts = request.max_iterations;
   s.seed = request.seed;
+  s.threads = default_team_size();  // before the BLAS goes to one thread below
   Eigen::MatrixXd start = start_block(n, s.block, request);
   if (start.col(0).squaredNorm() == 0) return failed("the start vector is zero", sigma);
 
@@ -131,6 +134,11 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
     op.solve_block(mass.times(X), Y);
   };
   const auto iteration_start = Clock::now();
+  // OpenBLAS's idle threads spin for work; next to the worker teams of the solves and products
+  // they turned a 1.0 s iteration into 46 s on a loaded machine (300², two busy processes
+  // beside it; 1.2 s with the BLAS on one thread), so the iteration runs the BLAS on the
+  // calling threads and splits the products itself (team_products.hpp).
+  const ScopedBlasThreads one_blas_thread(1);
   const BlockLanczosResult out = BlockLanczos(apply, problem.M, s).run(std::move(start));
   SolverResult r;
   r.shift = sigma;

@@ -16,32 +16,33 @@ int blas_int(Eigen::Index v) {
   return static_cast<int>(v);
 }
 
-/// C = alpha·op(A)·B + beta·C, op(A) = Aᵀ when `transpose`; C is m x n with leading dimension m.
-void gemm(bool transpose, ConstMatrixRef A, ConstMatrixRef B, double alpha, double beta, double* C,
-          Eigen::Index m, Eigen::Index n) {
+/// C = alpha·op(A)·B + beta·C, op(A) = Aᵀ when `transpose`.
+void gemm(bool transpose, ConstMatrixRef A, ConstMatrixRef B, double alpha, double beta,
+          Eigen::Ref<Eigen::MatrixXd> C) {
   const Eigen::Index k = transpose ? A.rows() : A.cols();
-  if (m == 0 || n == 0 || k == 0) return;
-  const int mi = blas_int(m), ni = blas_int(n), ki = blas_int(k);
+  if (C.rows() == 0 || C.cols() == 0 || k == 0) return;
+  const int m = blas_int(C.rows()), n = blas_int(C.cols()), ki = blas_int(k);
   const int lda = blas_int(A.outerStride()), ldb = blas_int(B.outerStride());
-  dgemm_(transpose ? "T" : "N", "N", &mi, &ni, &ki, &alpha, A.data(), &lda, B.data(), &ldb, &beta,
-         C, &mi);
+  const int ldc = blas_int(C.outerStride());
+  dgemm_(transpose ? "T" : "N", "N", &m, &n, &ki, &alpha, A.data(), &lda, B.data(), &ldb, &beta,
+         C.data(), &ldc);
 }
 
 }  // namespace
 
 Eigen::MatrixXd transpose_times(ConstMatrixRef Q, ConstMatrixRef Y) {
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(Q.cols(), Y.cols());
-  gemm(true, Q, Y, 1, 0, C.data(), C.rows(), C.cols());
+  gemm(true, Q, Y, 1, 0, C);
   return C;
 }
 
-void subtract_product(ConstMatrixRef Q, ConstMatrixRef C, Eigen::MatrixXd& Y) {
-  gemm(false, Q, C, -1, 1, Y.data(), Y.rows(), Y.cols());
+void subtract_product(ConstMatrixRef Q, ConstMatrixRef C, Eigen::Ref<Eigen::MatrixXd> Y) {
+  gemm(false, Q, C, -1, 1, Y);
 }
 
 Eigen::MatrixXd times(ConstMatrixRef Q, ConstMatrixRef S) {
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(Q.rows(), S.cols());
-  gemm(false, Q, S, 1, 0, P.data(), P.rows(), P.cols());
+  gemm(false, Q, S, 1, 0, P);
   return P;
 }
 

@@ -13,7 +13,7 @@ using ConstMatrixRef = Eigen::Ref<const Eigen::MatrixXd>;
 /// Qᵀ·Y.
 Eigen::MatrixXd transpose_times(ConstMatrixRef Q, ConstMatrixRef Y);
 /// Y −= Q·C.
-void subtract_product(ConstMatrixRef Q, ConstMatrixRef C, Eigen::MatrixXd& Y);
+void subtract_product(ConstMatrixRef Q, ConstMatrixRef C, Eigen::Ref<Eigen::MatrixXd> Y);
 /// Q·S (the basis rotated onto Ritz vectors).
 Eigen::MatrixXd times(ConstMatrixRef Q, ConstMatrixRef S);
 

@@ -12,6 +12,20 @@ int set_blas_threads(int threads);
 /// The BLAS's present thread count, or 0 when the BLAS in use does not say (not OpenBLAS).
 int blas_thread_count();
 
+/// Sets the BLAS's threads for a scope and restores them at its end.
+class ScopedBlasThreads {
+ public:
+  explicit ScopedBlasThreads(int threads) : previous_(set_blas_threads(threads)) {}
+  ~ScopedBlasThreads() {
+    if (previous_ > 0) set_blas_threads(previous_);
+  }
+  ScopedBlasThreads(const ScopedBlasThreads&) = delete;
+  ScopedBlasThreads& operator=(const ScopedBlasThreads&) = delete;
+
+ private:
+  int previous_;
+};
+
 /// The threads a backend's own parallel kernels may use per solve; 0 = no limit set (a backend
 /// then follows the BLAS's count, or the cores). A parallel sweep sets 1 while its workers run,
 /// whatever the BLAS, so that jobs × threads never exceeds the cores.
