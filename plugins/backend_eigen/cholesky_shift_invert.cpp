@@ -10,6 +10,7 @@
 
 #include "backend_eigen/supernodal_solve.hpp"
 #include "backend_eigen/worker_team.hpp"
+#include "chladni/blas_threads.hpp"
 
 namespace chladni {
 namespace {
@@ -66,6 +67,13 @@ template <class Solver>
 void apply(const Solver& solver, Eigen::Index n, const double* x, double* y) {
   Eigen::Map<Eigen::VectorXd>(y, n) = solver.solve(Eigen::Map<const Eigen::VectorXd>(x, n));
 }
+
+/// Below this many flops (CHOLMOD's count after the analysis) the factorization runs the BLAS on
+/// one thread: a second one gains nothing there (150², 4.4e7 flops: 0.04 s either way), and
+/// OpenBLAS's spinning threads made it 14x slower on a loaded machine (0.55 s instead of 0.04 s
+/// at 150² during a CI run). From 300² on two threads pay (0.18 s against 0.23 s; at 10⁶,
+/// 1.8e10 flops, 1.8 s against 2.9 s).
+constexpr double kThreadedFactorFlops = 2e8;
 
 /// The supernodal LLᵀ factor as the block solves see it, when it has that form (CHOLMOD may
 /// fall back to a simplicial factor, and a 64-bit-index build would have other index types).
@@ -159,7 +167,10 @@ bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A) {
     configure_ordering(f->cholmod(), ordering_);
     f->analyzePattern(A);
   }
+  std::optional<ScopedBlasThreads> one_thread;  // small factors: see kThreadedFactorFlops
+  if (f->cholmod().fl < kThreadedFactorFlops) one_thread.emplace(1);
   if (f->cholmod().status >= CHOLMOD_OK) f->factorize(A);
+  one_thread.reset();
   if (cache_ && !reuse && f->cholmod().status >= CHOLMOD_OK) cache_->state->keep(f, A, ordering_);
   const cholmod_common& c = f->cholmod();
   if (c.status < CHOLMOD_OK) {  // out of memory or a CHOLMOD error, not an indefinite matrix
