@@ -20,8 +20,9 @@ using Clock = std::chrono::steady_clock;
 /// Memory for the Krylov basis (n x max_basis doubles): 87 vectors at 10⁶ unknowns. 20 modes at
 /// block width 4 need ~112 without a restart; 1e9 bytes (125 vectors) avoided it but the CLI run
 /// of the 1000² membrane peaked at 2.04 GB (factor 0.54 GB with CHOLMOD's relaxed supernodes,
-/// model and solve workspace besides), and 0.8e9 still at 2.05 GB; 0.7e9 peaks at 1.94 GB, with
-/// the same 120 operator applications (one thick restart either way).
+/// model and solve workspace besides), and 0.8e9 still at 2.05 GB; 0.7e9 peaked at 1.94 GB, with
+/// the same 120 operator applications (one thick restart either way), and at 1.83 GB since the
+/// Ritz vectors are formed in place (BlockLanczos::finish).
 constexpr double kBasisBytes = 0.7e9;
 
 double seconds_since(Clock::time_point start) {

@@ -11,6 +11,9 @@ namespace {
 constexpr double kMaxTopShare = 0.25;
 /// A parallel schedule must promise at least this speed-up over the serial one.
 constexpr double kWorthwhile = 1.15;
+/// Below this much work (entries of L swept) a sweep takes a few tens of microseconds, about
+/// what waking a helper and joining it cost: small factors are swept on one thread.
+constexpr double kMinParallelWork = 1e5;
 /// Subtree splits tried before settling for the best schedule seen.
 constexpr int kMaxSplits = 256;
 
@@ -84,7 +87,7 @@ std::vector<int> assign(const Tree& tree, const std::vector<int>& pieces, int th
 SupernodalSchedule::SupernodalSchedule(const SupernodalFactor& L, int threads) {
   const Tree tree = build_tree(L);
   const double total = std::accumulate(tree.work.begin(), tree.work.end(), 0.0);
-  if (threads < 2 || !tree.postordered || total == 0) {
+  if (threads < 2 || !tree.postordered || total < kMinParallelWork) {
     serial(L);
     return;
   }
