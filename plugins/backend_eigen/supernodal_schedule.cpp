@@ -14,6 +14,8 @@ constexpr double kWorthwhile = 1.15;
 /// Below this much work (entries of L swept) a sweep takes a few tens of microseconds, about
 /// what waking a helper and joining it cost: small factors are swept on one thread.
 constexpr double kMinParallelWork = 1e5;
+/// A schedule within this factor of a perfect split is not improved further.
+constexpr double kBalanced = 1.05;
 /// Subtree splits tried before settling for the best schedule seen.
 constexpr int kMaxSplits = 256;
 
@@ -104,6 +106,8 @@ SupernodalSchedule::SupernodalSchedule(const SupernodalFactor& L, int threads) {
     const std::vector<int> owner = assign(tree, pieces, threads, longest);
     if (longest + top_work < best)
       best = longest + top_work, best_pieces = pieces, best_top = top, best_owner = owner;
+    // Balanced already (as a forest of many small trees is at once): more splits only add top.
+    if (best <= kBalanced * total / threads) break;
     const auto heaviest = std::max_element(pieces.begin(), pieces.end(), [&](int a, int b) {
       return tree.subtree_work[static_cast<std::size_t>(a)] <
              tree.subtree_work[static_cast<std::size_t>(b)];
