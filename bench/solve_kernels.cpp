@@ -3,6 +3,10 @@
 // for block widths 1, 2, 4, 8 and 16 and one or two threads. Every result is checked by its
 // residual ‖A·Y − X‖/‖X‖.
 //
+// Then the block Gram–Schmidt's two basis products, C = QᵀY and Y −= Q·C (10⁶ x 60 basis, 4
+// columns), through OpenBLAS on two threads and through the backend's row split over a worker
+// team of two single-threaded dgemm calls (team_products.hpp).
+//
 // usage: build/bin/chladni_bench_solves [n ...]     (default: 150 1000; n x n lattice)
 #include <cholmod.h>
 
@@ -13,7 +17,11 @@
 #include <cstdlib>
 #include <vector>
 
+#include "backend_eigen/cholmod_view.hpp"
+#include "backend_eigen/dense_kernels.hpp"
 #include "backend_eigen/supernodal_solve.hpp"
+#include "backend_eigen/team_products.hpp"
+#include "chladni/blas_threads.hpp"
 
 namespace {
 
@@ -38,15 +46,6 @@ class OpenLLT : public Eigen::CholmodSupernodalLLT<Sparse, Eigen::Lower> {
  public:
   const cholmod_factor* factor() const { return m_cholmodFactor; }
 };
-
-chladni::SupernodalFactor view(const cholmod_factor* L) {
-  chladni::SupernodalFactor f;
-  f.n = static_cast<int>(L->n), f.nsuper = L->nsuper;
-  f.super = static_cast<const int*>(L->super), f.pi = static_cast<const int*>(L->pi);
-  f.px = static_cast<const int*>(L->px), f.s = static_cast<const int*>(L->s);
-  f.x = static_cast<const double*>(L->x), f.perm = static_cast<const int*>(L->Perm);
-  return f;
-}
 
 /// Milliseconds per right-hand side of `solve`, repeated until ~0.5 s have passed.
 template <class Solve>
@@ -76,7 +75,7 @@ void bench(int n) {
               n * n, factor_s, cholmod.cholmod().lnz, cholmod.factor()->xsize);
   std::printf("%6s %14s %14s %14s   (ms per right-hand side; residuals below 1e-12)\n", "width",
               "CHOLMOD", "ours 1 thread", "ours 2 threads");
-  const chladni::SupernodalFactor f = view(cholmod.factor());
+  const chladni::SupernodalFactor f = chladni::supernodal_view(cholmod.factor()).value();
   chladni::SupernodalSolve one(f, 1), two(f, 2);
   for (int width : {1, 2, 4, 8, 16}) {
     double r1 = 0, r2 = 0, r3 = 0;
@@ -94,6 +93,41 @@ void bench(int n) {
               two.estimated_ratio(), chladni::SupernodalSolve::uses_avx2() ? "yes" : "no");
 }
 
+/// Milliseconds per call of f, repeated until ~0.5 s have passed.
+template <class F>
+double per_call_ms(F f) {
+  int runs = 0;
+  const auto start = Clock::now();
+  double seconds = 0;
+  while (seconds < 0.5 || runs < 2) {
+    f();
+    ++runs;
+    seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  }
+  return 1e3 * seconds / runs;
+}
+
+void bench_products() {
+  const Eigen::Index n = 1000000, k = 60, b = 4;
+  const Eigen::MatrixXd Q = Eigen::MatrixXd::Random(n, k);
+  Eigen::MatrixXd Y = Eigen::MatrixXd::Random(n, b);
+  const Eigen::MatrixXd C = 1e-9 * Eigen::MatrixXd::Random(k, b);
+  const int previous = chladni::set_blas_threads(2);
+  const double gram_blas = per_call_ms([&] { chladni::transpose_times(Q, Y); });
+  const double sub_blas = per_call_ms([&] { chladni::subtract_product(Q, C, Y); });
+  chladni::set_blas_threads(1);
+  chladni::WorkerTeam team(2);
+  const chladni::TeamProducts products(team);
+  const double gram_team = per_call_ms([&] { products.transpose_times(Q, Y); });
+  const double sub_team = per_call_ms([&] { products.subtract_product(Q, C, Y); });
+  if (previous > 0) chladni::set_blas_threads(previous);
+  std::printf("basis products, 10⁶ x 60 basis, 4 columns (ms per call):\n");
+  std::printf("  QᵀY     OpenBLAS 2 threads %7.2f   team of 2 x 1-thread dgemm %7.2f\n", gram_blas,
+              gram_team);
+  std::printf("  Y −= QC OpenBLAS 2 threads %7.2f   team of 2 x 1-thread dgemm %7.2f\n", sub_blas,
+              sub_team);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -101,4 +135,5 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
   if (sizes.empty()) sizes = {150, 1000};
   for (int n : sizes) bench(n);
+  bench_products();
 }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "backend_eigen/cholmod_view.hpp"
 #include "backend_eigen/supernodal_solve.hpp"
 
 namespace {
@@ -71,14 +72,7 @@ struct Factor {
     S.sorted = 1, S.packed = 1;
     return S;
   }
-  SupernodalFactor supernodal() const {
-    SupernodalFactor f;
-    f.n = static_cast<int>(L->n), f.nsuper = L->nsuper;
-    f.super = static_cast<const int*>(L->super), f.pi = static_cast<const int*>(L->pi);
-    f.px = static_cast<const int*>(L->px), f.s = static_cast<const int*>(L->s);
-    f.x = static_cast<const double*>(L->x), f.perm = static_cast<const int*>(L->Perm);
-    return f;
-  }
+  SupernodalFactor supernodal() const { return supernodal_view(L).value(); }
   Eigen::MatrixXd cholmod_solve(const Eigen::MatrixXd& X) {
     cholmod_dense B{};
     B.nrow = static_cast<std::size_t>(X.rows()), B.ncol = static_cast<std::size_t>(X.cols());

@@ -8,6 +8,7 @@
 #include <limits>
 #include <system_error>
 
+#include "backend_eigen/cholmod_view.hpp"
 #include "backend_eigen/supernodal_solve.hpp"
 #include "backend_eigen/worker_team.hpp"
 #include "chladni/blas_threads.hpp"
@@ -74,24 +75,6 @@ void apply(const Solver& solver, Eigen::Index n, const double* x, double* y) {
 /// at 150² during a CI run). From 300² on two threads pay (0.18 s against 0.23 s; at 10⁶,
 /// 1.8e10 flops, 1.8 s against 2.9 s).
 constexpr double kThreadedFactorFlops = 2e8;
-
-/// The supernodal LLᵀ factor as the block solves see it, when it has that form (CHOLMOD may
-/// fall back to a simplicial factor, and a 64-bit-index build would have other index types).
-std::optional<SupernodalFactor> supernodal_view(const cholmod_factor* f) {
-  if (!f || !f->is_super || !f->is_ll || f->itype != CHOLMOD_INT || f->xtype != CHOLMOD_REAL ||
-      f->dtype != CHOLMOD_DOUBLE)
-    return std::nullopt;
-  SupernodalFactor v;
-  v.n = static_cast<int>(f->n);
-  v.nsuper = f->nsuper;
-  v.super = static_cast<const int*>(f->super);
-  v.pi = static_cast<const int*>(f->pi);
-  v.px = static_cast<const int*>(f->px);
-  v.s = static_cast<const int*>(f->s);
-  v.x = static_cast<const double*>(f->x);
-  v.perm = static_cast<const int*>(f->Perm);
-  return v;
-}
 
 /// Eigen's LDLᵀ does not pivot: a zero or non-finite pivot means σ is (numerically) an eigenvalue.
 bool usable_pivots(const EigenLDLT& ldlt) {
