@@ -39,6 +39,7 @@ add_library(chladni_framework SHARED
   src/drive_run.cpp
   src/drive_outputs.cpp
   src/clusters.cpp
+  src/completeness.cpp
   src/result_writers.cpp
   src/output_directory.cpp
   src/run_pipeline.cpp

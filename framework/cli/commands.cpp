@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
+#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "chladni/assembler.hpp"
@@ -52,6 +54,22 @@ void print_times(const RunOutcome& out) {
       t.build, t.assembly, t.factorization, t.iteration, t.output, t.figures, t.total);
 }
 
+// One line on the proof that no mode is missing (completeness.hpp), or why there is none.
+void print_completeness(const ModalResult& modal) {
+  const CompletenessReport& c = modal.completeness;
+  const double hz = std::sqrt(std::max(c.shift, 0.0)) / (2 * std::numbers::pi);
+  if (c.status == "verified")
+    fmt::print("completeness: verified: {} eigenvalues below {:.6g} Hz (σ = {:.6g}) by the inertia "
+               "of K − σM, every one found ({}, {:.3f} s){}\n",
+               c.count_below_shift, hz, c.shift, c.counter, c.seconds,
+               c.note.empty() ? "" : "; " + c.note);
+  else if (c.status == "failed")
+    fmt::print("completeness: FAILED: {} eigenvalues below {:.6g} Hz by inertia, {} found\n",
+               c.count_below_shift, hz, c.reported_below_shift);
+  else
+    fmt::print("completeness: not verified ({})\n", c.note);
+}
+
 }  // namespace
 
 LoadOptions prepare_load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
@@ -78,6 +96,7 @@ int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args) 
     if (!out.reports) return out.converged ? kOk : kNotConverged;
     if (!args.quiet) print_table(out);
     print_times(out);
+    print_completeness(out.modal);
     if (out.modal.cluster_cut)
       fmt::print(
           "note: the last cluster may continue beyond mode {}; ask for more modes to see "

@@ -1,7 +1,10 @@
 #include "chladni/modal_analysis.hpp"
 
+#include <Eigen/SparseCholesky>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
 
 #include "chladni/canonical_basis.hpp"
 #include "chladni/clusters.hpp"
@@ -63,28 +66,71 @@ double residual(const GeneralizedProblem& p, const Eigen::VectorXd& x, double la
   return denom > 0 ? r.norm() / denom : r.norm();
 }
 
+/// ‖y‖_{M⁻¹}: M is lumped (diagonal) for every built-in component; a plugin's consistent mass
+/// is factored once.
+class InverseMassNorm {
+ public:
+  explicit InverseMassNorm(const SparseMatrix& M) : diagonal_(M.nonZeros() == M.rows()) {
+    if (diagonal_)
+      inverse_ = M.diagonal().cwiseInverse();
+    else
+      llt_.compute(M);
+  }
+  double operator()(const Eigen::VectorXd& y) const {
+    if (diagonal_) return std::sqrt((y.array().square() * inverse_.array()).sum());
+    return std::sqrt(std::max(y.dot(llt_.solve(y)), 0.0));
+  }
+
+ private:
+  bool diagonal_;
+  Eigen::VectorXd inverse_;
+  Eigen::SimplicialLLT<SparseMatrix> llt_;
+};
+
+/// The distance from mode i's eigenvalue to the nearest computed one of another cluster.
+double cluster_gap(const std::vector<double>& lambda, const std::vector<int>& clusters,
+                   std::size_t i) {
+  double gap = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < lambda.size(); ++j)
+    if (clusters[j] != clusters[i]) gap = std::min(gap, std::fabs(lambda[j] - lambda[i]));
+  return gap;
+}
+
+/// Kato–Temple and Davis–Kahan bounds for mode i (ModeInfo's fields).
+void error_bounds(const GeneralizedProblem& p, const InverseMassNorm& inverse_mass,
+                  const Eigen::VectorXd& x, double gap, ModeInfo& m) {
+  const double x_m = std::sqrt(std::max(x.dot(p.M * x), 0.0));
+  if (!(x_m > 0)) return;
+  const Eigen::VectorXd r = p.K * x - m.eigenvalue * (p.M * x);
+  const double rho = inverse_mass(r) / x_m;
+  m.eigenvalue_error_bound = std::isfinite(gap) ? std::min(rho, rho * rho / gap) : rho;
+  m.angle_bound = std::isfinite(gap) && gap > 0 ? std::min(1.0, rho / gap) : 1.0;
+}
+
 }  // namespace
 
 ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved,
-                          const SolverSpec& spec, int wanted) {
+                          const SolverSpec& spec, int wanted, const ZeroModes& zeros) {
   ModalResult out;
   // A distributed backend knows the norms of the whole pencil; this process holds only its rows.
   out.k_norm = solved.k_one_norm.value_or(one_norm(problem.K));
-  const double m_norm = solved.m_one_norm.value_or(one_norm(problem.M));
   const bool given_residuals = !solved.residuals.empty();
-  const double zero_level = spec.zero_tolerance * out.k_norm / (m_norm > 0 ? m_norm : 1.0);
   const int got = static_cast<int>(solved.eigenvalues.size());
   std::vector<double> lambda(got);
   std::vector<bool> zero(got);
   for (int i = 0; i < got; ++i) {
     lambda[i] = solved.eigenvalues[i];
-    zero[i] = std::fabs(lambda[i]) <= zero_level;
+    zero[i] = i < zeros.count;
   }
+  out.zero_decision = zeros;
   const auto clusters = cluster_ids(lambda, zero, spec.cluster_tolerance);
   const auto mult = multiplicities(clusters);
   const auto signatures = choose_basis(problem, solved, clusters, spec, out);
   // Rotated vectors are no longer the ones a backend measured its residuals on.
   const bool measured = given_residuals && out.basis != "canonical";
+  const bool bounds = whole_pencil(problem) && solved.vectors.rows() == problem.unknowns();
+  std::optional<InverseMassNorm> inverse_mass;
+  if (bounds) inverse_mass.emplace(problem.M);
   const int shown = std::min(wanted, got);
   out.vectors = solved.vectors.leftCols(shown);
   for (int i = 0; i < shown; ++i) {
@@ -94,6 +140,9 @@ ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved
     m.residual = measured ? solved.residuals.at(i)
                           : residual(problem, out.vectors.col(i), lambda[i], out.k_norm);
     m.eigenvalue = m.zero_mode ? 0.0 : lambda[i];
+    if (bounds)
+      error_bounds(problem, *inverse_mass, out.vectors.col(i),
+                   cluster_gap(lambda, clusters, static_cast<std::size_t>(i)), m);
     m.omega = std::sqrt(std::max(m.eigenvalue, 0.0));
     m.frequency_hz = m.omega / (2 * std::numbers::pi);
     m.cluster = clusters[i];

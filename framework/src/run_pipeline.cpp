@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "chladni/completeness.hpp"
 #include "chladni/finite_check.hpp"
 #include "chladni/output_directory.hpp"
 #include "chladni/resource_guard.hpp"
@@ -42,6 +43,29 @@ nlohmann::json writers_json(const RunOutcome& out) {
   return list;
 }
 
+// A bound that could not be computed (a distributed solve) is null, not a made-up number.
+nlohmann::json bound_json(double bound) { return bound < 0 ? nlohmann::json() : nlohmann::json(bound); }
+
+nlohmann::json completeness_json(const CompletenessReport& c) {
+  auto count = [](long long n) { return n < 0 ? nlohmann::json() : nlohmann::json(n); };
+  return {{"method", c.method},
+          {"shift", c.method == "none" ? nlohmann::json() : nlohmann::json(c.shift)},
+          {"count_below_shift", count(c.count_below_shift)},
+          {"reported_below_shift", count(c.reported_below_shift)},
+          {"status", c.status},
+          {"solves", c.solves},
+          {"counter", c.counter},
+          {"seconds", c.seconds},
+          {"note", c.note}};
+}
+
+nlohmann::json zero_modes_json(const ModalResult& m) {
+  return {{"count", m.zero_modes},
+          {"decided_by", m.zero_decision.by_inertia ? "inertia" : "eigenvalues"},
+          {"shift", m.zero_decision.by_inertia ? nlohmann::json(m.zero_decision.shift)
+                                               : nlohmann::json()}};
+}
+
 nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
   using nlohmann::json;
   json params = json::object(), overridden = json::array();
@@ -63,6 +87,8 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
                      {"cluster", i.cluster},
                      {"multiplicity", i.multiplicity},
                      {"residual", i.residual},
+                     {"eigenvalue_error_bound", bound_json(i.eigenvalue_error_bound)},
+                     {"angle_bound", bound_json(i.angle_bound)},
                      {"zero_mode", i.zero_mode},
                      {"symmetry", i.symmetry}});
   }
@@ -88,6 +114,7 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
                 {"iteration", t.iteration},
                 {"output", t.output},
                 {"figures", t.figures},
+                {"completeness", m.completeness.seconds},
                 {"total", t.total}}},
               {"convergence",
                {{"status", status_name(m.solver.status)},
@@ -97,7 +124,9 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
                 {"shift", m.solver.shift},
                 {"max_residual", max_res},
                 {"reused", m.solver.reused},
+                {"method", m.solver.method},
                 {"message", m.solver.message}}},
+              {"completeness", completeness_json(m.completeness)},
               {"basis",
                {{"requested", sc.solver.basis},
                 {"used", m.basis},
@@ -106,6 +135,7 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
               {"origins", out.origins},
               {"writers", writers_json(out)},
               {"zero_modes", m.zero_modes},
+              {"zero_mode_decision", zero_modes_json(m)},
               {"last_cluster_may_continue", m.cluster_cut},
               {"modes", modes}};
 }
@@ -176,9 +206,21 @@ ModalResult solve_system(const AssembledSystem& system, const Scenario& scenario
   const int wanted = request.modes;
   // Two extra modes tell whether the last reported cluster of repeated eigenvalues is complete.
   request.modes = static_cast<int>(std::min<Eigen::Index>(wanted + 2, n));
-  SolverResult solved = backend.solve(problem, request);
+  const SolverSpec& spec = scenario.solver;
+  const CheckSettings settings{spec.cluster_tolerance, spec.zero_tolerance};
+  const bool verify = spec.verify == "inertia";
+  CompletenessReport report;
+  SolverResult solved = verify ? solve_verified(problem, request, wanted, backend, settings, report)
+                               : backend.solve(problem, request);
+  if (!verify) report.note = "solver.verify: none";
   reject_non_finite(solved);
-  return analyse_modes(problem, std::move(solved), scenario.solver, wanted);
+  const double k_norm = solved.k_one_norm.value_or(one_norm(problem.K));
+  const ZeroModes zeros =
+      decide_zero_modes(problem, solved.eigenvalues, k_norm, zero_level(problem, solved),
+                        verify ? &backend : nullptr, request, settings);
+  ModalResult modal = analyse_modes(problem, std::move(solved), spec, wanted, zeros);
+  modal.completeness = std::move(report);
+  return modal;
 }
 
 int launcher_rank() {

@@ -25,7 +25,7 @@ const std::vector<std::string> kTopLevelKeys = {"name",       "description", "pa
 const std::vector<std::string> kSolverKeys = {
     "backend",     "modes",         "tolerance",         "max_iterations", "shift",
     "seed",        "start_vector",  "start_scale",       "cluster_tolerance",
-    "zero_tolerance", "basis", "options"};
+    "zero_tolerance", "basis", "verify", "options"};
 const std::vector<std::string> kLatticeKeys = {"type", "nx", "ny", "spacing", "origin"};
 const std::vector<std::string> kOutputKeys = {"figures", "figure_size", "vtk", "mode_csv",
                                               "writers"};
@@ -369,6 +369,12 @@ class Loader {
       if (x && *x != "canonical" && *x != "solver")
         reader_.error(v, "solver.basis", fmt::format("must be one of canonical|solver (got '{}')", *x));
       else if (x) scenario_.solver.basis = *x;
+    }
+    if (auto v = node["verify"]) {
+      auto x = reader_.string(v, "solver.verify");
+      if (x && *x != "inertia" && *x != "none")
+        reader_.error(v, "solver.verify", fmt::format("must be one of inertia|none (got '{}')", *x));
+      else if (x) scenario_.solver.verify = *x;
     }
   }
 

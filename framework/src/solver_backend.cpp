@@ -1,6 +1,8 @@
 #include "chladni/solver_backend.hpp"
 
+#include <algorithm>
 #include <random>
+#include <vector>
 
 namespace chladni {
 
@@ -29,12 +31,21 @@ Eigen::VectorXd make_start_vector(Eigen::Index n, const SolverRequest& request) 
 double automatic_shift(const GeneralizedProblem& problem) {
   const Eigen::VectorXd k = problem.K.diagonal();
   const Eigen::VectorXd m = problem.M.diagonal();
-  double mean_ratio = 0;
-  for (Eigen::Index i = 0; i < k.size(); ++i) mean_ratio += k[i] / m[i];
-  mean_ratio /= static_cast<double>(std::max<Eigen::Index>(k.size(), 1));
-  // mean(K_ii/M_ii) is of the order of the middle of the spectrum; a tiny negative multiple lies
-  // below every eigenvalue of a semi-definite pencil yet keeps K - σM well conditioned.
-  return -1e-7 * (mean_ratio > 0 ? mean_ratio : 1.0);
+  std::vector<double> ratios;
+  ratios.reserve(static_cast<std::size_t>(k.size()));
+  for (Eigen::Index i = 0; i < k.size(); ++i)
+    if (m[i] > 0 && k[i] > 0) ratios.push_back(k[i] / m[i]);
+  // median(K_ii/M_ii) is of the order of the middle of the spectrum; a tiny negative multiple
+  // lies below every eigenvalue of a semi-definite pencil yet keeps K - σM well conditioned. The
+  // median, not the mean: four 1e15 springs on a 20 x 20 sheet made the mean 1e13 and σ = -1e6,
+  // which squeezed the wanted 1/(λ - σ) within 1e-7 of each other, and Lanczos lost modes.
+  double typical = 1.0;
+  if (!ratios.empty()) {
+    auto middle = ratios.begin() + static_cast<std::ptrdiff_t>(ratios.size() / 2);
+    std::nth_element(ratios.begin(), middle, ratios.end());
+    typical = *middle;
+  }
+  return -1e-7 * typical;
 }
 
 }  // namespace chladni

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
@@ -41,8 +42,36 @@ long long max_unknowns_option(const ParamSet& options) {
   return options.has("max_unknowns") ? options.integer("max_unknowns") : kDefaultMaxUnknowns;
 }
 
+/// Sylvester's count from Eigen's dense LDLᵀ (diagonal pivoting, a congruence like any other):
+/// independent of the eigensolver it checks.
+InertiaCount dense_inertia(const GeneralizedProblem& problem, double sigma) {
+  const auto start = std::chrono::steady_clock::now();
+  const Eigen::MatrixXd A = Eigen::MatrixXd(problem.K) - sigma * Eigen::MatrixXd(problem.M);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
+  const Eigen::VectorXd d = ldlt.vectorD();
+  InertiaCount out;
+  out.method = "Eigen dense LDLᵀ";
+  // P A Pᵀ = L D Lᵀ: a pivot is judged against its own row's diagonal entry, so that one stiff
+  // spring's row does not make every other pivot look tiny.
+  const Eigen::VectorXd diagonal = ldlt.transpositionsP() * A.diagonal();
+  for (Eigen::Index i = 0; i < d.size(); ++i) {
+    if (!std::isfinite(d[i]) || std::abs(d[i]) <= 1e-13 * std::abs(diagonal[i]))
+      out.singular = true;
+    if (d[i] < 0) ++out.below;
+  }
+  if (ldlt.info() != Eigen::Success) out.singular = true;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
 class DenseBackend : public SolverBackend {
  public:
+  std::optional<InertiaCount> count_below(const GeneralizedProblem& problem,
+                                          const SolverRequest& request, double sigma) override {
+    if (problem.unknowns() > max_unknowns_option(request.options)) return std::nullopt;
+    return dense_inertia(problem, sigma);
+  }
+
   SolverResult solve(const GeneralizedProblem& problem, const SolverRequest& request) override {
     const long long n = problem.unknowns();
     const long long limit = max_unknowns_option(request.options);
@@ -86,6 +115,7 @@ SolverResult solve_dense(const GeneralizedProblem& problem, const SolverRequest&
     r.message = fmt::format("{} modes requested but the problem has only {} unknowns; returned all",
                             request.modes, n);
   r.iterations = 1;
+  r.method = "dense generalized eigensolver (Eigen)";
   r.shift = request.shift.value_or(0.0);
   r.factorization_seconds = elapsed.count();
   return r;

@@ -60,12 +60,17 @@ Eigen::Index choose_block(long long requested, Eigen::Index n, Eigen::Index want
   return std::max<Eigen::Index>(1, std::min(b, (n - wanted) / 3));
 }
 
-/// The basis size: what the memory budget allows, but no more than a few times the wanted
-/// count, beyond which the reorthogonalization (∝ basis²) costs more than restarting.
-Eigen::Index choose_max_basis(Eigen::Index n, Eigen::Index wanted, Eigen::Index b) {
+/// The smallest basis that holds the wanted vectors, the block being built and one more.
+Eigen::Index minimum_basis(Eigen::Index wanted, Eigen::Index b) { return wanted + 3 * b; }
+
+/// The basis size: `ncv` when asked for, else what the memory budget allows, but no more than a
+/// few times the wanted count, beyond which the reorthogonalization (∝ basis²) costs more than
+/// restarting.
+Eigen::Index choose_max_basis(long long ncv, Eigen::Index n, Eigen::Index wanted, Eigen::Index b) {
+  if (ncv > 0) return std::min(n - b, static_cast<Eigen::Index>(ncv));
   const auto budget = static_cast<Eigen::Index>(kBasisBytes / (8.0 * static_cast<double>(n)));
   const Eigen::Index useful = 8 * wanted + 4 * b;
-  return std::min(n - b, std::max(std::min(budget, useful), wanted + 3 * b));
+  return std::min(n - b, std::max(std::min(budget, useful), minimum_basis(wanted, b)));
 }
 
 /// make_start_vector's vector first, so that a one-column block is Spectra's start; the other
@@ -122,7 +127,14 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
   BlockLanczosSettings s;
   s.wanted = request.modes;
   s.block = choose_block(options.block_size, n, s.wanted);
-  s.max_basis = choose_max_basis(n, s.wanted, s.block);
+  s.max_basis = choose_max_basis(options.basis_size, n, s.wanted, s.block);
+  if (s.max_basis < minimum_basis(s.wanted, s.block))
+    return failed(fmt::format("solver.options.ncv = {} is too small for the block method: {} "
+                              "modes (the wanted ones and two to check the last cluster) at "
+                              "block width {} need a basis of at least {} vectors",
+                              options.basis_size, s.wanted, s.block,
+                              minimum_basis(s.wanted, s.block)),
+                  sigma);
   s.tolerance = request.tolerance;
   s.max_restarts = request.max_iterations;
   s.seed = request.seed;
@@ -146,6 +158,8 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
   r.factorization_seconds = factor_seconds;
   r.iteration_seconds = seconds_since(iteration_start);
   if (op.reused_analysis()) r.reused = "symbolic factorization";
+  r.method = fmt::format("block Lanczos, block {}, basis {}; {}", s.block, s.max_basis,
+                         op.description());
   collect(out, sigma, r);
   r.status = out.converged ? SolveStatus::Converged : SolveStatus::NotConverged;
   if (!out.converged)

@@ -10,6 +10,7 @@ struct BlockSolveOptions {
   FactorMethod method = FactorMethod::Cholmod;
   FactorOrdering ordering = FactorOrdering::Auto;
   long long block_size = 0;        ///< 0 = automatic
+  long long basis_size = 0;        ///< Krylov basis vectors kept (solver.options.ncv); 0 = automatic
   SymbolicCache* cache = nullptr;  ///< the backend's, reused between solves; optional
 };
 

@@ -10,6 +10,7 @@
 #include "backend_dense/dense_backend.hpp"
 #include "backend_eigen/block_shift_invert.hpp"
 #include "backend_eigen/cholesky_shift_invert.hpp"
+#include "backend_eigen/inertia.hpp"
 
 namespace chladni {
 namespace {
@@ -85,6 +86,7 @@ SolverResult solve_small(const GeneralizedProblem& problem, const SolverRequest&
       fmt::format("solved densely: {} unknowns are too few for Lanczos with {} modes",
                   problem.unknowns(), request.modes);
   r.message = r.message.empty() ? note : r.message + "; " + note;
+  r.method = "dense generalized eigensolver (Eigen)";
   return r;
 }
 
@@ -126,7 +128,9 @@ SolverResult solve_lanczos(const GeneralizedProblem& problem, const SolverReques
   if (op.reused_analysis()) r.reused = "symbolic factorization";
 
   Spectra::SparseSymMatProd<double> mass(problem.M);
-  Lanczos eigs(op, mass, nev, choose_ncv(opt.ncv, nev, n), sigma);
+  const Eigen::Index ncv = choose_ncv(opt.ncv, nev, n);
+  r.method = fmt::format("Spectra Lanczos, ncv {}; {}", ncv, op.description());
+  Lanczos eigs(op, mass, nev, ncv, sigma);
   const auto iteration_start = Clock::now();
   const Eigen::VectorXd start = make_start_vector(n, request);
   eigs.init(start.data());
@@ -144,11 +148,23 @@ bool use_block(const Options& opt, Eigen::Index n, Eigen::Index nev) {
   return opt.solver == Method::Block || (opt.solver == Method::Auto && n >= kBlockUnknowns);
 }
 
+/// A recovery solve (the completeness check counted eigenvalues the first solve missed): the
+/// block method, whose block of b start vectors finds up to b members of a repeated eigenvalue
+/// where single-vector Lanczos can find one only through rounding; wider at each recovery.
+Options recovery_options(Options opt, int recovery) {
+  if (recovery <= 0) return opt;
+  opt.solver = Method::Block;
+  opt.block_size = std::max<long long>(opt.block_size, 4LL << (recovery - 1));
+  return opt;
+}
+
 SolverResult solve_sparse(const GeneralizedProblem& problem, const SolverRequest& request,
-                          const Options& opt, SymbolicCache& cache) {
+                          const Options& asked, SymbolicCache& cache) {
+  const Options opt = recovery_options(asked, request.recovery);
   if (!use_block(opt, problem.unknowns(), request.modes))
     return solve_lanczos(problem, request, opt, cache);
-  return solve_block_lanczos(problem, request, {opt.method, opt.ordering, opt.block_size, &cache});
+  return solve_block_lanczos(problem, request,
+                             {opt.method, opt.ordering, opt.block_size, opt.ncv, &cache});
 }
 
 class EigenBackend : public SolverBackend {
@@ -165,6 +181,12 @@ class EigenBackend : public SolverBackend {
       return failed(fmt::format("the eigen backend failed: {}", e.what()),
                     request.shift.value_or(0));
     }
+  }
+
+  std::optional<InertiaCount> count_below(const GeneralizedProblem& problem,
+                                          const SolverRequest& request, double sigma) override {
+    (void)request;
+    return cholmod_inertia(problem, sigma);
   }
 
   // CHOLMOD's supernodal factor holds 8-byte values plus padding and indices, about 12 bytes
@@ -201,7 +223,10 @@ BackendEntry eigen_backend_entry() {
       .choice("factorization", {"cholmod", "simplicial"},
               "sparse Cholesky: CHOLMOD supernodal, or Eigen's simplicial LLᵀ")
       .otherwise(std::string("cholmod"));
-  e.schema.integer("ncv", "Lanczos basis size; 0 = max(2·modes + 1, 20), capped at the unknowns")
+  e.schema
+      .integer("ncv",
+               "Krylov basis size of either method; 0 = automatic (Spectra: max(2·modes + 1, 20); "
+               "block: what 0.7 GB holds, at most 8·modes + 4·block), capped at the unknowns")
       .non_negative()
       .otherwise(0LL);
   e.schema

@@ -7,6 +7,7 @@
 
 #include "backend_slepc/distributed_pencil.hpp"
 #include "backend_slepc/eps_solver.hpp"
+#include "backend_slepc/mumps_inertia.hpp"
 #include "backend_slepc/petsc_failure.hpp"
 #include "backend_slepc/petsc_session.hpp"
 #include "backend_slepc/scoped_options.hpp"
@@ -73,6 +74,22 @@ class SlepcBackend : public SolverBackend {
     } catch (const std::exception& e) {
       if (session && session->size() > 1) abort_all(*session, e.what());
       return failed(fmt::format("the slepc backend failed: {}", e.what()));
+    }
+  }
+
+  std::optional<InertiaCount> count_below(const GeneralizedProblem& problem,
+                                          const SolverRequest& request, double sigma) override {
+    (void)request;
+    const PetscSession& session = PetscSession::get();
+    try {
+      const DistributedPencil pencil(problem, session.rows(problem.unknowns()), session.comm());
+      return mumps_inertia(pencil, sigma, session.comm());
+    } catch (const std::exception& e) {
+      if (session.size() > 1) abort_all(session, e.what());
+      InertiaCount failed_count;
+      failed_count.singular = true;
+      failed_count.method = fmt::format("MUMPS inertia failed: {}", e.what());
+      return failed_count;
     }
   }
 

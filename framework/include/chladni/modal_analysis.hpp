@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "chladni/completeness.hpp"
 #include "chladni/generalized_problem.hpp"
 #include "chladni/scenario.hpp"
 #include "chladni/solver_backend.hpp"
@@ -18,6 +19,12 @@ struct ModeInfo {
   int cluster = 0;
   int multiplicity = 1;
   double residual = 0;      ///< ‖Kx − λMx‖₂ / (‖K‖₁ ‖x‖₂)
+  /// With ρ = ‖Kx − λMx‖_{M⁻¹} / ‖x‖_M and the gap to the nearest computed eigenvalue of another
+  /// cluster: |λ − λ_true| ≤ min(ρ, ρ²/gap) (Kato–Temple), and the sine of the angle between x
+  /// and its cluster's eigenspace ≤ ρ/gap (Davis–Kahan). Negative: not computed (a distributed
+  /// solve's rows).
+  double eigenvalue_error_bound = -1;
+  double angle_bound = -1;
   bool zero_mode = false;
   std::string symmetry;  ///< e.g. "x+ y-" under the pencil's mirrors (canonical basis only)
 };
@@ -32,12 +39,15 @@ struct ModalResult {
   std::string basis = "solver";         ///< "canonical" or "solver": the basis within clusters
   std::string basis_note;               ///< why the canonical basis was not applied, if asked
   std::vector<std::string> symmetries;  ///< mirrors of the pencil the canonical basis used
+  CompletenessReport completeness;      ///< the proof that no mode is missing (or why none)
+  ZeroModes zero_decision;              ///< how the zero modes were decided
 };
 
 /// `wanted` modes are reported; any extra modes the solver returned only serve to tell whether
 /// the last cluster is complete.
+/// `zeros` says how many of the lowest modes are zero modes (decide_zero_modes).
 ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved,
-                          const SolverSpec& spec, int wanted);
+                          const SolverSpec& spec, int wanted, const ZeroModes& zeros);
 
 /// ‖K‖₁: the largest column sum of |K|.
 double one_norm(const SparseMatrix& A);

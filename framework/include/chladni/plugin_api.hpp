@@ -20,7 +20,8 @@ class Registry;
 ///   1: the first release.
 ///   2: SolverRequest::start_basis, SolverResult::reused, BackendEntry::thread_safe and
 ///      ::distributed (sweeps), Registry's output writers.
-#define CHLADNI_PLUGIN_API_VERSION 2
+///   3: SolverBackend::count_below (the completeness check), SolverResult::method.
+#define CHLADNI_PLUGIN_API_VERSION 3
 
 /// The name of the entry point the host looks up with dlsym().
 #define CHLADNI_PLUGIN_ENTRY_SYMBOL "chladni_plugin_entry"

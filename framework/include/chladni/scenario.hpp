@@ -44,7 +44,12 @@ struct SolverSpec {
   std::string backend = "eigen";
   SolverRequest request;
   double cluster_tolerance = 1e-8;  ///< relative gap below which eigenvalues form one cluster
-  double zero_tolerance = 1e-11;    ///< |λ| ≤ this · ‖K‖₁/‖M‖₁ is a zero (rigid-body) mode
+  /// A zero (rigid-body) mode is within rounding of 0 and below this times the first nonzero
+  /// eigenvalue, and the inertia of K − τM confirms it (completeness.hpp).
+  double zero_tolerance = 1e-6;
+  /// "inertia": prove by Sylvester's law that no mode below the last reported one was missed
+  /// (completeness.hpp); "none": skip the proof (the result is marked not verified).
+  std::string verify = "inertia";
   /// "canonical": rotate each cluster of repeated eigenvalues to the solver-independent basis of
   /// canonical_basis.hpp; "solver": keep the basis the backend returned.
   std::string basis = "canonical";

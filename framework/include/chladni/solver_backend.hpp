@@ -29,6 +29,10 @@ struct SolverRequest {
   /// Backend options from the command line, as tokens (e.g. "-eps_tol", "1e-12"); applied after
   /// `options`, so the command line wins. Backends without such options ignore them.
   std::vector<std::string> backend_arguments;
+  /// 0 for a first solve; k > 0 for the k-th solve after the completeness check (completeness.hpp)
+  /// counted a different number of eigenvalues than were found. A backend then searches more
+  /// thoroughly (a wider block, a larger basis); `modes` and `seed` are already raised.
+  int recovery = 0;
 };
 
 /// How a solve ended; a backend reports non-convergence here, never by throwing.
@@ -49,6 +53,9 @@ struct SolverResult {
   /// What the backend reused from its previous solve (e.g. "symbolic factorization"); empty:
   /// nothing.
   std::string reused;
+  /// How the modes were found, e.g. "block Lanczos, block 4, basis 120; CHOLMOD supernodal LLᵀ,
+  /// AMD ordering": what the options chose, so that summary.json shows each option's effect.
+  std::string method;
 
   // Set by a backend that solved a distributed problem (see SolverBackend::owned_rows), where
   // this process's K and M hold only its own rows and `vectors` is filled on the first process
@@ -57,6 +64,16 @@ struct SolverResult {
   std::optional<double> k_one_norm;  ///< ‖K‖₁ of the whole K
   std::optional<double> m_one_norm;  ///< ‖M‖₁ of the whole M
   bool write_outputs = true;        ///< false on every process but the one that writes results
+};
+
+/// The inertia of K − σM: by Sylvester's law (M positive definite) the number of eigenvalues of
+/// (K, M) below σ, the negative pivots of an LDLᵀ factorization. It proves that a solve missed no
+/// mode below σ (completeness.hpp).
+struct InertiaCount {
+  long long below = 0;    ///< eigenvalues of (K, M) below σ
+  bool singular = false;  ///< a zero or tiny pivot: σ is (numerically) an eigenvalue; move it
+  std::string method;     ///< e.g. "CHOLMOD simplicial LDLᵀ, nnz(L) = 1.2e6"
+  double seconds = 0;
 };
 
 /// A solver backend; created per run by the registry from its options.
@@ -81,6 +98,15 @@ class SolverBackend {
     (void)size, (void)request;
     return std::nullopt;
   }
+
+  /// The inertia of K − σM, counted independently of the eigensolver (an LDLᵀ factorization).
+  /// nullopt (the default): this backend cannot count, and its results are reported as not
+  /// verified. A distributed backend counts over the whole pencil.
+  virtual std::optional<InertiaCount> count_below(const GeneralizedProblem& problem,
+                                                  const SolverRequest& request, double sigma) {
+    (void)problem, (void)request, (void)sigma;
+    return std::nullopt;
+  }
 };
 
 /// Creates a start vector of length n as the request describes (deterministic for a seed). With
@@ -90,7 +116,7 @@ class SolverBackend {
 Eigen::VectorXd make_start_vector(Eigen::Index n, const SolverRequest& request);
 
 /// A shift strictly below the spectrum of a positive semi-definite pencil, so that K - σM is
-/// positive definite even when K is singular (a free sheet): σ = -1e-7 · mean(K_ii / M_ii).
+/// positive definite even when K is singular (a free sheet): σ = -1e-7 · median(K_ii / M_ii).
 double automatic_shift(const GeneralizedProblem& problem);
 
 }  // namespace chladni

@@ -1,0 +1,68 @@
+#pragma once
+// Proof that a solve missed no mode (the Sturm-sequence check of production Lanczos codes), and
+// zero modes decided from the nullity of K. By Sylvester's law of inertia, with M positive
+// definite, the number of eigenvalues of (K, M) below σ is the number of negative pivots of an
+// LDLᵀ factorization of K − σM, which the backend counts independently of its eigensolver
+// (SolverBackend::count_below). A σ just above the last reported cluster then says whether every
+// eigenvalue below it was found, each exactly once.
+#include <string>
+#include <vector>
+
+#include "chladni/solver_backend.hpp"
+
+namespace chladni {
+
+/// summary.json's "completeness".
+struct CompletenessReport {
+  std::string method = "none";          ///< "inertia", or "none" (solver.verify: none)
+  std::string status = "not_verified";  ///< verified | not_verified | failed
+  double shift = 0;                     ///< σ of the count
+  long long count_below_shift = -1;     ///< eigenvalues of (K, M) below σ, by inertia
+  long long reported_below_shift = -1;  ///< computed eigenvalues below σ
+  int solves = 1;                       ///< 1 + the recovery solves it took
+  std::string counter;                  ///< how the inertia was counted
+  double seconds = 0;                   ///< time spent counting
+  std::string note;                     ///< why not verified, or what was recovered
+};
+
+/// The zero modes' decision: how many of the lowest computed modes are zero modes, and how.
+struct ZeroModes {
+  int count = 0;
+  bool by_inertia = false;  ///< confirmed by the inertia of K − τM
+  double shift = 0;         ///< τ, between the zero modes and the first nonzero eigenvalue
+};
+
+/// Eigenvalues of one cluster of repeated eigenvalues differ by at most rtol·|λ| from the next.
+struct CheckSettings {
+  double cluster_tolerance = 1e-8;
+  double zero_tolerance = 1e-6;  ///< zero modes: |λ| ≤ this · the first nonzero eigenvalue
+  int max_recoveries = 3;        ///< solves after the first when the count disagrees
+};
+
+/// σ for the check: halfway between the cluster holding mode `wanted` (1-based) and the next
+/// computed eigenvalue; just above that cluster when it is the last one computed. Eigenvalues
+/// within `zero_level` of zero form one cluster (the zero modes).
+double completeness_shift(const Eigen::VectorXd& eigenvalues, int wanted, double cluster_tolerance,
+                          double zero_level);
+
+/// Solves, counts the eigenvalues below σ, and on a mismatch asks the backend to recover
+/// (SolverRequest::recovery) until the count agrees or the recoveries run out; then the result's
+/// status is NotConverged with a message naming how many modes below which frequency may be
+/// missing. `request.modes` is what the backend is asked for (the wanted ones and two more).
+SolverResult solve_verified(const GeneralizedProblem& problem, SolverRequest request, int wanted,
+                            SolverBackend& backend, const CheckSettings& settings,
+                            CompletenessReport& report);
+
+/// The leading zero modes of ascending computed eigenvalues: those within `level` of zero and
+/// below zero_tolerance times the next eigenvalue, confirmed by the inertia at τ between them
+/// where the backend can count. A K without a null space has none, however stiff or soft its
+/// springs.
+ZeroModes decide_zero_modes(const GeneralizedProblem& problem, const Eigen::VectorXd& eigenvalues,
+                            double k_norm, double level, SolverBackend* backend,
+                            const SolverRequest& request, const CheckSettings& settings);
+
+/// How close to zero a computed eigenvalue must be to be a zero-mode candidate: 1e3·ε times the
+/// typical Kᵢᵢ/Mᵢᵢ (their median); for a distributed solve ‖K‖₁/‖M‖₁ of the whole pencil.
+double zero_level(const GeneralizedProblem& problem, const SolverResult& solved);
+
+}  // namespace chladni
