@@ -1,5 +1,7 @@
 // Every scenario shipped in scenarios/ loads, builds, assembles and solves with its own
-// settings, converges, and has small residuals: a scenario in the tree can never rot.
+// settings, converges, is proven complete by inertia, and every mode is accurate by its
+// Davis–Kahan angle bound (the backward-error residual alone passes a reinforced-fabric mode
+// contaminated by 1 % of another): a scenario in the tree can never rot.
 #include <catch2/catch.hpp>
 #include <filesystem>
 
@@ -19,6 +21,11 @@ TEST_CASE("every file in scenarios/ runs", "[scenarios]") {
     const Solved s = solve_scenario(load_scenario(f.string(), builtin_registry()));
     CHECK(s.modal.solver.status == SolveStatus::Converged);
     CHECK(static_cast<int>(s.modal.modes.size()) == s.scenario.solver.request.modes);
-    for (const auto& m : s.modal.modes) CHECK(m.residual < 1e-9);
+    CHECK(s.modal.completeness.status == "verified");
+    for (const auto& m : s.modal.modes) {
+      CHECK(m.residual < 1e-9);
+      CHECK(m.angle_bound >= 0);
+      CHECK(m.angle_bound < 1e-6);
+    }
   }
 }
