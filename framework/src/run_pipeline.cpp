@@ -186,6 +186,15 @@ void write_results(const RunData& data, const RunOptions& opts, const Writers& w
   dir.commit();
 }
 
+std::string unverified_note(const std::string& verify, Eigen::Index unknowns) {
+  if (verify == "none") return "solver.verify: none";
+  return fmt::format(
+      "solver.verify: auto counts by inertia up to {} unknowns, and this problem has {} (the "
+      "simplicial LDLᵀ of 10⁶ unknowns costs about twice the solve); set solver.verify: inertia "
+      "to count anyway",
+      kAutoInertiaUnknowns, unknowns);
+}
+
 }  // namespace
 
 ModalResult solve_system(const AssembledSystem& system, const Scenario& scenario,
@@ -208,11 +217,12 @@ ModalResult solve_system(const AssembledSystem& system, const Scenario& scenario
   request.modes = static_cast<int>(std::min<Eigen::Index>(wanted + 2, n));
   const SolverSpec& spec = scenario.solver;
   const CheckSettings settings{spec.cluster_tolerance, spec.zero_tolerance};
-  const bool verify = spec.verify == "inertia";
+  const bool verify =
+      spec.verify == "inertia" || (spec.verify == "auto" && n <= kAutoInertiaUnknowns);
   CompletenessReport report;
   SolverResult solved = verify ? solve_verified(problem, request, wanted, backend, settings, report)
                                : backend.solve(problem, request);
-  if (!verify) report.note = "solver.verify: none";
+  if (!verify) report.note = unverified_note(spec.verify, n);
   reject_non_finite(solved);
   const double k_norm = solved.k_one_norm.value_or(one_norm(problem.K));
   const ZeroModes zeros =

@@ -372,8 +372,9 @@ class Loader {
     }
     if (auto v = node["verify"]) {
       auto x = reader_.string(v, "solver.verify");
-      if (x && *x != "inertia" && *x != "none")
-        reader_.error(v, "solver.verify", fmt::format("must be one of inertia|none (got '{}')", *x));
+      if (x && *x != "auto" && *x != "inertia" && *x != "none")
+        reader_.error(v, "solver.verify",
+                      fmt::format("must be one of auto|inertia|none (got '{}')", *x));
       else if (x) scenario_.solver.verify = *x;
     }
   }

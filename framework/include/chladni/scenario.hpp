@@ -48,8 +48,9 @@ struct SolverSpec {
   /// eigenvalue, and the inertia of K − τM confirms it (completeness.hpp).
   double zero_tolerance = 1e-6;
   /// "inertia": prove by Sylvester's law that no mode below the last reported one was missed
-  /// (completeness.hpp); "none": skip the proof (the result is marked not verified).
-  std::string verify = "inertia";
+  /// (completeness.hpp); "auto": the same up to kAutoInertiaUnknowns; "none": skip the proof (the
+  /// result is marked not verified).
+  std::string verify = "auto";
   /// "canonical": rotate each cluster of repeated eigenvalues to the solver-independent basis of
   /// canonical_basis.hpp; "solver": keep the basis the backend returned.
   std::string basis = "canonical";
