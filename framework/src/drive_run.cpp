@@ -109,9 +109,11 @@ std::string choose_method(const DriveSpec& d, std::size_t count, std::string& re
   return "modal";
 }
 
-// The drive point's response: for a force spread over several nodes, the force-weighted mean.
+// The drive point's response: for a force spread over several nodes, the force-weighted mean
+// fᵀx / Σf. Written as a plain product: Eigen's complex dot conjugates its first argument, and
+// x.dot(f) = x̄ᵀf would flip the sign of the phase.
 std::complex<double> drive_value(const Eigen::VectorXcd& x, const Eigen::VectorXd& f) {
-  return x.dot(f.cast<std::complex<double>>()) / f.sum();
+  return (f.transpose().cast<std::complex<double>>() * x).value() / f.sum();
 }
 
 FrfTable frequency_response(const DriveSpec& d, const DriveLocator& locate, const DriveLoad& load,
