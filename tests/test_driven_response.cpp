@@ -109,25 +109,32 @@ TEST_CASE("reciprocity: the response at b to a force at a is that at a to a forc
 
 TEST_CASE("direct and modal agree within the truncation bound, which falls with more modes",
           "[drive][bound]") {
-  const DampingSpec rayleigh{0.0, std::pair{0.5, 1e-7}};  // the same C for both methods
-  double last_bound = INFINITY, last_error = INFINITY;
-  for (int modes : {6, 12, 24, 48}) {
-    const Solved s = fabric(modes);
-    const Model model = model_of(s);
-    const DriveLoad load =
-        DriveLocator(model.nodes, s.system.problem).load(point_drive(0.3, 0.6, 0));
-    const double omega = 0.5 * (omega_of(s, 2) + omega_of(s, 3));
-    const ModalResponse modal(s.system.problem, s.modal, HarmonicDamping(rayleigh), load.force);
-    const Eigen::VectorXcd exact = direct_at(s, rayleigh, omega, load.force);
-    const double error = m_norm(exact - modal.at(omega), s.system.problem.M);
-    const double bound = modal.truncation_bound(omega);
-    INFO(modes << " modes: error " << error << ", bound " << bound);
-    CHECK(error <= bound * (1 + 1e-6) + 1e-12 * m_norm(exact, s.system.problem.M));
-    CHECK(bound < last_bound);
-    CHECK(error < last_error);
-    last_bound = bound;
-    last_error = error;
-  }
+  const DampingSpec rayleigh{0.0, std::pair{0.5, 1e-7}}, structural{0.02, std::nullopt};
+  for (const DampingSpec& damping : {rayleigh, structural})
+    for (int terms : {0, 1, 3}) {  // terms of the residual series (0: none)
+      double last_bound = INFINITY, last_error = INFINITY;
+      for (int modes : {6, 12, 24, 48}) {
+        const Solved s = fabric(modes);
+        const Model model = model_of(s);
+        const DriveLoad load =
+            DriveLocator(model.nodes, s.system.problem).load(point_drive(0.3, 0.6, 0));
+        const double omega = 0.5 * (omega_of(s, 2) + omega_of(s, 3));
+        const ModalResponse modal(s.system.problem, s.modal, HarmonicDamping(damping), load.force,
+                                  terms);
+        const Eigen::VectorXcd exact = direct_at(s, damping, omega, load.force);
+        const double error = m_norm(exact - modal.at(omega), s.system.problem.M);
+        const double bound = modal.truncation_bound(omega);
+        const double floor = 1e-11 * m_norm(exact, s.system.problem.M);  // rounding of the solves
+        INFO((damping.rayleigh ? "Rayleigh, " : "structural, ")
+             << terms << " terms, " << modes << " modes: error " << error << ", bound " << bound
+             << ", |x| " << m_norm(exact, s.system.problem.M));
+        CHECK(error <= bound * (1 + 1e-6) + floor);
+        CHECK(bound < last_bound);
+        if (error > floor) CHECK(error < last_error);
+        last_bound = bound;
+        last_error = error;
+      }
+    }
 }
 
 TEST_CASE("FRF peaks lie at the computed eigenfrequencies", "[drive][frf]") {
@@ -160,7 +167,8 @@ TEST_CASE("a bow: the force spread evenly over an edge", "[drive]") {
 nodes: {sheet: {type: lattice, nx: 50, ny: 50}}
 components: [{type: membrane_patch, on: sheet}]
 drive: {over: sheet.bottom, mode: 1, force: 2}
-)", "bow.yaml", builtin_registry());
+)",
+                                         "bow.yaml", builtin_registry());
   const DriveOutcome o = compute_drive(*sc.drive, model.nodes, s.system.problem, s.modal);
   CHECK(o.load.nodes.size() == 50);
   CHECK(o.load.force.sum() == Approx(2.0));

@@ -79,6 +79,8 @@ DriveSpec merged(const Scenario& sc, const DriveArgs& a) {
   }
   if (a.method) d.method = *a.method;
   if (a.force) d.force = *a.force;
+  if (a.no_residual_correction) d.residual_correction = false;
+  if (a.residual_terms) d.residual_terms = *a.residual_terms;
   return d;
 }
 
@@ -105,13 +107,13 @@ int drive_command(Registry& registry, PluginLoader& plugins, const DriveArgs& ar
     if (args.figure_size) sc.output.figure_size = *args.figure_size;
     const DriveSpec drive = merged(sc, args);
     if (drive.mode) sc.solver.request.modes = std::max(sc.solver.request.modes, *drive.mode);
+    const DriveWriters writers = make_drive_writers(sc, registry);
     const Model model = build_model(sc, registry);
     const AssembledSystem system = assemble(model);
     const ModalResult modal = solve_system(system, sc, registry);
     const DriveOutcome outcome = compute_drive(drive, model.nodes, system.problem, modal);
     const std::string dir = args.out.empty() ? "out/" + sc.name + "_drive" : args.out;
-    write_drive_outputs({sc, model, system, modal, drive, outcome}, dir,
-                        sc.output.figures != "none");
+    write_drive_outputs({sc, model, system, modal, drive, outcome, &writers}, dir);
     print_outcome(outcome, drive.force, dir);
     return modal.solver.status == SolveStatus::Converged ? kOk : kNotConverged;
   } catch (const InputError& e) {

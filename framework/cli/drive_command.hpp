@@ -15,10 +15,11 @@ struct DriveArgs : ScenarioArgs {
   std::optional<std::string> at, node, lattice, frequency_range, rayleigh, method;
   std::vector<std::string> probes;  ///< "X,Y"
   std::vector<double> frequency_hz;
-  std::optional<int> mode;
+  std::optional<int> mode, residual_terms;
   std::optional<double> zeta, force;
   std::optional<std::string> figures;
   std::optional<int> figure_size;
+  bool no_residual_correction = false;  ///< --no-residual-correction
 };
 
 /// Loads the scenario's `plugins:` into `registry` first, as `chladni run` does.

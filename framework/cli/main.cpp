@@ -87,14 +87,22 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   drive_cmd->add_option("--frequency-range", drive.frequency_range,
                         "FRF over FMIN:FMAX:COUNT [Hz]");
-  drive_cmd->add_option("--zeta", drive.zeta, "Modal damping ratio (default 0.01)")
+  drive_cmd
+      ->add_option("--zeta", drive.zeta,
+                   "Damping ratio: structural loss factor 2*zeta (default 0.01)")
       ->check(CLI::Range(0.0, 0.999));
   drive_cmd->add_option("--rayleigh", drive.rayleigh, "Rayleigh damping A,B: C = A M + B K");
   drive_cmd->add_option("--method", drive.method, "modal, direct or auto (default)")
       ->check(CLI::IsMember({"modal", "direct", "auto"}));
   drive_cmd->add_option("--force", drive.force, "Force amplitude [N] (default 1)")
       ->check(CLI::PositiveNumber);
-  drive_cmd->add_option("--figures", drive.figures, "Figures: none or chladni")
+  drive_cmd->add_flag("--no-residual-correction", drive.no_residual_correction,
+                      "Modal method: leave out the static response of the modes not computed");
+  drive_cmd
+      ->add_option("--residual-terms", drive.residual_terms,
+                   "Modal method: terms of the residual series (default 10; 1 = static only)")
+      ->check(CLI::Range(1, 50));
+  drive_cmd->add_option("--figures", drive.figures, "Figures: none, chladni or all")
       ->check(CLI::IsMember({"none", "chladni", "all"}));
   drive_cmd->add_option("--figure-size", drive.figure_size, "Figure size in pixels")
       ->check(CLI::Range(64, 4096));

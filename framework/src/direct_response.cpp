@@ -20,7 +20,7 @@ DirectResponse::DirectResponse(const GeneralizedProblem& problem, HarmonicDampin
 
 void DirectResponse::factorize(double omega) {
   if (omega == factorized_at_) return;
-  const auto [a, b] = damping_.direct_factors(omega);
+  const auto [a, b] = damping_.factors(omega);
   for (Eigen::Index e = 0; e < a_.nonZeros(); ++e)
     a_.valuePtr()[e] = a * k_.valuePtr()[e] + b * m_.valuePtr()[e];
   lu_.factorize(a_);

@@ -13,6 +13,7 @@
 #include "chladni/output_directory.hpp"
 #include "chladni/response_fields.hpp"
 #include "chladni/result_writers.hpp"
+#include "chladni/run_pipeline.hpp"
 
 namespace chladni {
 namespace {
@@ -30,8 +31,8 @@ std::string mode_list(const std::vector<int>& modes) {
 
 class DriveWriter {
  public:
-  DriveWriter(const DriveRun& run, std::string dir, bool figures)
-      : run_(run), dir_(std::move(dir)), figures_(figures) {
+  DriveWriter(const DriveRun& run, std::string dir)
+      : run_(run), dir_(std::move(dir)), figures_(run.scenario.output.figures != "none") {
     const int size = run.scenario.output.figure_size;
     options_ = {size, size};
     if (auto it = run.system.marks.find("spring"); it != run.system.marks.end())
@@ -49,6 +50,7 @@ class DriveWriter {
         {{"summary.json", "summary.json"}, {"eigenvalues.csv", "eigenvalues.csv"}}};
     if (!run_.outcome.fields.empty()) write_fields(page);
     if (run_.outcome.frf) write_frf(page);
+    run_writers();
     if (figures_) fig::write_gallery_html(page, dir_ + "/index.html");
     std::ofstream(dir_ + "/summary.json") << summary().dump(2) << "\n";
   }
@@ -62,14 +64,24 @@ class DriveWriter {
 
   std::string damping_text() const {
     const auto& d = run_.drive.damping;
-    return d.rayleigh ? fmt::format("Rayleigh damping C = {:g} M + {:g} K", d.rayleigh->first,
-                                    d.rayleigh->second)
-                      : fmt::format("modal damping ζ = {:g}", d.zeta);
+    return d.rayleigh
+               ? fmt::format("Rayleigh damping C = {:g} M + {:g} K", d.rayleigh->first,
+                             d.rayleigh->second)
+               : fmt::format("structural damping ζ = {:g} (loss factor {:g})", d.zeta, 2 * d.zeta);
+  }
+
+  // The scenario's output writers see the modes, as under `chladni run`.
+  void run_writers() {
+    if (!run_.writers) return;
+    const RunData data{run_.scenario, run_.model, run_.system, run_.modal};
+    for (const auto& [type, writer] : *run_.writers)
+      writer_files_.emplace_back(type, writer->write(data, dir_));
   }
 
   void write_fields(fig::GalleryPage& page) {
+    const OutputSpec& output = run_.scenario.output;
     std::vector<NamedField> vtu;
-    std::filesystem::create_directories(dir_ + "/response");
+    if (output.mode_csv) std::filesystem::create_directories(dir_ + "/response");
     for (std::size_t k = 0; k < run_.outcome.fields.size(); ++k) {
       const DriveField& f = run_.outcome.fields[k];
       const auto amplitude = on_nodes(response_amplitude(f.x));
@@ -85,12 +97,14 @@ class DriveWriter {
                              {"imag_" + n, im},
                              {"phase_" + n, phase}});
       for (const auto& g : run_.model.nodes.groups()) {
+        if (!output.mode_csv) break;
         const std::string stem = fmt::format("{}/response/response_{}_{}", dir_, n, g.name);
         write_group_csv(run_.model.nodes, g, amplitude, stem + "_amplitude.csv");
         write_group_csv(run_.model.nodes, g, shape, stem + "_shape.csv");
       }
       if (figures_) page.modes.push_back(field_row(k, amplitude, shape, re, im));
     }
+    if (!output.vtk) return;
     write_fields_vtu(run_.model.nodes, vtu, dir_ + "/response.vtu");
     page.links.emplace_back("response.vtu (ParaView)", "response.vtu");
   }
@@ -131,6 +145,11 @@ class DriveWriter {
       row.images.insert(row.images.end(), {{"response |x| (seed gray)", stem + "_gray.png"},
                                            {"response (sand)", stem + "_sand.png"},
                                            {"motion Re(x e^{iωt})", stem + "_motion.gif"}});
+      if (run_.scenario.output.figures == "all") {
+        fig::render_surface(lattice(g, amplitude, title + " · |x|"), options_,
+                            dir_ + "/" + stem + "_surface.png");
+        row.images.emplace_back("response |x| (surface)", stem + "_surface.png");
+      }
       for (int mode : cluster_modes(f.nearest_mode)) add_mode_figures(g, mode, row);
     }
     return row;
@@ -193,6 +212,27 @@ class DriveWriter {
     page.links.emplace_back("frequency response (plot)", "figures/frf.png");
   }
 
+  nlohmann::json writers_json() const {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& [type, files] : writer_files_)
+      list.push_back({{"type", type}, {"files", files}});
+    return list;
+  }
+
+  nlohmann::json damping_json() const {
+    const auto& d = run_.drive.damping;
+    if (d.rayleigh)
+      return {{"model", "rayleigh"}, {"rayleigh", {d.rayleigh->first, d.rayleigh->second}}};
+    return {{"model", "structural"}, {"zeta", d.zeta}, {"loss_factor", 2 * d.zeta}};
+  }
+
+  // Each range frequency with its truncation bound (JSON null: unbounded).
+  nlohmann::json frf_json() const {
+    if (!run_.outcome.frf) return nullptr;
+    const FrfTable& t = *run_.outcome.frf;
+    return {{"frequencies_hz", t.frequencies_hz}, {"truncation_bound", t.truncation_bounds}};
+  }
+
   nlohmann::json summary() const {
     using nlohmann::json;
     const DriveOutcome& o = run_.outcome;
@@ -209,22 +249,23 @@ class DriveWriter {
       for (const auto& p : o.frf->peaks)
         peaks.push_back(
             {{"frequency_hz", p.frequency_hz}, {"amplitude", p.amplitude}, {"modes", p.modes}});
-    const auto& d = run_.drive.damping;
     return json{{"chladni_version", CHLADNI_VERSION},
                 {"scenario",
                  {{"file", run_.scenario.file},
                   {"name", run_.scenario.name},
                   {"content_hash", run_.scenario.content_hash}}},
                 {"drive", {{"where", o.load.where}, {"nodes", nodes}, {"force", run_.drive.force}}},
-                {"damping", d.rayleigh ? json{{"rayleigh", {d.rayleigh->first, d.rayleigh->second}}}
-                                       : json{{"zeta", d.zeta}}},
+                {"damping", damping_json()},
                 {"method", o.method},
                 {"method_reason", o.method_reason},
+                {"residual_correction", o.method == "modal" && run_.drive.residual_correction},
                 {"modes", run_.modal.modes.size()},
                 {"basis", run_.modal.basis},
                 {"fields", fields},
                 {"frf_points", o.frf ? json(o.frf->points) : json::array()},
+                {"frf", frf_json()},
                 {"peaks", peaks},
+                {"writers", writers_json()},
                 {"notes", o.notes}};
   }
 
@@ -234,13 +275,21 @@ class DriveWriter {
   fig::FigureOptions options_;
   std::set<NodeId> springs_;
   std::set<std::string> drawn_;
+  std::vector<std::pair<std::string, std::vector<std::string>>> writer_files_;
 };
 
 }  // namespace
 
-void write_drive_outputs(const DriveRun& run, const std::string& out_dir, bool figures) {
+DriveWriters make_drive_writers(const Scenario& scenario, const Registry& registry) {
+  DriveWriters writers;
+  for (const WriterSpec& w : scenario.output.writers)
+    writers.emplace_back(w.type, registry.writer(w.type).factory(w.params));
+  return writers;
+}
+
+void write_drive_outputs(const DriveRun& run, const std::string& out_dir) {
   OutputDirectory dir(out_dir);
-  DriveWriter(run, dir.staging().string(), figures).write();
+  DriveWriter(run, dir.staging().string()).write();
   dir.commit();
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -72,13 +73,15 @@ std::vector<FrfPeak> find_peaks(const FrfTable& t, const ModalResult& modal) {
 class Solver {
  public:
   Solver(const std::string& method, const GeneralizedProblem& p, const ModalResult& modal,
-         const HarmonicDamping& damping, const Eigen::MatrixXd& forces)
+         const DriveSpec& d, const Eigen::MatrixXd& forces)
       : method_(method), forces_(forces) {
+    const HarmonicDamping damping(d.damping);
     if (method == "direct")
       direct_.emplace(p, damping);
     else
       for (Eigen::Index c = 0; c < forces.cols(); ++c)
-        modal_.emplace_back(p, modal, damping, forces.col(c));
+        modal_.emplace_back(p, modal, damping, forces.col(c),
+                            d.residual_correction ? d.residual_terms : 0);
   }
   Eigen::VectorXcd at(double omega, Eigen::Index column) {
     if (direct_) return direct_->at(omega, forces_.col(column));
@@ -95,6 +98,19 @@ class Solver {
   std::vector<ModalResponse> modal_;
 };
 
+// A zero mode (a free sheet or ring) has no steady state under a static force: at 0 Hz the direct
+// solve is singular and the modal one divides by a rounding-level eigenvalue.
+void reject_static_free_drive(const DriveSpec& d, const std::vector<double>& fields,
+                              const ModalResult& modal) {
+  const bool at_zero = std::find(fields.begin(), fields.end(), 0.0) != fields.end() ||
+                       (d.range && d.range->min_hz == 0);
+  if (modal.zero_modes > 0 && at_zero)
+    throw InputError(kDrive, d.range ? "--frequency-range" : "--frequency-hz",
+                     fmt::format("the structure has {} zero mode(s) (it is free to move as a "
+                                 "whole), so a force at 0 Hz has no steady state; start above 0",
+                                 modal.zero_modes));
+}
+
 std::string choose_method(const DriveSpec& d, std::size_t count, std::string& reason) {
   if (d.method != "auto") {
     reason = "asked for";
@@ -109,6 +125,10 @@ std::string choose_method(const DriveSpec& d, std::size_t count, std::string& re
   return "modal";
 }
 
+double m_norm(const Eigen::VectorXcd& x, const SparseMatrix& M) {
+  return std::sqrt(std::real(x.dot(M * x)));  // x̄ᵀMx: here the conjugation is wanted
+}
+
 // The drive point's response: for a force spread over several nodes, the force-weighted mean
 // fᵀx / Σf. Written as a plain product: Eigen's complex dot conjugates its first argument, and
 // x.dot(f) = x̄ᵀf would flip the sign of the phase.
@@ -117,7 +137,7 @@ std::complex<double> drive_value(const Eigen::VectorXcd& x, const Eigen::VectorX
 }
 
 FrfTable frequency_response(const DriveSpec& d, const DriveLocator& locate, const DriveLoad& load,
-                            Solver& solver, const ModalResult& modal) {
+                            Solver& solver, const ModalResult& modal, const SparseMatrix& M) {
   FrfTable t;
   t.frequencies_hz = range_frequencies(*d.range);
   t.points = {"drive"};
@@ -132,12 +152,28 @@ FrfTable frequency_response(const DriveSpec& d, const DriveLocator& locate, cons
   t.values.resize(static_cast<Eigen::Index>(t.frequencies_hz.size()),
                   static_cast<Eigen::Index>(t.points.size()));
   for (std::size_t k = 0; k < t.frequencies_hz.size(); ++k) {
-    const Eigen::VectorXcd x = solver.at(kTwoPi * t.frequencies_hz[k], 0);
+    const double omega = kTwoPi * t.frequencies_hz[k];
+    const Eigen::VectorXcd x = solver.at(omega, 0);
+    t.truncation_bounds.push_back(solver.bound(omega));
+    t.relative_bounds.push_back(t.truncation_bounds.back() / m_norm(x, M));
     t.values(k, 0) = drive_value(x, load.force);
     for (std::size_t p = 0; p < probe.size(); ++p) t.values(k, p + 1) = x[probe[p]];
   }
   t.peaks = find_peaks(t, modal);
   return t;
+}
+
+// Warns where the modal answer cannot be vouched for: its bound exceeds 1 % of the response.
+std::optional<std::string> loose_bound_note(const FrfTable& t) {
+  constexpr double kLoose = 0.01;
+  std::size_t count = 0, first = t.relative_bounds.size();
+  for (std::size_t k = 0; k < t.relative_bounds.size(); ++k)
+    if (!(t.relative_bounds[k] <= kLoose)) count += 1, first = std::min(first, k);
+  if (count == 0) return std::nullopt;
+  return fmt::format(
+      "at {} of {} frequencies (the first at {:g} Hz) the modal truncation bound exceeds 1 % of "
+      "the response (‖x‖_M): ask for more modes (--modes) or --method direct",
+      count, t.relative_bounds.size(), t.frequencies_hz[first]);
 }
 
 }  // namespace
@@ -152,21 +188,23 @@ DriveOutcome compute_drive(const DriveSpec& d, const NodeModel& nodes,
     throw InputError(
         kDrive, "--frequency-hz",
         "say at which frequency: --frequency-hz F, --mode N or --frequency-range A:B:N");
+  reject_static_free_drive(d, fields, modal);
   const std::size_t count = fields.size() + (d.range ? d.range->count : 0);
   out.method = choose_method(d, count, out.method_reason);
-  const HarmonicDamping damping(d.damping);
-  Solver solver(out.method, problem, modal, damping, out.load.force);
+  Solver solver(out.method, problem, modal, d, out.load.force);
   for (double hz : fields) {
     const double omega = kTwoPi * hz;
     out.fields.push_back({hz, solver.at(omega, 0), nearest_mode(modal, hz), solver.bound(omega)});
   }
   if (d.range) {
-    out.frf = frequency_response(d, locate, out.load, solver, modal);
+    out.frf = frequency_response(d, locate, out.load, solver, modal, problem.M);
+    if (out.method == "modal")
+      if (auto note = loose_bound_note(*out.frf)) out.notes.push_back(*note);
     if (out.method == "modal" && !modal.modes.empty() &&
         d.range->max_hz > modal.modes.back().frequency_hz)
       out.notes.push_back(fmt::format(
           "the range reaches {:g} Hz, above the highest computed mode ({:g} Hz): modes above it "
-          "enter only through the static correction; ask for more modes (--modes)",
+          "enter only through the static residual correction; ask for more modes (--modes)",
           d.range->max_hz, modal.modes.back().frequency_hz));
   }
   return out;

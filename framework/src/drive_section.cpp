@@ -5,9 +5,20 @@
 namespace chladni {
 namespace {
 
-const std::vector<std::string> kDriveKeys = {"at",     "lattice",      "node",   "over",
-                                             "probes", "frequency_hz", "mode",   "frequency_range",
-                                             "zeta",   "rayleigh",     "method", "force"};
+const std::vector<std::string> kDriveKeys = {"at",
+                                             "lattice",
+                                             "node",
+                                             "over",
+                                             "probes",
+                                             "frequency_hz",
+                                             "mode",
+                                             "frequency_range",
+                                             "zeta",
+                                             "rayleigh",
+                                             "method",
+                                             "force",
+                                             "residual_correction",
+                                             "residual_terms"};
 
 // A pair of numbers written [a, b].
 std::optional<std::pair<double, double>> number_pair(YamlReader& r, const YAML::Node& n,
@@ -115,6 +126,15 @@ void read_how(YamlReader& r, const YAML::Node& n, DriveSpec& d) {
       r.error(v, "drive.method", fmt::format("must be one of modal|direct|auto (got '{}')", *m));
     else if (m)
       d.method = *m;
+  }
+  if (auto v = n["residual_correction"])
+    d.residual_correction = r.boolean(v, "drive.residual_correction").value_or(true);
+  if (auto v = n["residual_terms"]) {
+    auto t = r.integer(v, "drive.residual_terms");
+    if (t && (*t < 1 || *t > 50))
+      r.error(v, "drive.residual_terms", fmt::format("must be in 1..50 (got {})", *t));
+    else if (t)
+      d.residual_terms = static_cast<int>(*t);
   }
   if (auto v = n["force"]) {
     auto f = r.real(v, "drive.force");

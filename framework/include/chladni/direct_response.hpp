@@ -1,6 +1,7 @@
 #pragma once
-// The direct method: a sparse LU solve of the complex system (K − ω²M + iωC) x = f at each
-// frequency. The pattern of K + M is analysed once and reused for every frequency.
+// The direct method: a sparse LU solve of the complex system (a·K + b·M) x = f at each frequency
+// (harmonic_damping.hpp gives a and b). The pattern of K + M is analysed once and reused for every
+// frequency.
 #include <Eigen/Dense>
 #include <Eigen/SparseLU>
 #include <complex>

@@ -1,5 +1,5 @@
 #pragma once
-// `chladni drive`: the steady-state response to a harmonic force, (K − ω²M + iωC) x = f, at
+// `chladni drive`: the steady-state response to a harmonic force, (a·K + b·M) x = f, at
 // chosen frequencies (response fields and figures) or over a range (frequency response, FRF).
 #include <Eigen/Dense>
 #include <optional>
@@ -34,6 +34,9 @@ struct FrfTable {
   std::vector<std::string> points;  ///< "drive", "probe1", …
   std::vector<std::string> where;   ///< each point's node, described
   Eigen::MatrixXcd values;          ///< frequencies × points
+  /// Per frequency: the modal method's bound on ‖x_exact − x‖_M (0 for the direct method).
+  std::vector<double> truncation_bounds;
+  std::vector<double> relative_bounds;  ///< truncation_bounds over ‖x‖_M
   std::vector<FrfPeak> peaks;
 };
 

@@ -16,11 +16,15 @@ struct FrequencyRange {
   int count = 0;  ///< frequencies from min to max inclusive, equally spaced
 };
 
-/// Modal damping ratio ζ for every mode, or Rayleigh damping C = αM + βK when given.
+/// Structural damping with loss factor 2ζ, K(1 + 2iζ) (mode k then has the damping ratio ζ at its
+/// resonance), or Rayleigh damping C = αM + βK when given.
 struct DampingSpec {
   double zeta = 0.01;
   std::optional<std::pair<double, double>> rayleigh;  ///< (α, β)
 };
+
+/// Default number of terms of the modal method's residual series (docs/driven-response.md).
+constexpr int kResidualTerms = 10;
 
 struct DriveSpec {
   // Where: exactly one of `at`, `node`, `over`.
@@ -36,6 +40,10 @@ struct DriveSpec {
   DampingSpec damping;
   std::string method = "auto";  ///< modal | direct | auto
   double force = 1.0;           ///< total force amplitude [N]
+  /// Modal method: add the response of the modes left out (residual flexibility), with
+  /// `residual_terms` terms of its series in ω² (1: the classical static correction).
+  bool residual_correction = true;
+  int residual_terms = kResidualTerms;
   SourceMark mark;
 };
 

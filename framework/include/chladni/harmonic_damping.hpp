@@ -1,6 +1,9 @@
 #pragma once
-// Damping of a harmonic response (K − ω²M + iωC) x = f: a modal damping ratio ζ, or Rayleigh
-// damping C = αM + βK. docs/driven-response.md explains the choice.
+// Damping of a harmonic response. Both methods solve one equation, (a·K + b·M) x = f:
+//   structural damping with loss factor 2ζ (the default): a = 1 + 2iζ,  b = −ω²,
+//   Rayleigh damping C = αM + βK:                        a = 1 + iωβ,  b = −ω² + iωα.
+// In the modal basis mode k's equation is (a·λ_k + b) q_k = φ_kᵀf, so superposition over all
+// modes is the direct solve exactly. docs/driven-response.md explains the choice.
 #include <complex>
 #include <utility>
 
@@ -12,13 +15,11 @@ class HarmonicDamping {
  public:
   explicit HarmonicDamping(DampingSpec spec) : spec_(spec) {}
 
-  /// c_k in mode k's equation q̈ + c_k q̇ + λ_k q = φ_kᵀf: 2ζω_k, or α + βλ_k.
-  double modal_coefficient(double lambda) const;
+  /// (a, b) of the dynamic matrix a·K + b·M at ω.
+  std::pair<std::complex<double>, std::complex<double>> factors(double omega) const;
 
-  /// The dynamic matrix of the direct method as a·K + b·M at ω. Rayleigh damping is exact; a
-  /// modal ratio ζ becomes the structural damping 2iζK, which equals modal damping at every
-  /// resonance (ω = ω_k) and is the usual way to give a sparse solve a ratio ζ.
-  std::pair<std::complex<double>, std::complex<double>> direct_factors(double omega) const;
+  /// Mode k's dynamic stiffness a·λ_k + b at ω.
+  std::complex<double> modal_denominator(double lambda, double omega) const;
 
   bool rayleigh() const { return spec_.rayleigh.has_value(); }
   const DampingSpec& spec() const { return spec_; }
