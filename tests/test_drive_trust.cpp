@@ -219,3 +219,32 @@ TEST_CASE("chladni drive honours the scenario's output: section", "[drive][cli][
   CHECK_FALSE(fs::exists(dir / "out/lowest.txt"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("the residual correction's keys are read and checked", "[drive][scenario]") {
+  const std::string base = R"(
+nodes: {sheet: {type: lattice, nx: 10, ny: 10}}
+components: [{type: membrane_patch, on: sheet}]
+)";
+  auto load = [&](const std::string& drive) {
+    return load_scenario_text(base + "drive: {at: [0.3, 0.7], mode: 1, " + drive + "}\n", "t.yaml",
+                              builtin_registry());
+  };
+  const Scenario defaults = load("zeta: 0.02");
+  CHECK(defaults.drive->residual_correction);
+  CHECK(defaults.drive->residual_terms == kResidualTerms);
+  const Scenario off = load("residual_correction: false, residual_terms: 3");
+  CHECK_FALSE(off.drive->residual_correction);
+  CHECK(off.drive->residual_terms == 3);
+  CHECK_THROWS_AS(load("residual_terms: 0"), InputError);
+  CHECK_THROWS_AS(load("residual_correction: maybe"), InputError);
+}
+
+TEST_CASE("a force at 0 Hz on a free structure is refused", "[drive]") {
+  const Solved s = solve_file("scenarios/seed/membrane_free_50.yaml");
+  REQUIRE(s.modal.zero_modes == 1);
+  const Model model = build_model(s.scenario, builtin_registry());
+  for (const char* method : {"modal", "direct"}) {
+    const DriveSpec d = range_drive(0.3, 0.7, {0.0, 0.01, 5}, method);
+    CHECK_THROWS_AS(compute_drive(d, model.nodes, s.system.problem, s.modal), InputError);
+  }
+}

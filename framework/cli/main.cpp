@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
   drive_cmd->add_option("--force", drive.force, "Force amplitude [N] (default 1)")
       ->check(CLI::PositiveNumber);
   drive_cmd->add_flag("--no-residual-correction", drive.no_residual_correction,
-                      "Modal method: leave out the static response of the modes not computed");
+                      "Modal method: leave out the modes not computed (no residual correction)");
   drive_cmd
       ->add_option("--residual-terms", drive.residual_terms,
                    "Modal method: terms of the residual series (default 10; 1 = static only)")
