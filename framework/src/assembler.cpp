@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "chladni/finite_check.hpp"
 #include "chladni/lattice_mirrors.hpp"
 
 namespace chladni {
@@ -31,6 +33,17 @@ class TripletSink final : public AssemblySink {
   void mark_node(NodeId node, std::string_view tag) override {
     marks_[std::string(tag)].push_back(node);
   }
+  /// Entries that follow belong to the next component (scenario order).
+  void begin_component() {
+    k_begin_.push_back(k_.size());
+    m_begin_.push_back(m_.size());
+  }
+  /// The component (index) whose entries hold position `at` of k_ ('K') or m_ ('M').
+  std::size_t component_of(char matrix, std::size_t at) const {
+    const auto& begin = matrix == 'K' ? k_begin_ : m_begin_;
+    const auto after = std::upper_bound(begin.begin(), begin.end(), at);
+    return static_cast<std::size_t>(after - begin.begin()) - 1;
+  }
   std::vector<Entry> k_, m_;
   std::map<std::string, std::vector<NodeId>> marks_;
 
@@ -43,21 +56,20 @@ class TripletSink final : public AssemblySink {
   }
   const std::vector<long long>& node_dof_;
   std::optional<std::pair<long long, long long>> rows_;
+  // Entries are appended component by component; these are where each component's begin, so
+  // that a bad entry can be traced to its component without storing a tag per entry.
+  std::vector<std::size_t> k_begin_, m_begin_;
 };
 
 SparseMatrix to_matrix(const std::vector<Entry>& entries, const std::vector<long long>& node_dof,
-                       Eigen::Index n, const NodeModel& nodes, const char* what) {
+                       Eigen::Index n, const char* what) {
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(entries.size());
   for (const auto& e : entries) {
     if (e.row < 0 || e.col < 0 || e.row >= static_cast<NodeId>(node_dof.size()) ||
         e.col >= static_cast<NodeId>(node_dof.size()))
-      throw std::logic_error(fmt::format("a component wrote {} at node ({}, {}), which does not exist",
-                                         what, e.row, e.col));
-    if (!std::isfinite(e.value))
-      throw InputError(SourceMark{}, "",
-                       fmt::format("{} entry at {} is not finite ({})", what,
-                                   nodes.describe(e.row), e.value));
+      throw std::logic_error(fmt::format(
+          "a component wrote {} at node ({}, {}), which does not exist", what, e.row, e.col));
     const long long r = node_dof[e.row], c = node_dof[e.col];
     // A fixed node has zero displacement: its rows and columns drop out.
     if (r >= 0 && c >= 0) triplets.emplace_back(static_cast<int>(r), static_cast<int>(c), e.value);
@@ -66,6 +78,124 @@ SparseMatrix to_matrix(const std::vector<Entry>& entries, const std::vector<long
   A.setFromTriplets(triplets.begin(), triplets.end());
   A.makeCompressed();
   return A;
+}
+
+// ---- Tracing a bad entry back to the component and parameter behind it ----
+
+const char* matrix_name(char matrix) { return matrix == 'K' ? "stiffness" : "mass"; }
+
+// How far a value is from 1 in orders of magnitude; a parameter furthest from 1 is the likeliest
+// cause of an entry or an eigenvalue scale double precision cannot carry.
+double decades_from_one(double v) {
+  return v == 0 || !std::isfinite(v) ? HUGE_VAL : std::fabs(std::log10(std::fabs(v)));
+}
+
+// A diagnostic at the component's most extreme real parameter (at the component when it was
+// given none), listing the parameters given so the user sees the whole combination.
+Diagnostic blame(const ComponentSpec& spec, const std::string& problem) {
+  const auto given = spec.params.given_reals();
+  std::string blamed;
+  for (const auto& [name, value] : given)
+    if (blamed.empty() || decades_from_one(value) > decades_from_one(spec.params.real(blamed)))
+      blamed = name;
+  std::vector<std::string> listed;
+  for (const auto& [name, value] : given) listed.push_back(fmt::format("{} = {:.3g}", name, value));
+  const std::string advice =
+      listed.empty() ? "choose units that bring the parameters nearer 1"
+                     : fmt::format("choose units that bring the parameters nearer 1 (given: {})",
+                                   fmt::join(listed, ", "));
+  // An unnamed component is named after its type; saying it twice helps nobody.
+  const std::string who =
+      spec.name == spec.type ? spec.type : fmt::format("{} '{}'", spec.type, spec.name);
+  return spec.params.diagnose(blamed, fmt::format("{} {}; {}", who, problem, advice));
+}
+
+// An input error for a problem caused by component `c`, pointed at it when the model knows the
+// scenario entry behind it (a model built by hand may not).
+InputError component_error(const Model& model, std::size_t c, const std::string& problem) {
+  if (c < model.specs.size()) {
+    DiagnosticList list;
+    list.add(blame(model.specs[c], problem));
+    return InputError(std::move(list));
+  }
+  return InputError(SourceMark{}, "", fmt::format("component {} {}", c, problem));
+}
+
+// Throws when a component emitted a NaN or an infinity: its parameters overflowed on the way.
+void check_emitted_finite(const TripletSink& sink, const Model& model) {
+  for (const char matrix : {'K', 'M'}) {
+    const auto& entries = matrix == 'K' ? sink.k_ : sink.m_;
+    for (std::size_t at = 0; at < entries.size(); ++at) {
+      if (std::isfinite(entries[at].value)) continue;
+      throw component_error(
+          model, sink.component_of(matrix, at),
+          fmt::format("gives a {} entry at {} that is not finite ({}): its parameters overflow "
+                      "double precision",
+                      matrix_name(matrix), model.nodes.describe(entries[at].row),
+                      entries[at].value));
+    }
+  }
+}
+
+// The component whose entries add the most (in magnitude) to entry (row, col) of K or M.
+std::size_t main_contributor(const TripletSink& sink, const GeneralizedProblem& p,
+                             const ScaleProblem& bad) {
+  const auto& entries = bad.matrix == 'K' ? sink.k_ : sink.m_;
+  std::vector<double> share;
+  for (std::size_t at = 0; at < entries.size(); ++at) {
+    const Entry& e = entries[at];
+    if (p.node_dof[e.row] != bad.row || p.node_dof[e.col] != bad.col) continue;
+    const std::size_t c = sink.component_of(bad.matrix, at);
+    if (share.size() <= c) share.resize(c + 1, 0.0);
+    share[c] += std::fabs(e.value);
+  }
+  return static_cast<std::size_t>(std::max_element(share.begin(), share.end()) - share.begin());
+}
+
+std::string where(const GeneralizedProblem& p, const NodeModel& nodes, const ScaleProblem& bad) {
+  const std::string row = nodes.describe(p.dof_node[bad.row]);
+  if (bad.row == bad.col) return "at " + row;
+  return fmt::format("between {} and {}", row, nodes.describe(p.dof_node[bad.col]));
+}
+
+// What is wrong with the pencil, as said of the component behind it.
+std::string describe_scale_problem(const GeneralizedProblem& p, const NodeModel& nodes,
+                                   const ScaleProblem& bad) {
+  using Kind = ScaleProblem::Kind;
+  const std::string at = where(p, nodes, bad);
+  const char* what = matrix_name(bad.matrix);
+  switch (bad.kind) {
+    case Kind::NotFinite:
+      return fmt::format("adds to {} entries {} that sum to {}", what, at, bad.value);
+    case Kind::EntryOutOfRange: {
+      const bool large = std::fabs(bad.value) > 1;
+      return fmt::format(
+          "makes the {} entry {} {:.3g}, {} than {:g}: the solvers square entries, which would "
+          "{} double precision",
+          what, at, bad.value, large ? "larger" : "smaller", large ? kLargestScale : kSmallestScale,
+          large ? "overflow" : "underflow");
+    }
+    case Kind::RatioTooLarge:
+    case Kind::RatioTooSmall: {
+      const bool large = bad.kind == Kind::RatioTooLarge;
+      return fmt::format(
+          "makes the eigenvalue scale K/M {} {:.3g} / {:.3g} = {:.3g}, {} than {:g}: the solvers "
+          "square eigenvalues, which would {} double precision",
+          at, p.K.coeff(bad.row, bad.row), p.M.coeff(bad.row, bad.row), bad.value,
+          large ? "larger" : "smaller", large ? kLargestScale : kSmallestScale,
+          large ? "overflow" : "underflow");
+    }
+  }
+  return {};
+}
+
+// Throws when the assembled pencil holds entries or an eigenvalue scale that double precision
+// cannot carry through a solve (finite_check.hpp), naming the component behind it.
+void check_scale(const TripletSink& sink, const AssembledSystem& sys, const Model& model) {
+  const auto bad = first_ill_scaled(sys.problem, sys.owned_rows);
+  if (!bad) return;
+  throw component_error(model, main_contributor(sink, sys.problem, *bad),
+                        describe_scale_problem(sys.problem, model.nodes, *bad));
 }
 
 double relative_asymmetry(const SparseMatrix& K) {
@@ -137,9 +267,13 @@ AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows) {
   if (owned_rows) sys.owned_rows = owned_rows(n);
 
   TripletSink sink(p.node_dof, sys.owned_rows);
-  for (const auto& c : model.components) c->assemble(model.nodes, sink);
-  p.K = to_matrix(sink.k_, p.node_dof, n, model.nodes, "stiffness");
-  p.M = to_matrix(sink.m_, p.node_dof, n, model.nodes, "mass");
+  for (const auto& c : model.components) {
+    sink.begin_component();
+    c->assemble(model.nodes, sink);
+  }
+  check_emitted_finite(sink, model);
+  p.K = to_matrix(sink.k_, p.node_dof, n, "stiffness");
+  p.M = to_matrix(sink.m_, p.node_dof, n, "mass");
   p.mass_is_diagonal = p.M.nonZeros() <= n;
   sys.entries = static_cast<long long>(sink.k_.size() + sink.m_.size());
   sys.marks = std::move(sink.marks_);
@@ -150,6 +284,7 @@ AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows) {
         "emitted unbalanced entries",
         sys.asymmetry));
   check_mass(sys, model.nodes);
+  check_scale(sink, sys, model);
   // Mirrors are judged on the whole pencil; a process holding some rows cannot tell.
   if (!sys.owned_rows) p.mirrors = lattice_mirrors(model.nodes, p);
   return sys;

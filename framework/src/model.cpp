@@ -47,8 +47,7 @@ Model build_model(const Scenario& scenario, const Registry& registry, std::size_
     const ComponentEntry& entry = registry.component(spec.type);
     guarded(diags, spec, [&] {
       model.components.push_back(entry.factory(spec.params));
-      model.component_paths.push_back(
-          fmt::format("{} ({} '{}')", spec.key_path, spec.type, spec.name));
+      model.specs.push_back(spec);
     });
   }
   // Components that own nodes name their group after themselves; check names stay unique.

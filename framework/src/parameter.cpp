@@ -191,11 +191,24 @@ std::map<std::string, std::string> ParamSet::as_strings() const {
   return out;
 }
 
-void ParamSet::fail(std::string_view name, std::string message) const {
+Diagnostic ParamSet::diagnose(std::string_view name, std::string message) const {
   auto it = values_.find(name);
   if (it != values_.end() && it->second.given)
-    throw InputError(it->second.mark, fmt::format("{}.{}", key_path_, name), std::move(message));
-  throw InputError(mark_, key_path_, std::move(message));
+    return {it->second.mark, fmt::format("{}.{}", key_path_, name), std::move(message)};
+  return {mark_, key_path_, std::move(message)};
+}
+
+void ParamSet::fail(std::string_view name, std::string message) const {
+  DiagnosticList list;
+  list.add(diagnose(name, std::move(message)));
+  throw InputError(std::move(list));
+}
+
+std::vector<std::pair<std::string, double>> ParamSet::given_reals() const {
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& [name, e] : values_)
+    if (const double* v = std::get_if<double>(&e.value); v && e.given) out.emplace_back(name, *v);
+  return out;
 }
 
 }  // namespace chladni

@@ -14,7 +14,9 @@ namespace chladni {
 struct Model {
   NodeModel nodes;
   std::vector<std::unique_ptr<Component>> components;
-  std::vector<std::string> component_paths;  ///< "components[2] (anchor_spring 'corners')"
+  /// The scenario entry of each component (type, name, parameters and where they were written),
+  /// so that problems found in the assembled matrices point at the component behind them.
+  std::vector<ComponentSpec> specs;
   std::vector<NodeId> fixed;
 };
 

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -106,8 +107,12 @@ class ParamSet {
   /// Name of the instance these values belong to (e.g. the component's name).
   const std::string& owner() const { return owner_; }
   const std::string& key_path() const { return key_path_; }
-  /// Throws an InputError pointing at the parameter (or at the instance when it was not given).
+  /// A diagnostic pointing at the parameter (or at the instance when it was not given).
+  Diagnostic diagnose(std::string_view name, std::string message) const;
+  /// Throws diagnose(name, message) as an InputError.
   [[noreturn]] void fail(std::string_view name, std::string message) const;
+  /// The real parameters written in the scenario, by name, with their values.
+  std::vector<std::pair<std::string, double>> given_reals() const;
 
  private:
   struct Entry {
