@@ -304,7 +304,13 @@ TEST_CASE("eigen backend fails without throwing on bad input", "[backends]") {
   SolverRequest request;
   request.options = default_options(entry);
   request.start_scale = 0;  // a zero start vector: Spectra refuses it
-  CHECK(entry.factory()->solve(p, request).status == SolveStatus::Failed);
+  const SolverResult refused = entry.factory()->solve(p, request);
+  CHECK(refused.status == SolveStatus::Failed);
+  // Spectra's own words come after chladni's account of what failed and what to do.
+  CHECK_THAT(refused.message,
+             Catch::Matchers::StartsWith(
+                 "the eigen backend's iteration stopped with an error from a library") &&
+                 Catch::Matchers::Contains("The library said: "));
   request.start_scale = 1;
   request.modes = 0;
   CHECK(entry.factory()->solve(p, request).status == SolveStatus::Failed);

@@ -53,8 +53,17 @@ class DenseBackend : public SolverBackend {
           limit, n));
     try {
       return solve_dense(problem, request);
-    } catch (const std::exception& e) {  // e.g. std::bad_alloc for the dense copies
-      return failed(fmt::format("the dense eigensolver failed: {}", e.what()));
+    } catch (const std::bad_alloc&) {
+      return failed(fmt::format(
+          "the dense backend ran out of memory for the dense copies of K and M ({} unknowns); "
+          "use the sparse 'eigen' backend (solver.backend: eigen)",
+          n));
+    } catch (const std::exception& e) {
+      return failed(fmt::format(
+          "the dense backend's eigensolver (Eigen) stopped with an error; this happens when "
+          "stiffness and mass span too many orders of magnitude (rescale the units). Eigen "
+          "said: {}",
+          e.what()));
     }
   }
 };

@@ -82,6 +82,23 @@ bool usable_pivots(const EigenLDLT& ldlt) {
   return d.allFinite() && (d.array() != 0.0).all();
 }
 
+/// CHOLMOD's status codes (cholmod.h) in words, with what a user can do about each.
+std::string cholmod_failure(int status) {
+  const char* cause = "an internal error";
+  const char* remedy = "try solver.options.factorization: simplicial";
+  if (status == CHOLMOD_OUT_OF_MEMORY || status == CHOLMOD_TOO_LARGE) {
+    cause = status == CHOLMOD_TOO_LARGE ? "a factor too large to index" : "no memory left";
+    remedy = "use a smaller lattice, or the slepc backend under mpirun";
+  } else if (status == CHOLMOD_INVALID) {
+    cause = "an invalid matrix";
+    remedy = "report this as a chladni bug with the scenario";
+  }
+  return fmt::format(
+      "the sparse Cholesky factorization of K − σM (CHOLMOD) failed with {} (CHOLMOD status "
+      "{}); {}",
+      cause, status, remedy);
+}
+
 }  // namespace
 
 struct SymbolicCache::State {
@@ -157,7 +174,7 @@ bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A) {
   if (cache_ && !reuse && f->cholmod().status >= CHOLMOD_OK) cache_->state->keep(f, A, ordering_);
   const cholmod_common& c = f->cholmod();
   if (c.status < CHOLMOD_OK) {  // out of memory or a CHOLMOD error, not an indefinite matrix
-    error_ = fmt::format("CHOLMOD failed with status {}", c.status);
+    error_ = cholmod_failure(c.status);
     factors_->cholmod.reset();
     if (cache_) cache_->state->cholmod.reset();
     return false;

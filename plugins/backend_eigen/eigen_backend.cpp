@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <new>
+#include <string_view>
 
 #include "backend_dense/dense_backend.hpp"
 #include "backend_eigen/block_shift_invert.hpp"
@@ -69,6 +71,18 @@ Eigen::Index choose_ncv(long long requested, Eigen::Index nev, Eigen::Index n) {
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// A library's own words (Spectra's "TridiagEigen: eigen decomposition failed") mean nothing to
+// a user without chladni's account of what failed and what to try.
+std::string library_failure(std::string_view what) {
+  return fmt::format(
+      "the eigen backend's iteration stopped with an error from a library it uses (Spectra, "
+      "CHOLMOD or Eigen); this happens when K − σM is singular or nearly so (σ on an "
+      "eigenvalue: set solver.shift) or when stiffness and mass span too many orders of "
+      "magnitude (rescale the units; `chladni check` reports the worst ones). The library "
+      "said: {}",
+      what);
 }
 
 SolverResult failed(std::string message, double shift) {
@@ -161,9 +175,13 @@ class EigenBackend : public SolverBackend {
     try {
       if (n < kMinLanczosUnknowns || request.modes > n - 1) return solve_small(problem, request);
       return solve_sparse(problem, request, read_options(request.options), cache_);
+    } catch (const std::bad_alloc&) {
+      return failed(
+          "the eigen backend ran out of memory during the solve; ask for fewer modes "
+          "(solver.modes) or a smaller lattice, or use the slepc backend under mpirun",
+          request.shift.value_or(0));
     } catch (const std::exception& e) {  // Spectra throws on, e.g., a zero start vector
-      return failed(fmt::format("the eigen backend failed: {}", e.what()),
-                    request.shift.value_or(0));
+      return failed(library_failure(e.what()), request.shift.value_or(0));
     }
   }
 

@@ -39,6 +39,17 @@ double shift_below_spectrum(const GeneralizedProblem& p, std::pair<long long, lo
   return -1e-7 * (mean > 0 ? mean : 1.0);
 }
 
+// PETSc's and SLEPc's own words ("Zero pivot in LU factorization", an error number) mean
+// nothing to a user without chladni's account of what failed and what to try.
+std::string petsc_failure(std::string_view what) {
+  return fmt::format(
+      "the slepc backend's solve stopped with an error from PETSc, SLEPc or MUMPS; this "
+      "happens when K − σM is singular (σ on an eigenvalue: set solver.shift), when memory "
+      "runs out (use more processes), or when an option passed to PETSc is not accepted "
+      "(check solver.options). PETSc said: {}",
+      what);
+}
+
 SolverResult failed(std::string message) {
   SolverResult r;
   r.status = SolveStatus::Failed;
@@ -49,8 +60,7 @@ SolverResult failed(std::string message) {
 // With several processes a failure may leave the others waiting in a collective call, so the
 // failing process reports and takes the whole job down rather than returning.
 [[noreturn]] void abort_all(const PetscSession& s, const std::string& message) {
-  std::fprintf(stderr, "chladni: process %d of %d: the slepc backend failed: %s\n", s.rank(),
-               s.size(), message.c_str());
+  std::fprintf(stderr, "chladni: process %d of %d: %s\n", s.rank(), s.size(), message.c_str());
   std::fflush(stderr);
   MPI_Abort(s.comm(), 1);
   std::abort();
@@ -71,8 +81,8 @@ class SlepcBackend : public SolverBackend {
       session = &PetscSession::get();
       return solve_here(problem, request, *session);
     } catch (const std::exception& e) {
-      if (session && session->size() > 1) abort_all(*session, e.what());
-      return failed(fmt::format("the slepc backend failed: {}", e.what()));
+      if (session && session->size() > 1) abort_all(*session, petsc_failure(e.what()));
+      return failed(petsc_failure(e.what()));
     }
   }
 
