@@ -318,3 +318,22 @@ TEST_CASE("eigen backend fails without throwing on bad input", "[backends]") {
   const auto empty = pencil(SparseMatrix(0, 0), SparseMatrix(0, 0));
   CHECK(entry.factory()->solve(empty, request).status == SolveStatus::Failed);
 }
+
+TEST_CASE("the eigen backend's methods agree on a pencil scaled far from 1", "[backends]") {
+  // Spectra's Lanczos once returned wrong eigenpairs marked converged when M's entries were
+  // 1e35 (an absolute test on M-normalised vectors of size 1e-17); the pencil's scale changes
+  // no eigenvalue, and the vectors keep xᵀMx = 1.
+  const auto entry = eigen_backend_entry();
+  for (const double scale : {1e-100, 1e35, 1e100}) {
+    const auto p = pencil(scale * membrane(10, 10), scale * diagonal(Eigen::VectorXd::Ones(100)));
+    const Eigen::VectorXd expected = membrane_eigenvalues(10, 10, 4);
+    for (const char* method : {"lanczos", "block"}) {
+      INFO("scale " << scale << ", method " << method);
+      SolverRequest request;
+      request.modes = 4;
+      request.options = default_options(entry);
+      request.options.set("method", std::string(method), {}, true);
+      check_modes(p, entry.factory()->solve(p, request), expected);
+    }
+  }
+}

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <new>
 #include <string_view>
 
@@ -124,8 +125,8 @@ void collect(const Lanczos& eigs, const CholeskyShiftInvert& op, SolverResult& r
     r.message += (r.message.empty() ? "" : "; ") + op.description();
 }
 
-SolverResult solve_lanczos(const GeneralizedProblem& problem, const SolverRequest& request,
-                           const Options& opt, SymbolicCache& cache) {
+SolverResult solve_lanczos_as_given(const GeneralizedProblem& problem, const SolverRequest& request,
+                                    const Options& opt, SymbolicCache& cache) {
   const Eigen::Index n = problem.unknowns();
   const Eigen::Index nev = request.modes;
   const double sigma = request.shift ? *request.shift : automatic_shift(problem);
@@ -150,6 +151,30 @@ SolverResult solve_lanczos(const GeneralizedProblem& problem, const SolverReques
                Spectra::SortRule::SmallestAlge);
   r.iteration_seconds = seconds_since(iteration_start);
   collect(eigs, op, r);
+  return r;
+}
+
+/// A power of four near M's largest diagonal entry (1 for a mass of order 1). Spectra's Lanczos
+/// zeroes a residual whose largest entry is below machine epsilon (Arnoldi::init), an absolute
+/// test on vectors normalised in the M inner product: with M's entries at 1e35 those are of
+/// size 1e-17, the test fires, and wrong Ritz pairs come back as converged (λ₁ = 0.211 for
+/// 0.162 on a 10×10 sheet with Fs = m = 1e35). K/s and M/s with s a power of four have the same
+/// eigenvalues, are exact, and turn the vectors back with an exact factor √s.
+double mass_scale(const SparseMatrix& M) {
+  const double largest = M.diagonal().cwiseAbs().maxCoeff();
+  if (!(largest > 0) || !std::isfinite(largest)) return 1;
+  return std::exp2(2 * std::round(std::log2(largest) / 2));
+}
+
+SolverResult solve_lanczos(const GeneralizedProblem& problem, const SolverRequest& request,
+                           const Options& opt, SymbolicCache& cache) {
+  const double s = mass_scale(problem.M);
+  if (s == 1) return solve_lanczos_as_given(problem, request, opt, cache);
+  GeneralizedProblem scaled;
+  scaled.K = problem.K / s;
+  scaled.M = problem.M / s;
+  SolverResult r = solve_lanczos_as_given(scaled, request, opt, cache);
+  r.vectors /= std::sqrt(s);  // xᵀ(M/s)x = 1 becomes xᵀMx = 1
   return r;
 }
 
