@@ -7,6 +7,7 @@
 #include <set>
 
 #include "physics_scenarios.hpp"
+#include "support.hpp"
 
 using namespace chladni;
 using namespace chladni::physics_test;
@@ -107,5 +108,28 @@ TEST_CASE("symmetric placement mirrors about the edge midpoint", "[anchor_spring
   for (auto [i, j] : nodes) {
     CHECK(nodes.count({14 - i, j}) == 1);
     CHECK(nodes.count({i, 10 - j}) == 1);
+  }
+}
+
+TEST_CASE("a very stiff anchor leaves the sheet's modes non-zero: the limit of fixed corners",
+          "[anchor_spring]") {
+  // Zero modes were judged against ‖K‖₁, which four anchors of 1e12 N/m raise to 1e12 on a sheet
+  // of Fs = 1: every mode came out as a "zero mode" with λ = 0. Now each mode is judged against
+  // the stiffness it engages, and the sheet tends to the one with its corners fixed.
+  const std::string sheet = R"(
+nodes: {sheet: {type: lattice, nx: 10, ny: 10}}
+components:
+  - {type: membrane_patch, on: sheet}
+)";
+  const chladni::test::Solved anchored = chladni::test::solve_text(
+      sheet + "  - {type: anchor_spring, at: sheet.corners, k: 1e12}\nsolver: {modes: 6}\n");
+  const chladni::test::Solved fixed =
+      chladni::test::solve_text(sheet + "fixed: [sheet.corners]\nsolver: {modes: 6}\n");
+  CHECK(anchored.modal.zero_modes == 0);
+  REQUIRE(anchored.modal.modes.size() == fixed.modal.modes.size());
+  for (std::size_t k = 0; k < fixed.modal.modes.size(); ++k) {
+    INFO("mode " << k + 1);
+    CHECK(anchored.modal.modes[k].eigenvalue ==
+          Approx(fixed.modal.modes[k].eigenvalue).epsilon(1e-9));
   }
 }

@@ -57,6 +57,30 @@ std::vector<std::string> choose_basis(const GeneralizedProblem& problem, SolverR
   return signatures;
 }
 
+// The level below which each computed λ counts as zero: zero_tolerance times the stiffness the
+// mode engages, |x|ᵀ|K||x| / xᵀMx. Rounding in λ = xᵀKx / xᵀMx is bounded by a few ε times
+// that, and a rigid mode (Kx = 0) still engages the springs it carries along unstretched, so
+// its λ of rounding size stays below the level. ‖K‖₁/‖M‖₁ bounds the level and serves where
+// the vectors or the whole pencil are missing (a distributed solve). With ‖K‖₁ alone, one stiff
+// spring (an anchor of 1e12 N/m on a sheet of Fs = 1) made every mode that does not move it a
+// "zero mode", reported as λ = 0.
+std::vector<double> zero_levels(const GeneralizedProblem& p, const SolverResult& solved,
+                                double tolerance, double global_scale) {
+  const auto count = static_cast<std::size_t>(solved.eigenvalues.size());
+  std::vector<double> level(count, tolerance * global_scale);
+  if (solved.vectors.cols() < solved.eigenvalues.size() || solved.vectors.rows() == 0 ||
+      !whole_pencil(p))
+    return level;
+  const SparseMatrix abs_k = p.K.cwiseAbs();
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto x = solved.vectors.col(static_cast<Eigen::Index>(i));
+    const Eigen::VectorXd ax = x.cwiseAbs();
+    const double mass = x.dot(p.M * x);
+    if (mass > 0) level[i] = std::min(level[i], tolerance * ax.dot(abs_k * ax) / mass);
+  }
+  return level;
+}
+
 double residual(const GeneralizedProblem& p, const Eigen::VectorXd& x, double lambda, double knorm) {
   const Eigen::VectorXd r = p.K * x - lambda * (p.M * x);
   const double denom = knorm * x.norm();
@@ -72,13 +96,14 @@ ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved
   out.k_norm = solved.k_one_norm.value_or(one_norm(problem.K));
   const double m_norm = solved.m_one_norm.value_or(one_norm(problem.M));
   const bool given_residuals = !solved.residuals.empty();
-  const double zero_level = spec.zero_tolerance * out.k_norm / (m_norm > 0 ? m_norm : 1.0);
+  const auto zero_level =
+      zero_levels(problem, solved, spec.zero_tolerance, out.k_norm / (m_norm > 0 ? m_norm : 1.0));
   const int got = static_cast<int>(solved.eigenvalues.size());
   std::vector<double> lambda(got);
   std::vector<bool> zero(got);
   for (int i = 0; i < got; ++i) {
     lambda[i] = solved.eigenvalues[i];
-    zero[i] = std::fabs(lambda[i]) <= zero_level;
+    zero[i] = std::fabs(lambda[i]) <= zero_level[static_cast<std::size_t>(i)];
   }
   const auto clusters = cluster_ids(lambda, zero, spec.cluster_tolerance);
   const auto mult = multiplicities(clusters);
