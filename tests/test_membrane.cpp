@@ -1,5 +1,8 @@
-// The seed's §3 fabric sheet: every variant against its closed form or an independent dense
-// solve, through the real loader, assembler and backends.
+// The seed's §3 fabric sheet through the real loader, assembler and backends. The separable
+// variants (fixed edges, one loose edge, free) are checked against their closed forms; the
+// fixed-corners (type 2) and "loose" (type 3) sheets, which have none, against the dense
+// eigenvalues of a K built here from docs/physics.md's rules, independently of the assembler.
+#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
@@ -42,6 +45,70 @@ void check_against(const Solved& s, const std::vector<double>& exact_all, double
   }
 }
 
+// The seed's sheet with every edge free, built from docs/physics.md and not by the assembler:
+// node (i, j) is unknown i + nx·j; K/c holds -1 between lattice neighbours and, on its
+// diagonal, the node's neighbour count (4 inside, 3 on an edge, 2 at a corner) plus, at a
+// corner, the springs it keeps to the fixed points beyond it; M = I, c = Fs/(m d).
+Eigen::MatrixXd free_edged_sheet(int nx, int ny, int corner_ties, double c) {
+  const int n = nx * ny;
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
+  const auto at = [nx](int i, int j) { return i + nx * j; };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const bool corner = (i == 0 || i == nx - 1) && (j == 0 || j == ny - 1);
+      if (corner) K(at(i, j), at(i, j)) += corner_ties;
+      for (const auto [di, dj] : {std::pair{1, 0}, std::pair{0, 1}}) {
+        if (i + di >= nx || j + dj >= ny) continue;
+        const int a = at(i, j), b = at(i + di, j + dj);
+        K(a, a) += 1;
+        K(b, b) += 1;
+        K(a, b) = K(b, a) = -1;
+      }
+    }
+  return c * K;
+}
+
+double named_parameter(const Scenario& sc, const std::string& name) {
+  for (const auto& p : sc.parameters)
+    if (p.name == name) return p.value;
+  FAIL("the scenario has no parameter " << name);
+  return 0;
+}
+
+// The seed scenario `file` on an nx × ny lattice with Fs = 2.5, m = 0.5 (c = 5, so that a wrong
+// scale shows), solved for `modes` modes with `backend`.
+Solved seed_sheet(const std::string& file, int nx, int ny, int modes, const std::string& backend) {
+  LoadOptions opts;
+  opts.set = {{"Fs", "2.5"}, {"m", "0.5"}};
+  opts.backend = backend;
+  Scenario sc = load_scenario(source_path(file), builtin_registry(), opts);
+  REQUIRE(sc.lattices.size() == 1);
+  sc.lattices[0].nx = nx;
+  sc.lattices[0].ny = ny;
+  sc.solver.request.modes = modes;
+  return solve_scenario(sc);
+}
+
+// Every eigenvalue chladni computed for the seed scenario against the lowest of the independent
+// matrix's, to 1e-10 relative.
+void check_free_edged(const std::string& file, int corner_ties, int nx, int ny, int modes,
+                      const std::string& backend) {
+  INFO(file << " on " << nx << " x " << ny << ", " << modes << " modes, backend " << backend);
+  const Solved s = seed_sheet(file, nx, ny, modes, backend);
+  const double c = named_parameter(s.scenario, "Fs") /
+                   (named_parameter(s.scenario, "m") * named_parameter(s.scenario, "d"));
+  const Eigen::VectorXd exact =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(free_edged_sheet(nx, ny, corner_ties, c),
+                                                     Eigen::EigenvaluesOnly)
+          .eigenvalues();
+  REQUIRE(s.modal.modes.size() == static_cast<std::size_t>(modes));
+  CHECK(s.modal.zero_modes == 0);
+  for (int k = 0; k < modes; ++k) {
+    INFO("mode " << k + 1 << ": " << s.modal.modes[k].eigenvalue << " vs " << exact[k]);
+    CHECK(relative_error(s.modal.modes[k].eigenvalue, exact[k]) <= 1e-10);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("fixed-edge membrane (type 0) matches 4-2cos(iπ/(n+1))-2cos(jπ/(k+1))", "[membrane]") {
@@ -75,6 +142,25 @@ TEST_CASE("a free sheet has one zero mode and the free-free spectrum", "[membran
   const Eigen::VectorXd x = s.modal.vectors.col(0);
   CHECK((x.array() - x.mean()).abs().maxCoeff() <= 1e-8 * x.cwiseAbs().maxCoeff());
   check_against(s, sum_spectrum(free_free(50), free_free(50)), 1e-9);
+}
+
+TEST_CASE("fixed corners (type 2) and loose (type 3) sheets match an independent dense K",
+          "[membrane]") {
+  const std::string corners = "scenarios/seed/membrane_fixed_corners_50.yaml";
+  const std::string loose = "scenarios/seed/membrane_loose_50.yaml";
+  for (const auto& [file, ties] : {std::pair{corners, 2}, std::pair{loose, 1}}) {
+    SECTION(file + ": every eigenvalue, square and non-square, dense backend") {
+      check_free_edged(file, ties, 8, 8, 64, "dense");
+      check_free_edged(file, ties, 7, 5, 35, "dense");
+    }
+    SECTION(file + ": all but one eigenvalue by Lanczos (eigen backend)") {
+      check_free_edged(file, ties, 8, 8, 63, "eigen");
+      check_free_edged(file, ties, 7, 5, 34, "eigen");
+    }
+    SECTION(file + ": the seed's own 50 x 50 sheet, its 20 modes") {
+      check_free_edged(file, ties, 50, 50, 20, "eigen");
+    }
+  }
 }
 
 TEST_CASE("fixed corners (type 2): modes 2 and 3 are an exact pair", "[membrane]") {
