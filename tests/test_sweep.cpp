@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -349,16 +350,30 @@ TEST_CASE("chladni sweep killed with SIGKILL resumes with the same command",
                             source_path("scenarios/seed/membrane_fixed_150.yaml") +
                             " --over Fs=1:8:1 --jobs 1 --figures none --out " +
                             (dir / "out").string();
-  // Start the sweep, wait for its second point to be committed, then kill it outright.
-  const std::string script = "(" + sweep + " > " + (dir / "first.log").string() +
-                             " 2>&1 & pid=$!; for i in $(seq 1 3000); do [ -d " +
-                             (dir / "out/points/point_0002").string() +
-                             " ] && break; sleep 0.01; done; kill -9 $pid; wait $pid; exit 0)";
+  // Start the sweep, wait for its second point to be committed, then kill it outright. The
+  // script records whether the point appeared and how the sweep ended, so that the test fails
+  // (rather than passing untested) when the sweep was not killed in the middle.
+  const fs::path status = dir / "status";
+  const std::string script =
+      "(" + sweep + " > " + (dir / "first.log").string() +
+      " 2>&1 & pid=$!; seen=no; for i in $(seq 1 3000); do [ -d " +
+      (dir / "out/points/point_0002").string() +
+      " ] && { seen=yes; break; }; sleep 0.01; done; kill -9 $pid; wait $pid; echo $seen $? > " +
+      status.string() + "; exit 0)";
   REQUIRE(std::system(script.c_str()) == 0);
-  if (fs::exists(dir / "out/sweep.csv")) {
-    WARN("the sweep finished before it could be killed; nothing to resume");
-    return;
-  }
+  std::ifstream status_in(status);
+  std::string seen;
+  int ended = -1;
+  status_in >> seen >> ended;
+  std::ifstream first_log(dir / "first.log");
+  const std::string first_output{std::istreambuf_iterator<char>(first_log), {}};
+  INFO("first run's output:\n" << first_output);
+  INFO("second point committed: " << seen << "; the sweep's exit status: " << ended);
+  // Point 2 of 8 at 150² takes about a second: the sweep cannot finish in the instant between
+  // seeing it and the kill, so anything but death by SIGKILL (128 + 9) is a failure to test.
+  REQUIRE(seen == "yes");
+  REQUIRE(ended == 128 + SIGKILL);
+  REQUIRE_FALSE(fs::exists(dir / "out/sweep.csv"));
   std::set<std::string> done;
   for (const auto& e : fs::directory_iterator(dir / "out/points"))
     if (e.path().filename().string().rfind("point_", 0) == 0) done.insert(e.path().filename());
