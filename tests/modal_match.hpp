@@ -7,6 +7,12 @@
 
 namespace chladni::test {
 
+/// The MAC two computations of one mode must reach. The canonical basis, the backends and mode
+/// tracking achieve 1 − MAC ≤ 4e-15 (measured on December 18, 2026; docs/validation.md), so
+/// 1e-9 leaves room for solver tolerances while still failing on any real change of shape (a
+/// loose 0.9999 let a rotation of 0.6° within a pair pass).
+inline constexpr double kSameShapeMac = 1 - 1e-9;
+
 /// MAC(a, b) = (aᵀMb)² / (aᵀMa · bᵀMb): 1 for the same shape up to scale and sign.
 inline double mac(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const SparseMatrix& M) {
   const double ab = a.dot(M * b), aa = a.dot(M * a), bb = b.dot(M * b);

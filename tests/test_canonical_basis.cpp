@@ -81,14 +81,16 @@ TEST_CASE(
     const int modes = static_cast<int>(canonical[0].modal.modes.size());
     for (int run = 1; run < 6; ++run) {
       INFO("run " << run);
-      CHECK(worst_mac(canonical[0], canonical[run], 0, modes) >= 0.9999);
+      CHECK(worst_mac(canonical[0], canonical[run], 0, modes) >= kSameShapeMac);
     }
   }
   SECTION("the (1,2)/(2,1) pair is the two separable shapes, x-symmetric first") {
     const auto& m = canonical[0].modal;
     REQUIRE(m.modes[1].multiplicity == 2);
-    CHECK(mac(m.vectors.col(1), membrane_mode(150, 1, 2), canonical[0].system.problem.M) >= 0.9999);
-    CHECK(mac(m.vectors.col(2), membrane_mode(150, 2, 1), canonical[0].system.problem.M) >= 0.9999);
+    CHECK(mac(m.vectors.col(1), membrane_mode(150, 1, 2), canonical[0].system.problem.M) >=
+          kSameShapeMac);
+    CHECK(mac(m.vectors.col(2), membrane_mode(150, 2, 1), canonical[0].system.problem.M) >=
+          kSameShapeMac);
     CHECK(m.modes[1].symmetry == "x+ y-");
     CHECK(m.modes[2].symmetry == "x- y+");
   }
@@ -104,14 +106,14 @@ solver: {modes: 16}
   dense.backend = "dense";
   const Solved a = solve_text(text), b = solve_text(text, dense);
   REQUIRE(repeated_clusters(a.modal).size() >= 3);
-  CHECK(worst_mac(a, b, 0, 16) >= 0.9999);
+  CHECK(worst_mac(a, b, 0, 16) >= kSameShapeMac);
   // Same shapes, same signs: the vectors themselves agree, not only their lines.
   CHECK((a.modal.vectors - b.modal.vectors).cwiseAbs().maxCoeff() <= 1e-6);
 #ifdef CHLADNI_HAVE_SLEPC
   LoadOptions slepc;
   slepc.backend = "slepc";
   const Solved c = solve_text(text, slepc);
-  CHECK(worst_mac(a, c, 0, 16) >= 0.9999);
+  CHECK(worst_mac(a, c, 0, 16) >= kSameShapeMac);
 #endif
 }
 
@@ -122,7 +124,7 @@ TEST_CASE("without mirror symmetries the fixed functional decides", "[canonical]
   s2.solver.request.seed = 12345;
   const Solved a = solve_scenario(s1), b = solve_scenario(s2);
   CHECK(a.modal.symmetries.empty());
-  CHECK(worst_mac(a, b, 0, static_cast<int>(a.modal.modes.size())) >= 0.9999);
+  CHECK(worst_mac(a, b, 0, static_cast<int>(a.modal.modes.size())) >= kSameShapeMac);
   s2.solver.basis = "solver";
   const Solved raw = solve_scenario(s2);
   CHECK(raw.modal.basis == "solver");

@@ -19,6 +19,7 @@
 #include "chladni/sweep_plan.hpp"
 #include "chladni/sweep_runner.hpp"
 #include "chladni/sweep_tracks.hpp"
+#include "modal_match.hpp"
 #include "support.hpp"
 
 using namespace chladni;
@@ -217,7 +218,7 @@ TEST_CASE("tracking follows two uncoupled strings through their crossings", "[sw
       constant &= std::abs(row.eigenvalue / rows.front().eigenvalue - 1) < 1e-8;
       proportional &= std::abs(row.eigenvalue / T / (rows.front().eigenvalue / T0) - 1) < 1e-8;
       if (row.match.kind != MatchKind::First && row.match.kind != MatchKind::New)
-        CHECK(row.match.mac > 0.999);
+        CHECK(row.match.mac >= test::kSameShapeMac);
     }
     INFO("track " << track);
     CHECK((constant || proportional));
@@ -320,9 +321,9 @@ TEST_CASE("MAC: identical sets match one to one; a rotated pair keeps subspace M
   b.X.col(2) = -s * a.X.col(1) + c * a.X.col(2);
   b.MX = b.X;
   const Eigen::MatrixXd mac = mac_matrix(a, b);
-  CHECK(mac(0, 0) == Approx(1));
-  CHECK(mac(1, 1) == Approx(1));
-  CHECK(mac(1, 2) == Approx(1));
+  CHECK(mac(0, 0) >= test::kSameShapeMac);
+  CHECK(mac(1, 1) >= test::kSameShapeMac);
+  CHECK(mac(1, 2) >= test::kSameShapeMac);
   CHECK(mac(0, 1) == Approx(0).margin(1e-15));
   const auto m = match_modes(a, b, 0.8);
   CHECK(m[0].parent_mode == 0);
