@@ -115,21 +115,28 @@ TEST_CASE("a very stiff anchor leaves the sheet's modes non-zero: the limit of f
           "[anchor_spring]") {
   // Zero modes were judged against ‖K‖₁, which four anchors of 1e12 N/m raise to 1e12 on a sheet
   // of Fs = 1: every mode came out as a "zero mode" with λ = 0. Now each mode is judged against
-  // the stiffness it engages, and the sheet tends to the one with its corners fixed.
+  // the stiffness it engages, and the sheet tends to the one with its corners fixed. Such
+  // anchors are well inside the input range (finite_check.hpp), so they must be accepted.
   const std::string sheet = R"(
 nodes: {sheet: {type: lattice, nx: 10, ny: 10}}
 components:
   - {type: membrane_patch, on: sheet}
 )";
-  const chladni::test::Solved anchored = chladni::test::solve_text(
-      sheet + "  - {type: anchor_spring, at: sheet.corners, k: 1e12}\nsolver: {modes: 6}\n");
   const chladni::test::Solved fixed =
       chladni::test::solve_text(sheet + "fixed: [sheet.corners]\nsolver: {modes: 6}\n");
-  CHECK(anchored.modal.zero_modes == 0);
-  REQUIRE(anchored.modal.modes.size() == fixed.modal.modes.size());
-  for (std::size_t k = 0; k < fixed.modal.modes.size(); ++k) {
-    INFO("mode " << k + 1);
-    CHECK(anchored.modal.modes[k].eigenvalue ==
-          Approx(fixed.modal.modes[k].eigenvalue).epsilon(1e-9));
+  // At 1e15 the automatic shift, -1e-7·mean(K_ii/M_ii), is dragged to -4e6 by the four stiff
+  // nodes, far below λ₁ = 0.16, and shift-invert keeps fewer digits (6e-8 measured); the input
+  // is still accepted and no mode is taken for zero.
+  for (const auto& [k, digits] : {std::pair{"1e12", 1e-9}, std::pair{"1e15", 1e-6}}) {
+    INFO("anchors of k = " << k);
+    const chladni::test::Solved anchored = chladni::test::solve_text(
+        sheet + "  - {type: anchor_spring, at: sheet.corners, k: " + k + "}\nsolver: {modes: 6}\n");
+    CHECK(anchored.modal.zero_modes == 0);
+    REQUIRE(anchored.modal.modes.size() == fixed.modal.modes.size());
+    for (std::size_t m = 0; m < fixed.modal.modes.size(); ++m) {
+      INFO("mode " << m + 1);
+      CHECK(anchored.modal.modes[m].eigenvalue ==
+            Approx(fixed.modal.modes[m].eigenvalue).epsilon(digits));
+    }
   }
 }
