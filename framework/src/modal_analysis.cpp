@@ -57,6 +57,15 @@ std::vector<std::string> choose_basis(const GeneralizedProblem& problem, SolverR
   return signatures;
 }
 
+// |x|ᵀ|K||x|, summed over K's entries rather than with a copy of |K| (60 MB at 1000²).
+double engaged_stiffness(const SparseMatrix& K, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  double sum = 0;
+  for (Eigen::Index j = 0; j < K.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(K, j); it; ++it)
+      sum += std::fabs(it.value() * x[it.row()] * x[j]);
+  return sum;
+}
+
 // The level below which each computed λ counts as zero: zero_tolerance times the stiffness the
 // mode engages, |x|ᵀ|K||x| / xᵀMx. Rounding in λ = xᵀKx / xᵀMx is bounded by a few ε times
 // that, and a rigid mode (Kx = 0) still engages the springs it carries along unstretched, so
@@ -71,12 +80,10 @@ std::vector<double> zero_levels(const GeneralizedProblem& p, const SolverResult&
   if (solved.vectors.cols() < solved.eigenvalues.size() || solved.vectors.rows() == 0 ||
       !whole_pencil(p))
     return level;
-  const SparseMatrix abs_k = p.K.cwiseAbs();
   for (std::size_t i = 0; i < count; ++i) {
     const auto x = solved.vectors.col(static_cast<Eigen::Index>(i));
-    const Eigen::VectorXd ax = x.cwiseAbs();
     const double mass = x.dot(p.M * x);
-    if (mass > 0) level[i] = std::min(level[i], tolerance * ax.dot(abs_k * ax) / mass);
+    if (mass > 0) level[i] = std::min(level[i], tolerance * engaged_stiffness(p.K, x) / mass);
   }
   return level;
 }
