@@ -185,3 +185,23 @@ TEST_CASE("summary.json records what is needed to reproduce the run", "[robust]"
   CHECK(s["convergence"]["status"] == "converged");
   fs::remove_all(out);
 }
+
+TEST_CASE("a backend's convergence is checked against chladni's own residuals", "[robust]") {
+  // K = diag(1, 2), M = I: the second "eigenvalue" 2.5 leaves a residual of 0.25.
+  chladni::GeneralizedProblem p;
+  p.K = Eigen::Vector2d(1, 2).asDiagonal().toDenseMatrix().sparseView();
+  p.M = Eigen::Vector2d(1, 1).asDiagonal().toDenseMatrix().sparseView();
+  chladni::SolverResult r;
+  r.status = chladni::SolveStatus::Converged;
+  r.converged = 2;
+  r.eigenvalues = Eigen::Vector2d(1, 2);
+  r.vectors = Eigen::Matrix2d::Identity();
+  chladni::SolverSpec spec;
+  spec.basis = "solver";
+  CHECK(chladni::analyse_modes(p, r, spec, 2).solver.status == chladni::SolveStatus::Converged);
+  r.eigenvalues[1] = 2.5;
+  const auto wrong = chladni::analyse_modes(p, r, spec, 2);
+  CHECK(wrong.solver.status == chladni::SolveStatus::NotConverged);
+  CHECK_THAT(wrong.solver.message,
+             Catch::Matchers::Contains("the backend reported convergence, but mode 2"));
+}

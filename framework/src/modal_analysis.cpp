@@ -1,5 +1,7 @@
 #include "chladni/modal_analysis.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <numbers>
 
@@ -94,6 +96,25 @@ double residual(const GeneralizedProblem& p, const Eigen::VectorXd& x, double la
   return denom > 0 ? r.norm() / denom : r.norm();
 }
 
+// A backend's "converged" is checked against chladni's own residuals: Spectra once reported
+// wrong Ritz pairs as converged (residual 0.16, exit 0) on a pencil it mis-scaled. A residual
+// 1e4 times the tolerance, and at least 1e-6, is no rounding: the result is marked not
+// converged (exit 3, written with that status) instead of passing as a trusted answer.
+void distrust_large_residuals(ModalResult& out, double tolerance) {
+  if (out.solver.status != SolveStatus::Converged) return;
+  const double limit = std::max(1e-6, 1e4 * tolerance);
+  for (std::size_t i = 0; i < out.modes.size(); ++i) {
+    if (!(out.modes[i].residual > limit)) continue;
+    out.solver.status = SolveStatus::NotConverged;
+    const std::string note = fmt::format(
+        "the backend reported convergence, but mode {} has the residual "
+        "‖Kx − λMx‖/(‖K‖₁‖x‖) = {:.3g}, above {:.3g}; its eigenpair cannot be trusted",
+        i + 1, out.modes[i].residual, limit);
+    out.solver.message = out.solver.message.empty() ? note : note + "; " + out.solver.message;
+    return;
+  }
+}
+
 }  // namespace
 
 ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved,
@@ -139,6 +160,7 @@ ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved
   out.cluster_cut = shown > 0 && got > shown && clusters[got - 1] == clusters[shown - 1];
   solved.vectors.resize(0, 0);
   out.solver = std::move(solved);
+  distrust_large_residuals(out, spec.request.tolerance);
   return out;
 }
 

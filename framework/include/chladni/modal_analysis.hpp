@@ -35,7 +35,8 @@ struct ModalResult {
 };
 
 /// `wanted` modes are reported; any extra modes the solver returned only serve to tell whether
-/// the last cluster is complete.
+/// the last cluster is complete. A result the backend called converged is marked not converged
+/// when a reported mode's residual exceeds max(1e-6, 1e4·tolerance).
 ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved,
                           const SolverSpec& spec, int wanted);
 
