@@ -90,24 +90,34 @@ double decades_from_one(double v) {
   return v == 0 || !std::isfinite(v) ? HUGE_VAL : std::fabs(std::log10(std::fabs(v)));
 }
 
-// A diagnostic at the component's most extreme real parameter (at the component when it was
-// given none), listing the parameters given so the user sees the whole combination.
-Diagnostic blame(const ComponentSpec& spec, const std::string& problem) {
-  const auto given = spec.params.given_reals();
-  std::string blamed;
-  for (const auto& [name, value] : given)
-    if (blamed.empty() || decades_from_one(value) > decades_from_one(spec.params.real(blamed)))
-      blamed = name;
+using GivenReals = std::vector<std::pair<std::string, double>>;
+
+// The given real parameter furthest from 1 in orders of magnitude; "" when none was given.
+std::string most_extreme(const GivenReals& given) {
+  const auto it = std::max_element(given.begin(), given.end(), [](const auto& a, const auto& b) {
+    return decades_from_one(a.second) < decades_from_one(b.second);
+  });
+  return it == given.end() ? std::string() : it->first;
+}
+
+// What to do, with the parameters given so that the user sees the whole combination.
+std::string units_advice(const GivenReals& given) {
+  const std::string advice = "choose units that bring the parameters nearer 1";
+  if (given.empty()) return advice;
   std::vector<std::string> listed;
   for (const auto& [name, value] : given) listed.push_back(fmt::format("{} = {:.3g}", name, value));
-  const std::string advice =
-      listed.empty() ? "choose units that bring the parameters nearer 1"
-                     : fmt::format("choose units that bring the parameters nearer 1 (given: {})",
-                                   fmt::join(listed, ", "));
+  return fmt::format("{} (given: {})", advice, fmt::join(listed, ", "));
+}
+
+// A diagnostic at the component's most extreme real parameter (at the component when it was
+// given none).
+Diagnostic blame(const ComponentSpec& spec, const std::string& problem) {
+  const GivenReals given = spec.params.given_reals();
   // An unnamed component is named after its type; saying it twice helps nobody.
   const std::string who =
       spec.name == spec.type ? spec.type : fmt::format("{} '{}'", spec.type, spec.name);
-  return spec.params.diagnose(blamed, fmt::format("{} {}; {}", who, problem, advice));
+  return spec.params.diagnose(most_extreme(given),
+                              fmt::format("{} {}; {}", who, problem, units_advice(given)));
 }
 
 // An input error for a problem caused by component `c`, pointed at it when the model knows the
