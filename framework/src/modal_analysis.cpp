@@ -1,5 +1,7 @@
 #include "chladni/modal_analysis.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <limits>
@@ -60,6 +62,15 @@ std::vector<std::string> choose_basis(const GeneralizedProblem& problem, SolverR
   return signatures;
 }
 
+// |x|ᵀ|K||x|, summed over K's entries rather than with a copy of |K| (60 MB at 1000²).
+double engaged_stiffness(const SparseMatrix& K, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  double sum = 0;
+  for (Eigen::Index j = 0; j < K.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(K, j); it; ++it)
+      sum += std::fabs(it.value() * x[it.row()] * x[j]);
+  return sum;
+}
+
 double residual(const GeneralizedProblem& p, const Eigen::VectorXd& x, double lambda, double knorm) {
   const Eigen::VectorXd r = p.K * x - lambda * (p.M * x);
   const double denom = knorm * x.norm();
@@ -105,6 +116,25 @@ void error_bounds(const GeneralizedProblem& p, const InverseMassNorm& inverse_ma
   const double rho = inverse_mass(r) / x_m;
   m.eigenvalue_error_bound = std::isfinite(gap) ? std::min(rho, rho * rho / gap) : rho;
   m.angle_bound = std::isfinite(gap) && gap > 0 ? std::min(1.0, rho / gap) : 1.0;
+}
+
+// A backend's "converged" is checked against chladni's own residuals: Spectra once reported
+// wrong Ritz pairs as converged (residual 0.16, exit 0) on a pencil it mis-scaled. A residual
+// 1e4 times the tolerance, and at least 1e-6, is no rounding: the result is marked not
+// converged (exit 3, written with that status) instead of passing as a trusted answer.
+void distrust_large_residuals(ModalResult& out, double tolerance) {
+  if (out.solver.status != SolveStatus::Converged) return;
+  const double limit = std::max(1e-6, 1e4 * tolerance);
+  for (std::size_t i = 0; i < out.modes.size(); ++i) {
+    if (!(out.modes[i].residual > limit)) continue;
+    out.solver.status = SolveStatus::NotConverged;
+    const std::string note = fmt::format(
+        "the backend reported convergence, but mode {} has the residual "
+        "‖Kx − λMx‖/(‖K‖₁‖x‖) = {:.3g}, above {:.3g}; its eigenpair cannot be trusted",
+        i + 1, out.modes[i].residual, limit);
+    out.solver.message = out.solver.message.empty() ? note : note + "; " + out.solver.message;
+    return;
+  }
 }
 
 }  // namespace
@@ -156,6 +186,7 @@ ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved
   out.cluster_cut = shown > 0 && got > shown && clusters[got - 1] == clusters[shown - 1];
   solved.vectors.resize(0, 0);
   out.solver = std::move(solved);
+  distrust_large_residuals(out, spec.request.tolerance);
   return out;
 }
 

@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <new>
+#include <string_view>
 
 #include "backend_dense/dense_backend.hpp"
 #include "backend_eigen/block_shift_invert.hpp"
@@ -72,6 +75,18 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// A library's own words (Spectra's "TridiagEigen: eigen decomposition failed") mean nothing to
+// a user without chladni's account of what failed and what to try.
+std::string library_failure(std::string_view what) {
+  return fmt::format(
+      "the eigen backend's iteration stopped with an error from a library it uses (Spectra, "
+      "CHOLMOD or Eigen); this happens when K − σM is singular or nearly so (σ on an "
+      "eigenvalue: set solver.shift) or when stiffness and mass span too many orders of "
+      "magnitude (rescale the units; `chladni check` reports the worst ones). The library "
+      "said: {}",
+      what);
+}
+
 SolverResult failed(std::string message, double shift) {
   SolverResult r;
   r.status = SolveStatus::Failed;
@@ -112,8 +127,8 @@ void collect(const Lanczos& eigs, const CholeskyShiftInvert& op, SolverResult& r
     r.message += (r.message.empty() ? "" : "; ") + op.description();
 }
 
-SolverResult solve_lanczos(const GeneralizedProblem& problem, const SolverRequest& request,
-                           const Options& opt, SymbolicCache& cache) {
+SolverResult solve_lanczos_as_given(const GeneralizedProblem& problem, const SolverRequest& request,
+                                    const Options& opt, SymbolicCache& cache) {
   const Eigen::Index n = problem.unknowns();
   const Eigen::Index nev = request.modes;
   const double sigma = request.shift ? *request.shift : automatic_shift(problem);
@@ -140,6 +155,30 @@ SolverResult solve_lanczos(const GeneralizedProblem& problem, const SolverReques
                Spectra::SortRule::SmallestAlge);
   r.iteration_seconds = seconds_since(iteration_start);
   collect(eigs, op, r);
+  return r;
+}
+
+/// A power of four near M's largest diagonal entry (1 for a mass of order 1). Spectra's Lanczos
+/// zeroes a residual whose largest entry is below machine epsilon (Arnoldi::init), an absolute
+/// test on vectors normalised in the M inner product: with M's entries at 1e35 those are of
+/// size 1e-17, the test fires, and wrong Ritz pairs come back as converged (λ₁ = 0.211 for
+/// 0.162 on a 10×10 sheet with Fs = m = 1e35). K/s and M/s with s a power of four have the same
+/// eigenvalues, are exact, and turn the vectors back with an exact factor √s.
+double mass_scale(const SparseMatrix& M) {
+  const double largest = M.diagonal().cwiseAbs().maxCoeff();
+  if (!(largest > 0) || !std::isfinite(largest)) return 1;
+  return std::exp2(2 * std::round(std::log2(largest) / 2));
+}
+
+SolverResult solve_lanczos(const GeneralizedProblem& problem, const SolverRequest& request,
+                           const Options& opt, SymbolicCache& cache) {
+  const double s = mass_scale(problem.M);
+  if (s == 1) return solve_lanczos_as_given(problem, request, opt, cache);
+  GeneralizedProblem scaled;
+  scaled.K = problem.K / s;
+  scaled.M = problem.M / s;
+  SolverResult r = solve_lanczos_as_given(scaled, request, opt, cache);
+  r.vectors /= std::sqrt(s);  // xᵀ(M/s)x = 1 becomes xᵀMx = 1
   return r;
 }
 
@@ -177,9 +216,13 @@ class EigenBackend : public SolverBackend {
     try {
       if (n < kMinLanczosUnknowns || request.modes > n - 1) return solve_small(problem, request);
       return solve_sparse(problem, request, read_options(request.options), cache_);
+    } catch (const std::bad_alloc&) {
+      return failed(
+          "the eigen backend ran out of memory during the solve; ask for fewer modes "
+          "(solver.modes) or a smaller lattice, or use the slepc backend under mpirun",
+          request.shift.value_or(0));
     } catch (const std::exception& e) {  // Spectra throws on, e.g., a zero start vector
-      return failed(fmt::format("the eigen backend failed: {}", e.what()),
-                    request.shift.value_or(0));
+      return failed(library_failure(e.what()), request.shift.value_or(0));
     }
   }
 

@@ -44,8 +44,9 @@ struct ModalResult {
 };
 
 /// `wanted` modes are reported; any extra modes the solver returned only serve to tell whether
-/// the last cluster is complete.
-/// `zeros` says how many of the lowest modes are zero modes (decide_zero_modes).
+/// the last cluster is complete. A result the backend called converged is marked not converged
+/// when a reported mode's residual exceeds max(1e-6, 1e4·tolerance). `zeros` says how many of the
+/// lowest modes are zero modes (decide_zero_modes).
 ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved,
                           const SolverSpec& spec, int wanted, const ZeroModes& zeros);
 
