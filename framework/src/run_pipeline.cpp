@@ -44,7 +44,9 @@ nlohmann::json writers_json(const RunOutcome& out) {
 }
 
 // A bound that could not be computed (a distributed solve) is null, not a made-up number.
-nlohmann::json bound_json(double bound) { return bound < 0 ? nlohmann::json() : nlohmann::json(bound); }
+nlohmann::json bound_json(double bound) {
+  return bound < 0 ? nlohmann::json() : nlohmann::json(bound);
+}
 
 nlohmann::json completeness_json(const CompletenessReport& c) {
   auto count = [](long long n) { return n < 0 ? nlohmann::json() : nlohmann::json(n); };
@@ -62,8 +64,8 @@ nlohmann::json completeness_json(const CompletenessReport& c) {
 nlohmann::json zero_modes_json(const ModalResult& m) {
   return {{"count", m.zero_modes},
           {"decided_by", m.zero_decision.by_inertia ? "inertia" : "eigenvalues"},
-          {"shift", m.zero_decision.by_inertia ? nlohmann::json(m.zero_decision.shift)
-                                               : nlohmann::json()}};
+          {"shift",
+           m.zero_decision.by_inertia ? nlohmann::json(m.zero_decision.shift) : nlohmann::json()}};
 }
 
 nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
@@ -190,7 +192,8 @@ std::string unverified_note(const std::string& verify, Eigen::Index unknowns) {
   if (verify == "none") return "solver.verify: none";
   return fmt::format(
       "solver.verify: auto counts by inertia up to {} unknowns, and this problem has {} (the "
-      "simplicial LDLᵀ of 10⁶ unknowns costs about twice the solve); set solver.verify: inertia "
+      "simplicial LDLᵀ of 10⁶ unknowns costs about as much as the solve again); set "
+      "solver.verify: inertia "
       "to count anyway",
       kAutoInertiaUnknowns, unknowns);
 }

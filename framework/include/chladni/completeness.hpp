@@ -13,9 +13,9 @@
 namespace chladni {
 
 /// `solver.verify: auto` (the default) counts by inertia up to this many unknowns. The count's
-/// simplicial LDLᵀ costs 0.05 s at 150² and 1.1 s at 500² (a sixth of the solve), but at 10⁶
-/// about twice the solve (docs/performance.md), so larger runs say they are not verified
-/// instead, unless `verify: inertia` asks.
+/// simplicial LDLᵀ costs 0.03 s at 150² and 1.1 s at 500² (a sixth of the solve), but 9 s at
+/// 10⁶, about as much as the solve again (docs/performance.md), so larger runs say they are not
+/// verified instead, unless `verify: inertia` asks.
 constexpr long long kAutoInertiaUnknowns = 500'000;
 
 /// summary.json's "completeness".
