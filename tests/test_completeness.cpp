@@ -7,8 +7,8 @@
 #include <catch2/catch.hpp>
 #include <limits>
 
-#include "backend_dense/dense_backend.hpp"
 #include "chladni/completeness.hpp"
+#include "dense_reference.hpp"
 #include "support.hpp"
 
 using namespace chladni;
@@ -34,19 +34,6 @@ components:
 solver: {{{}}}
 )",
                      k, solver);
-}
-
-/// Every eigenvalue of the pencil, from the dense backend: the independent reference.
-Eigen::VectorXd dense_spectrum(const GeneralizedProblem& p) {
-  SolverRequest r;
-  r.modes = static_cast<int>(p.unknowns());
-  return solve_dense(p, r).eigenvalues;
-}
-
-/// Eigenvalues of (K, M) below σ from Eigen's dense LDLᵀ: independent of the code under test.
-long long dense_count(const GeneralizedProblem& p, double sigma) {
-  const Eigen::MatrixXd A = Eigen::MatrixXd(p.K) - sigma * Eigen::MatrixXd(p.M);
-  return (Eigen::LDLT<Eigen::MatrixXd>(A).vectorD().array() < 0).count();
 }
 
 /// Each reported eigenvalue λᵢ (0-based i) lies within λᵢ ± δ by Sylvester's law, with δ =

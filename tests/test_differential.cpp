@@ -12,7 +12,7 @@
 #include <cstdlib>
 #include <random>
 
-#include "backend_dense/dense_backend.hpp"
+#include "dense_reference.hpp"
 #include "support.hpp"
 
 using namespace chladni;
@@ -149,18 +149,6 @@ class ScenarioGenerator {
 std::uint64_t env_or(const char* name, std::uint64_t fallback) {
   const char* v = std::getenv(name);
   return v ? std::strtoull(v, nullptr, 10) : fallback;
-}
-
-Eigen::VectorXd dense_spectrum(const GeneralizedProblem& p) {
-  SolverRequest r;
-  r.modes = static_cast<int>(p.unknowns());
-  return solve_dense(p, r).eigenvalues;
-}
-
-/// Eigenvalues of (K, M) below σ, from Eigen's dense LDLᵀ: not the code under test.
-long long dense_count(const GeneralizedProblem& p, double sigma) {
-  const Eigen::MatrixXd A = Eigen::MatrixXd(p.K) - sigma * Eigen::MatrixXd(p.M);
-  return (Eigen::LDLT<Eigen::MatrixXd>(A).vectorD().array() < 0).count();
 }
 
 void check_scenario(std::uint64_t seed) {
