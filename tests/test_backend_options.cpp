@@ -79,3 +79,21 @@ solver: {backend: dense, modes: 4, options: {max_unknowns: 99}}
   CHECK(s.modal.solver.status == SolveStatus::Failed);
   CHECK_THAT(s.modal.solver.message, Catch::Contains("limited to 99 unknowns"));
 }
+
+#ifdef CHLADNI_HAVE_SLEPC
+TEST_CASE("slepc backend: ncv and method change what they say", "[backend_options][slepc]") {
+  const Solved base = sheet("", 30);
+  const Solved wide = solve_text(R"(
+nodes:
+  sheet: {type: lattice, nx: 30, ny: 30, spacing: 1}
+components:
+  - type: membrane_patch
+    on: sheet
+solver: {backend: slepc, modes: 10, options: {ncv: 37}}
+)");
+  CHECK_THAT(wide.modal.solver.method, Catch::Contains("krylovschur"));
+  CHECK_THAT(wide.modal.solver.method, Catch::EndsWith("ncv 37"));
+  CHECK(wide.modal.completeness.status == "verified");
+  same_eigenvalues(wide, base);
+}
+#endif

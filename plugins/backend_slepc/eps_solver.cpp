@@ -149,6 +149,9 @@ void EpsSolver::collect(int modes, SolverResult& r) const {
   }
   r.converged = take;
   r.write_outputs = rank == 0;
+  PetscInt nev = 0, ncv = 0, mpd = 0;
+  petsc_check(EPSGetDimensions(eps_, &nev, &ncv, &mpd));
+  r.method = fmt::format("SLEPc {}, ncv {}", description(), ncv);
   if (take == modes) {
     r.status = SolveStatus::Converged;
     return;
