@@ -12,17 +12,18 @@ using namespace chladni::test;
 
 namespace {
 
-/// A fixed 60 x 60 sheet (3600 unknowns: the block method by default) with these options.
-Solved sheet(const std::string& options, int n = 60) {
+/// A fixed n x n sheet (60 x 60 = 3600 unknowns: the block method by default) solved by
+/// `backend` with these options.
+Solved sheet(const std::string& options, int n = 60, const std::string& backend = "eigen") {
   return solve_text(fmt::format(R"(
 nodes:
   sheet: {{type: lattice, nx: {0}, ny: {0}, spacing: 1}}
 components:
   - type: membrane_patch
     on: sheet
-solver: {{modes: 10, options: {{{1}}}}}
+solver: {{backend: {2}, modes: 10, options: {{{1}}}}}
 )",
-                                n, options));
+                                n, options, backend));
 }
 
 void same_eigenvalues(const Solved& a, const Solved& b) {
@@ -68,29 +69,15 @@ TEST_CASE("eigen backend: an ncv too small for the block method is refused", "[b
 }
 
 TEST_CASE("dense backend: max_unknowns refuses larger problems", "[backend_options]") {
-  const Solved s = solve_text(R"(
-nodes:
-  sheet: {type: lattice, nx: 10, ny: 10, spacing: 1}
-components:
-  - type: membrane_patch
-    on: sheet
-solver: {backend: dense, modes: 4, options: {max_unknowns: 99}}
-)");
+  const Solved s = sheet("max_unknowns: 99", 10, "dense");
   CHECK(s.modal.solver.status == SolveStatus::Failed);
   CHECK_THAT(s.modal.solver.message, Catch::Contains("limited to 99 unknowns"));
 }
 
 #ifdef CHLADNI_HAVE_SLEPC
-TEST_CASE("slepc backend: ncv and method change what they say", "[backend_options][slepc]") {
+TEST_CASE("slepc backend: solver.options.ncv reaches SLEPc", "[backend_options][slepc]") {
   const Solved base = sheet("", 30);
-  const Solved wide = solve_text(R"(
-nodes:
-  sheet: {type: lattice, nx: 30, ny: 30, spacing: 1}
-components:
-  - type: membrane_patch
-    on: sheet
-solver: {backend: slepc, modes: 10, options: {ncv: 37}}
-)");
+  const Solved wide = sheet("ncv: 37", 30, "slepc");
   CHECK_THAT(wide.modal.solver.method, Catch::Contains("krylovschur"));
   CHECK_THAT(wide.modal.solver.method, Catch::EndsWith("ncv 37"));
   CHECK(wide.modal.completeness.status == "verified");
