@@ -53,7 +53,6 @@ pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 include(GNUInstallDirs)
 include(cmake/chladniPlugin.cmake)  # chladni_add_plugin(), for in-tree test plugins too
 add_subdirectory(framework)
-add_subdirectory(framework/src/figures)
 add_subdirectory(plugins)
 add_subdirectory(framework/cli)
 add_subdirectory(bench)

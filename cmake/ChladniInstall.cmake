@@ -8,19 +8,17 @@ include(CMakePackageConfigHelpers)
 file(RELATIVE_PATH _chladni_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 set_target_properties(chladni PROPERTIES INSTALL_RPATH "$ORIGIN/${_chladni_bin_to_lib}")
 
-install(TARGETS chladni_framework chladni EXPORT chladniTargets
+install(TARGETS chladni_core chladni EXPORT chladniTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
-# Every framework header except figures.hpp, whose functions belong to the separate figures
-# library and are not part of what a plugin can use.
-file(GLOB _chladni_headers ${PROJECT_SOURCE_DIR}/framework/include/chladni/*.hpp)
-list(FILTER _chladni_headers EXCLUDE REGEX "/figures\\.hpp$")
+# The core's headers: what a plugin may include. The other layers are the program's own.
+file(GLOB _chladni_headers ${PROJECT_SOURCE_DIR}/framework/core/include/chladni/*.hpp)
 install(FILES ${_chladni_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chladni)
 
 # The API version the package announces is the one in plugin_api.hpp.
-file(STRINGS ${PROJECT_SOURCE_DIR}/framework/include/chladni/plugin_api.hpp _chladni_api_line
+file(STRINGS ${PROJECT_SOURCE_DIR}/framework/core/include/chladni/plugin_api.hpp _chladni_api_line
   REGEX "^#define CHLADNI_PLUGIN_API_VERSION ")
 string(REGEX REPLACE ".* ([0-9]+)$" "\\1" CHLADNI_PLUGIN_API_VERSION "${_chladni_api_line}")
 

@@ -2,8 +2,9 @@
 # one visible list in register_builtin.cpp.
 add_library(chladni_builtin STATIC register_builtin.cpp)
 add_library(chladni::builtin ALIAS chladni_builtin)
-target_include_directories(chladni_builtin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(chladni_builtin PUBLIC chladni::framework PRIVATE Spectra::Spectra chladni_cholmod)
+# register_builtin.hpp is what the program, the tests and the benchmarks include.
+target_include_directories(chladni_builtin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(chladni_builtin PUBLIC chladni::core PRIVATE Spectra::Spectra chladni_cholmod)
 
 set(CHLADNI_BUILTIN_PLUGINS
   membrane_patch

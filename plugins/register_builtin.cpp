@@ -5,6 +5,7 @@
 #include "backend_eigen/eigen_backend.hpp"
 #include "beam_segment/beam_segment.hpp"
 #include "chladni/registry.hpp"
+#include "register_builtin.hpp"
 #include "closed_wire/closed_wire.hpp"
 #include "membrane_patch/membrane_patch.hpp"
 #ifdef CHLADNI_HAVE_SLEPC

@@ -5,11 +5,11 @@ file(GLOB CHLADNI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 add_executable(chladni_tests ${CHLADNI_TEST_SOURCES})
 # Plugin-level tests include plugin headers directly (e.g. backend_dense/dense_backend.hpp).
 target_include_directories(chladni_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(chladni_tests PRIVATE chladni::framework chladni::builtin Catch2::Catch2
-  Spectra::Spectra chladni_cholmod)
-if(TARGET chladni::figures)
-  target_link_libraries(chladni_tests PRIVATE chladni::figures)
-endif()
+# The tests read PNG and GIF figures back with the libraries that wrote them.
+find_package(GIF REQUIRED)
+target_link_libraries(chladni_tests PRIVATE chladni::studies chladni::builtin Catch2::Catch2
+  Spectra::Spectra chladni_cholmod nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::PNG
+  GIF::GIF)
 target_compile_definitions(chladni_tests PRIVATE
   CHLADNI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CHLADNI_BINARY="$<TARGET_FILE:chladni>")

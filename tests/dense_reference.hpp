@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include "backend_dense/dense_backend.hpp"
+#include "chladni/dense_solve.hpp"
 
 namespace chladni::test {
 

@@ -12,6 +12,8 @@
 #include "chladni/registry.hpp"
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_loader.hpp"
+#include "chladni/study_sections.hpp"
+#include "register_builtin.hpp"
 
 namespace chladni::physics_test {
 
@@ -34,7 +36,7 @@ inline Built build(const std::string& stem,
   LoadOptions opts;
   opts.set = std::move(set);
   if (modes > 0) opts.modes = modes;
-  b.scenario = load_scenario(seed_path(stem), b.registry, opts);
+  b.scenario = load_scenario(seed_path(stem), b.registry, with_study_sections(opts));
   b.model = build_model(b.scenario, b.registry);
   b.system = assemble(b.model);
   return b;
@@ -43,13 +45,13 @@ inline Built build(const std::string& stem,
 inline Built build_text(const std::string& text) {
   Built b;
   register_builtin(b.registry);
-  b.scenario = load_scenario_text(text, "<test>", b.registry);
+  b.scenario = load_scenario_text(text, "<test>", b.registry, with_study_sections());
   b.model = build_model(b.scenario, b.registry);
   b.system = assemble(b.model);
   return b;
 }
 
-inline ModalResult solve(const Built& b) { return solve_system(b.system, b.scenario, b.registry); }
+inline ModalResult solve(const Built& b) { return solve_system(b.model, b.system, b.scenario, b.registry); }
 
 inline std::vector<double> eigenvalues(const ModalResult& r) {
   std::vector<double> out;

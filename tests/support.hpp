@@ -10,6 +10,8 @@
 #include "chladni/registry.hpp"
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_loader.hpp"
+#include "chladni/study_sections.hpp"
+#include "register_builtin.hpp"
 
 namespace chladni::test {
 
@@ -35,16 +37,16 @@ struct Solved {
 inline Solved solve_scenario(const Scenario& sc) {
   Model model = build_model(sc, builtin_registry());
   AssembledSystem sys = assemble(model);
-  ModalResult modal = solve_system(sys, sc, builtin_registry());
+  ModalResult modal = solve_system(model, sys, sc, builtin_registry());
   return {sc, std::move(sys), std::move(modal)};
 }
 
 inline Solved solve_file(const std::string& rel, const LoadOptions& opts = {}) {
-  return solve_scenario(load_scenario(source_path(rel), builtin_registry(), opts));
+  return solve_scenario(load_scenario(source_path(rel), builtin_registry(), with_study_sections(opts)));
 }
 
 inline Solved solve_text(const std::string& text, const LoadOptions& opts = {}) {
-  return solve_scenario(load_scenario_text(text, "test.yaml", builtin_registry(), opts));
+  return solve_scenario(load_scenario_text(text, "test.yaml", builtin_registry(), with_study_sections(opts)));
 }
 
 /// Cosines of the principal angles between span(A) and span(B), both M-orthonormal.

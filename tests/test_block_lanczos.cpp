@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "backend_dense/dense_backend.hpp"
+#include "chladni/dense_solve.hpp"
 #include "backend_eigen/eigen_backend.hpp"
 #include "solver_checks.hpp"
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "chladni/canonical_basis.hpp"
+#include "chladni/study_sections.hpp"
 #include "modal_match.hpp"
 #include "support.hpp"
 
@@ -21,7 +22,7 @@ Scenario figure16_scenario(int run, const std::string& basis) {
   LoadOptions opts;
   opts.basis = basis;
   Scenario sc = load_scenario(source_path("scenarios/seed/membrane_fixed_150.yaml"),
-                              builtin_registry(), opts);
+                              builtin_registry(), with_study_sections(opts));
   if (run < 3) {
     sc.solver.request.start_vector = "ones";
     sc.solver.request.start_scale = std::stod(scales[run]);
@@ -119,7 +120,7 @@ solver: {modes: 16}
 
 TEST_CASE("without mirror symmetries the fixed functional decides", "[canonical]") {
   // A free ring has sin/cos pairs but no lattice, so no mirror applies.
-  Scenario s1 = load_scenario(source_path("scenarios/seed/wire_free.yaml"), builtin_registry());
+  Scenario s1 = load_scenario(source_path("scenarios/seed/wire_free.yaml"), builtin_registry(), with_study_sections());
   Scenario s2 = s1;
   s2.solver.request.seed = 12345;
   const Solved a = solve_scenario(s1), b = solve_scenario(s2);

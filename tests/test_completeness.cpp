@@ -10,6 +10,7 @@
 #include "chladni/completeness.hpp"
 #include "dense_reference.hpp"
 #include "support.hpp"
+#include "chladni/study_sections.hpp"
 
 using namespace chladni;
 using namespace chladni::test;
@@ -149,19 +150,19 @@ TEST_CASE("a symmetric start vector misses modes; the check finds and recovers t
 }
 
 TEST_CASE("a lost mode is recovered, and one that stays lost fails the run", "[completeness]") {
-  const Scenario sc = load_scenario_text(corner_sheet(1.0), "t.yaml", builtin_registry());
+  const Scenario sc = load_scenario_text(corner_sheet(1.0), "t.yaml", builtin_registry(), with_study_sections());
   Model model = build_model(sc, builtin_registry());
   const AssembledSystem sys = assemble(model);
   SECTION("recovered") {
     DroppingBackend backend(builtin_registry().backend("eigen").factory(), 1);
-    const ModalResult r = solve_system(sys, sc, backend);
+    const ModalResult r = solve_system(model, sys, sc, backend);
     CHECK(r.completeness.status == "verified");
     CHECK(r.completeness.solves == 2);
     CHECK(r.solver.status == SolveStatus::Converged);
   }
   SECTION("never recovered") {
     DroppingBackend backend(builtin_registry().backend("eigen").factory(), 100);
-    const ModalResult r = solve_system(sys, sc, backend);
+    const ModalResult r = solve_system(model, sys, sc, backend);
     CHECK(r.completeness.status == "failed");
     CHECK(r.completeness.count_below_shift == r.completeness.reported_below_shift + 1);
     CHECK(r.solver.status == SolveStatus::NotConverged);

@@ -13,6 +13,7 @@
 #include "chladni/drive_load.hpp"
 #include "chladni/drive_run.hpp"
 #include "support.hpp"
+#include "chladni/study_sections.hpp"
 
 using namespace chladni;
 using namespace chladni::test;
@@ -227,14 +228,14 @@ components: [{type: membrane_patch, on: sheet}]
 )";
   auto load = [&](const std::string& drive) {
     return load_scenario_text(base + "drive: {at: [0.3, 0.7], mode: 1, " + drive + "}\n", "t.yaml",
-                              builtin_registry());
+                              builtin_registry(), with_study_sections());
   };
   const Scenario defaults = load("zeta: 0.02");
-  CHECK(defaults.drive->residual_correction);
-  CHECK(defaults.drive->residual_terms == kResidualTerms);
+  CHECK(drive_section(defaults)->residual_correction);
+  CHECK(drive_section(defaults)->residual_terms == kResidualTerms);
   const Scenario off = load("residual_correction: false, residual_terms: 3");
-  CHECK_FALSE(off.drive->residual_correction);
-  CHECK(off.drive->residual_terms == 3);
+  CHECK_FALSE(drive_section(off)->residual_correction);
+  CHECK(drive_section(off)->residual_terms == 3);
   CHECK_THROWS_AS(load("residual_terms: 0"), InputError);
   CHECK_THROWS_AS(load("residual_correction: maybe"), InputError);
 }

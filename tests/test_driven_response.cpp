@@ -13,6 +13,7 @@
 #include "chladni/drive_run.hpp"
 #include "chladni/modal_response.hpp"
 #include "chladni/response_fields.hpp"
+#include "chladni/study_sections.hpp"
 #include "modal_match.hpp"
 #include "support.hpp"
 
@@ -168,8 +169,8 @@ nodes: {sheet: {type: lattice, nx: 50, ny: 50}}
 components: [{type: membrane_patch, on: sheet}]
 drive: {over: sheet.bottom, mode: 1, force: 2}
 )",
-                                         "bow.yaml", builtin_registry());
-  const DriveOutcome o = compute_drive(*sc.drive, model.nodes, s.system.problem, s.modal);
+                                         "bow.yaml", builtin_registry(), with_study_sections());
+  const DriveOutcome o = compute_drive(*drive_section(sc), model.nodes, s.system.problem, s.modal);
   CHECK(o.load.nodes.size() == 50);
   CHECK(o.load.force.sum() == Approx(2.0));
   REQUIRE(o.fields.size() == 1);
@@ -184,22 +185,22 @@ nodes: {sheet: {type: lattice, nx: 10, ny: 10}}
 components: [{type: membrane_patch, on: sheet}]
 )";
   const Scenario ok = load_scenario_text(base + "drive: {at: [0.3, 0.7], mode: 3, zeta: 0.02}\n",
-                                         "t.yaml", builtin_registry());
-  REQUIRE(ok.drive);
-  CHECK(ok.drive->mode == 3);
-  CHECK(ok.drive->damping.zeta == 0.02);
+                                         "t.yaml", builtin_registry(), with_study_sections());
+  REQUIRE(drive_section(ok));
+  CHECK(drive_section(ok)->mode == 3);
+  CHECK(drive_section(ok)->damping.zeta == 0.02);
   CHECK_THROWS_AS(
-      load_scenario_text(base + "drive: {at: [0.3, 0.7], moed: 3}\n", "t.yaml", builtin_registry()),
+      load_scenario_text(base + "drive: {at: [0.3, 0.7], moed: 3}\n", "t.yaml", builtin_registry(), with_study_sections()),
       InputError);
   CHECK_THROWS_AS(
-      load_scenario_text(base + "drive: {at: [1.3, 0.7]}\n", "t.yaml", builtin_registry()),
+      load_scenario_text(base + "drive: {at: [1.3, 0.7]}\n", "t.yaml", builtin_registry(), with_study_sections()),
       InputError);
   const Scenario bow = load_scenario_text(
       base + "drive: {over: sheet.bottom, frequency_range: {from: 0, to: 0.1, count: 5}}\n",
-      "t.yaml", builtin_registry());
-  REQUIRE(bow.drive);
-  REQUIRE(bow.drive->over);
-  CHECK(bow.drive->range->count == 5);
+      "t.yaml", builtin_registry(), with_study_sections());
+  REQUIRE(drive_section(bow));
+  REQUIRE(drive_section(bow)->over);
+  CHECK(drive_section(bow)->range->count == 5);
 }
 
 TEST_CASE("chladni drive writes fields, figures, frf.csv and the gallery", "[drive][cli]") {

@@ -6,6 +6,7 @@
 #include "chladni/expression.hpp"
 #include "chladni/output_directory.hpp"
 #include "chladni/suggest.hpp"
+#include "register_builtin.hpp"
 #include "support.hpp"
 
 using namespace chladni;

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "support.hpp"
+#include "chladni/study_sections.hpp"
 
 using namespace chladni;
 using namespace chladni::test;
@@ -81,7 +82,7 @@ Solved seed_sheet(const std::string& file, int nx, int ny, int modes, const std:
   LoadOptions opts;
   opts.set = {{"Fs", "2.5"}, {"m", "0.5"}};
   opts.backend = backend;
-  Scenario sc = load_scenario(source_path(file), builtin_registry(), opts);
+  Scenario sc = load_scenario(source_path(file), builtin_registry(), with_study_sections(opts));
   REQUIRE(sc.lattices.size() == 1);
   sc.lattices[0].nx = nx;
   sc.lattices[0].ny = ny;
@@ -188,7 +189,7 @@ TEST_CASE("the assembled K is exactly symmetric for every seed membrane", "[memb
   for (const char* f : {"membrane_fixed_50", "membrane_one_loose_edge_50",
                         "membrane_fixed_corners_50", "membrane_loose_50", "membrane_free_50"}) {
     const Scenario sc = load_scenario(source_path(std::string("scenarios/seed/") + f + ".yaml"),
-                                      builtin_registry());
+                                      builtin_registry(), with_study_sections());
     const AssembledSystem sys = assemble(build_model(sc, builtin_registry()));
     INFO(f);
     CHECK(sys.asymmetry == 0.0);

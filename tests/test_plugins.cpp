@@ -9,7 +9,9 @@
 
 #include "chladni/plugin_api.hpp"
 #include "chladni/plugin_loader.hpp"
+#include "register_builtin.hpp"
 #include "support.hpp"
+#include "chladni/study_sections.hpp"
 
 namespace fs = std::filesystem;
 using namespace chladni;
@@ -101,9 +103,10 @@ TEST_CASE("a plugin's component and backend are registered with the plugin's fil
     CHECK(loader.loaded().size() == 1);
   }
   SECTION("a tiny scenario runs with the plugin's component and backend: every λ = k/m") {
-    const Scenario sc = load_scenario_text(kSpringScenario, "t.yaml", r);
-    const AssembledSystem sys = assemble(build_model(sc, r));
-    const ModalResult modal = solve_system(sys, sc, r);
+    const Scenario sc = load_scenario_text(kSpringScenario, "t.yaml", r, with_study_sections());
+    const Model model = build_model(sc, r);
+    const AssembledSystem sys = assemble(model);
+    const ModalResult modal = solve_system(model, sys, sc, r);
     REQUIRE(modal.modes.size() == 6);
     for (const auto& m : modal.modes) CHECK(m.eigenvalue == Approx(9.0 / 4.0).epsilon(1e-12));
   }
@@ -201,7 +204,7 @@ TEST_CASE("scenario plugins are loaded before the components are checked", "[plu
   REQUIRE(refs.size() == 1);
   CHECK(refs[0].path == (dir / "lib" / "libgood.so").string());  // relative to the scenario
   loader.load_references(refs, r);
-  const Scenario sc = load_scenario(file.string(), r);
+  const Scenario sc = load_scenario(file.string(), r, with_study_sections());
   CHECK(sc.components[0].type == "fixture_ground_springs");
   REQUIRE(sc.plugins.size() == 1);
   CHECK(sc.plugins[0].written == "lib/libgood.so");
@@ -229,7 +232,7 @@ TEST_CASE("a scenario plugin's error names the entry's file:line:column", "[plug
 TEST_CASE("the plugins key must be a list of file names", "[plugins]") {
   Registry r = builtins();
   try {
-    load_scenario_text("plugins: lib.so\ncomponents: []\n", "p.yaml", r);
+    load_scenario_text("plugins: lib.so\ncomponents: []\n", "p.yaml", r, with_study_sections());
     FAIL("no error");
   } catch (const InputError& e) {
     CHECK_THAT(e.diagnostics().format(),
@@ -277,7 +280,7 @@ TEST_CASE("a plugin's output writer runs in the result directory; summary.json n
       load_scenario_text(std::string(kSpringScenario) +
                              "output:\n  figures: none\n  writers:\n    - fixture_eigenvalue_list\n"
                              "    - {type: fixture_eigenvalue_list, file: two.txt, count: 2}\n",
-                         "t.yaml", r);
+                         "t.yaml", r, with_study_sections());
   RunOptions opts;
   opts.out_dir = (dir / "out").string();
   std::ostringstream log;
@@ -300,7 +303,7 @@ TEST_CASE("a plugin's output writer runs in the result directory; summary.json n
     try {
       load_scenario_text(
           std::string(kSpringScenario) + "output: {writers: [fixture_eigenvalue_lst]}\n", "t.yaml",
-          r);
+          r, with_study_sections());
       FAIL("no error");
     } catch (const InputError& e) {
       CHECK_THAT(e.diagnostics().format(),

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "chladni/finite_check.hpp"
+#include "backend_eigen/eigen_backend.hpp"
 #include "support.hpp"
 
 extern char** environ;
@@ -141,7 +142,7 @@ TEST_CASE("a problem too large for the memory is refused before assembly", "[rob
   CHECK(r.code == 2);
   CHECK(r.err.find("too large for this machine: about 1e+06 unknowns") != std::string::npos);
   CHECK(r.err.find("nnz(L) ≈ 5e+07") != std::string::npos);
-  CHECK(r.err.find("factorization-free") != std::string::npos);
+  CHECK(r.err.find("a backend that needs no factorization") != std::string::npos);
   CHECK(run_chladni("check " + sc.string(), "CHLADNI_MEMORY_AVAILABLE=8G").code == 0);
 }
 

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "support.hpp"
+#include "chladni/study_sections.hpp"
 
 using namespace chladni;
 using namespace chladni::test;
@@ -11,7 +12,7 @@ namespace {
 
 std::string errors_of(const std::string& text) {
   try {
-    load_scenario_text(text, "bad.yaml", builtin_registry());
+    load_scenario_text(text, "bad.yaml", builtin_registry(), with_study_sections());
   } catch (const InputError& e) {
     return e.diagnostics().format();
   }
@@ -69,7 +70,7 @@ TEST_CASE("an unknown component gets a did-you-mean", "[errors]") {
 
 TEST_CASE("a missing file is named", "[errors]") {
   try {
-    load_scenario("/nonexistent/dir/my.yaml", builtin_registry());
+    load_scenario("/nonexistent/dir/my.yaml", builtin_registry(), with_study_sections());
     FAIL("no error");
   } catch (const InputError& e) {
     CHECK(e.diagnostics().format() == "/nonexistent/dir/my.yaml: error: scenario file not found\n");
@@ -104,7 +105,7 @@ TEST_CASE("named parameters and --set are checked", "[errors]") {
   LoadOptions o;
   o.set = {{"Fz", "3"}, {"Fs", "abc"}};
   try {
-    load_scenario_text(kGood, "bad.yaml", builtin_registry(), o);
+    load_scenario_text(kGood, "bad.yaml", builtin_registry(), with_study_sections(o));
     FAIL("no error");
   } catch (const InputError& e) {
     // A broken --set value is reported once, not again by everything that uses it.
@@ -116,7 +117,7 @@ TEST_CASE("named parameters and --set are checked", "[errors]") {
 
 TEST_CASE("node selections are resolved against the node model", "[errors]") {
   const std::string text = kGood + "  - type: anchor_spring\n    at: sheet.corner\n    k: 1\n";
-  const Scenario sc = load_scenario_text(text, "bad.yaml", builtin_registry());
+  const Scenario sc = load_scenario_text(text, "bad.yaml", builtin_registry(), with_study_sections());
   try {
     build_model(sc, builtin_registry());
     FAIL("no error");
@@ -126,7 +127,7 @@ TEST_CASE("node selections are resolved against the node model", "[errors]") {
                                  "'sheet.corner'; did you mean 'sheet.corners'?"));
   }
   const std::string too_many = kGood + "  - type: anchor_spring\n    at: {set: sheet, per_edge: 9}\n    k: 1\n";
-  const Scenario sc2 = load_scenario_text(too_many, "bad.yaml", builtin_registry());
+  const Scenario sc2 = load_scenario_text(too_many, "bad.yaml", builtin_registry(), with_study_sections());
   CHECK_THROWS_WITH(build_model(sc2, builtin_registry()),
                     Catch::Contains("per_edge must be between 0 and 8"));
 }
@@ -134,7 +135,7 @@ TEST_CASE("node selections are resolved against the node model", "[errors]") {
 TEST_CASE("an unknown backend gets a did-you-mean", "[errors]") {
   LoadOptions o;
   o.backend = "eigne";
-  CHECK_THROWS_WITH(load_scenario_text(kGood, "bad.yaml", builtin_registry(), o),
+  CHECK_THROWS_WITH(load_scenario_text(kGood, "bad.yaml", builtin_registry(), with_study_sections(o)),
                     Catch::StartsWith("<command line>: error: --backend: unknown backend 'eigne'; "
                                       "did you mean 'eigen'?"));
 }

@@ -14,6 +14,8 @@
 #include "chladni/registry.hpp"
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_loader.hpp"
+#include "chladni/study_sections.hpp"
+#include "register_builtin.hpp"
 
 namespace chladni {
 namespace {
@@ -39,14 +41,14 @@ struct Run {
 Run solve(const Scenario& sc) {
   const Model model = build_model(sc, registry());
   AssembledSystem system = assemble(model);
-  ModalResult modal = solve_system(system, sc, registry());
+  ModalResult modal = solve_system(model, system, sc, registry());
   return {std::move(system), std::move(modal)};
 }
 
 Run solve_seed(const std::string& name, const std::string& backend) {
   LoadOptions opts;
   opts.backend = backend;
-  return solve(load_scenario(seed_path(name), registry(), opts));
+  return solve(load_scenario(seed_path(name), registry(), with_study_sections(opts)));
 }
 
 // The seed scenario with its `solver:` block replaced.
@@ -56,7 +58,7 @@ Run solve_with_solver(const std::string& name, const std::string& solver_block) 
   text << in.rdbuf();
   std::string yaml = text.str();
   yaml = yaml.substr(0, yaml.find("solver:")) + solver_block;
-  return solve(load_scenario_text(yaml, name + ".yaml", registry(), {}));
+  return solve(load_scenario_text(yaml, name + ".yaml", registry(), with_study_sections({})));
 }
 
 double relative(double got, double want) {

@@ -1,6 +1,6 @@
 add_executable(chladni main.cpp commands.cpp backend_arguments.cpp drive_command.cpp
   sweep_command.cpp process_group.cpp)
-target_link_libraries(chladni PRIVATE chladni::framework chladni::builtin CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(chladni PRIVATE chladni::studies chladni::builtin CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(chladni PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 # `mpirun -np N chladni sweep` spreads the points over the processes (process_group.cpp).
 find_package(MPI COMPONENTS C)

@@ -1,5 +1,7 @@
 #include "commands.hpp"
 
+#include "process_group.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -13,6 +15,7 @@
 #include "chladni/resource_guard.hpp"
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_loader.hpp"
+#include "chladni/study_sections.hpp"
 
 namespace chladni::cli {
 void print_errors(const InputError& e) {
@@ -74,7 +77,7 @@ void print_completeness(const ModalResult& modal) {
 
 LoadOptions prepare_load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
   plugins.load_references(scenario_plugins(args.scenario), registry);
-  LoadOptions opts;
+  LoadOptions opts = with_study_sections();
   for (const auto& s : args.set) opts.set.push_back(parse_set_option(s));
   opts.backend = args.backend;
   opts.modes = args.modes;
@@ -91,6 +94,7 @@ int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args) 
     RunOptions opts;
     opts.out_dir = args.out.empty() ? "out/" + scenario.name : args.out;
     opts.figures = make_figure_maker({args.animate});
+    opts.launch_rank = launcher_rank();
     const RunOutcome out = run_scenario(scenario, registry, opts, std::cout);
     // Under mpirun, one process prints and writes; the others only say how they ended.
     if (!out.reports) return out.converged ? kOk : kNotConverged;
@@ -133,9 +137,10 @@ int check_command(Registry& registry, PluginLoader& plugins, const ScenarioArgs&
     const Scenario scenario = load(registry, plugins, args);
     const auto backend = registry.backend(scenario.solver.backend).factory();
     const auto memory = available_memory_bytes();
-    check_resources(scenario_size(scenario), *backend, scenario, memory);
+    const BackendInUse in_use{*backend, scenario.solver.backend, scenario.solver.request};
+    check_resources(scenario_size(scenario), in_use, scenario, memory);
     const Model model = build_model(scenario, registry, node_limit());
-    check_resources(model_size(model), *backend, scenario, memory);
+    check_resources(model_size(model), in_use, scenario, memory);
     const AssembledSystem system = assemble_scenario(scenario, model);
     const auto n = system.problem.unknowns();
     if (scenario.solver.request.modes > n)
@@ -234,7 +239,7 @@ int list_command(const Registry& registry, const PluginLoader& plugins, bool jso
   }
   fmt::print("\nBackends (solver.backend or --backend; options under solver.options):\n");
   for (const auto& b : registry.backends()) {
-    fmt::print("  {} [{}]{}\n    {}\n", b.name, b.origin, b.name == "eigen" ? " (default)" : "",
+    fmt::print("  {} [{}]{}\n    {}\n", b.name, b.origin, b.name == registry.default_backend_name() ? " (default)" : "",
                b.description);
     print_schema(b.schema);
   }

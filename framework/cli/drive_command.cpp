@@ -11,6 +11,7 @@
 #include "chladni/model.hpp"
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_loader.hpp"
+#include "chladni/study_sections.hpp"
 
 namespace chladni::cli {
 namespace {
@@ -51,7 +52,8 @@ std::pair<double, double> fractions(const std::string& text, const std::string& 
 
 // Command-line choices replace the matching part of the scenario's `drive:` section.
 DriveSpec merged(const Scenario& sc, const DriveArgs& a) {
-  DriveSpec d = sc.drive.value_or(DriveSpec{});
+  const DriveSpec* written = drive_section(sc);
+  DriveSpec d = written ? *written : DriveSpec{};
   if (a.at || a.node) d.at.reset(), d.node.clear(), d.over.reset();
   if (a.at) d.at = fractions(*a.at, "--at");
   if (a.node) d.node = *a.node;
@@ -110,7 +112,7 @@ int drive_command(Registry& registry, PluginLoader& plugins, const DriveArgs& ar
     const DriveWriters writers = make_drive_writers(sc, registry);
     const Model model = build_model(sc, registry);
     const AssembledSystem system = assemble(model);
-    const ModalResult modal = solve_system(system, sc, registry);
+    const ModalResult modal = solve_system(model, system, sc, registry);
     const DriveOutcome outcome = compute_drive(drive, model.nodes, system.problem, modal);
     const std::string dir = args.out.empty() ? "out/" + sc.name + "_drive" : args.out;
     write_drive_outputs({sc, model, system, modal, drive, outcome, &writers}, dir);

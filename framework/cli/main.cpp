@@ -7,6 +7,7 @@
 #include "backend_arguments.hpp"
 #include "chladni/plugin_loader.hpp"
 #include "chladni/registry.hpp"
+#include "register_builtin.hpp"
 #include "commands.hpp"
 #include "drive_command.hpp"
 #include "sweep_command.hpp"

@@ -23,6 +23,13 @@ int launcher_size() {
 
 }  // namespace
 
+int launcher_rank() {
+  // Open MPI, MPICH/Hydra and PMIx launchers export the rank before the program starts.
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+    if (const char* v = std::getenv(name)) return std::atoi(v);
+  return 0;
+}
+
 SweepProcesses::SweepProcesses() {
   if (launcher_size() <= 1) return;
 #ifdef CHLADNI_WITH_MPI

@@ -5,6 +5,9 @@
 
 namespace chladni::cli {
 
+/// The rank an MPI launcher gave this process (from its environment), 0 when not launched so.
+int launcher_rank();
+
 /// Starts MPI when launched by an MPI launcher with more than one process; finalises it when
 /// destroyed. Without MPI support such a launch is refused (std::runtime_error), since every
 /// process would compute every point.

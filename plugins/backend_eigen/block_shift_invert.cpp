@@ -118,7 +118,8 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
                                  const BlockSolveOptions& options) {
   const Eigen::Index n = problem.unknowns();
   const double sigma = request.shift ? *request.shift : automatic_shift(problem);
-  CholeskyShiftInvert op(problem.K, problem.M, options.method, options.ordering, options.cache);
+  CholeskyShiftInvert op(problem.K, problem.M, options.method, options.ordering, options.cache,
+                         request.threads);
   const auto factor_start = Clock::now();
   op.set_shift(sigma);
   const double factor_seconds = seconds_since(factor_start);
@@ -138,7 +139,7 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
   s.tolerance = request.tolerance;
   s.max_restarts = request.max_iterations;
   s.seed = request.seed;
-  s.threads = default_team_size();  // before the BLAS goes to one thread below
+  s.threads = default_team_size(request.threads);  // before the BLAS goes to one thread below
   Eigen::MatrixXd start = start_block(n, s.block, request);
   if (start.col(0).squaredNorm() == 0) return failed("the start vector is zero", sigma);
 

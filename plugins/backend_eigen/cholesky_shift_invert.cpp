@@ -131,8 +131,8 @@ struct CholeskyShiftInvert::Factors {
 
 CholeskyShiftInvert::CholeskyShiftInvert(const SparseMatrix& K, const SparseMatrix& M,
                                          FactorMethod method, FactorOrdering ordering,
-                                         SymbolicCache* cache)
-    : K_(K), M_(M), method_(method), ordering_(ordering), cache_(cache) {}
+                                         SymbolicCache* cache, int threads)
+    : K_(K), M_(M), method_(method), ordering_(ordering), cache_(cache), threads_(threads) {}
 
 CholeskyShiftInvert::~CholeskyShiftInvert() = default;
 
@@ -184,7 +184,7 @@ bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A) {
   if (f->info() == Eigen::Success) {
     if (const auto view = supernodal_view(f->factor())) {
       try {
-        factors_->fast = std::make_unique<SupernodalSolve>(*view, default_team_size());
+        factors_->fast = std::make_unique<SupernodalSolve>(*view, default_team_size(threads_));
       } catch (const std::system_error&) {  // no threads to be had: CHOLMOD's solve serves
         factors_->fast.reset();
       }

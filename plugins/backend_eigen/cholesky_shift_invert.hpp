@@ -35,7 +35,7 @@ class CholeskyShiftInvert {
   /// With a cache, a CHOLMOD analysis of the same pattern and ordering is reused, and this
   /// one's is kept for the next operator.
   CholeskyShiftInvert(const SparseMatrix& K, const SparseMatrix& M, FactorMethod method,
-                      FactorOrdering ordering, SymbolicCache* cache = nullptr);
+                      FactorOrdering ordering, SymbolicCache* cache = nullptr, int threads = 0);
   ~CholeskyShiftInvert();
   CholeskyShiftInvert(const CholeskyShiftInvert&) = delete;
   CholeskyShiftInvert& operator=(const CholeskyShiftInvert&) = delete;
@@ -70,6 +70,7 @@ class CholeskyShiftInvert {
   FactorMethod method_;
   FactorOrdering ordering_;
   SymbolicCache* cache_;
+  int threads_;  ///< SolverRequest::threads: 0 = the BLAS's count or the cores
   std::unique_ptr<Factors> factors_;
   std::optional<double> sigma_;
   bool ok_ = false;

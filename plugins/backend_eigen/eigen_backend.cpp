@@ -10,7 +10,7 @@
 #include <new>
 #include <string_view>
 
-#include "backend_dense/dense_backend.hpp"
+#include "chladni/dense_solve.hpp"
 #include "backend_eigen/block_shift_invert.hpp"
 #include "backend_eigen/cholesky_shift_invert.hpp"
 #include "backend_eigen/inertia.hpp"
@@ -135,7 +135,7 @@ SolverResult solve_lanczos_as_given(const GeneralizedProblem& problem, const Sol
   SolverResult r;
   r.shift = sigma;
 
-  CholeskyShiftInvert op(problem.K, problem.M, opt.method, opt.ordering, &cache);
+  CholeskyShiftInvert op(problem.K, problem.M, opt.method, opt.ordering, &cache, request.threads);
   const auto factor_start = Clock::now();
   op.set_shift(sigma);  // Spectra's constructor calls it again; the operator factors only once
   r.factorization_seconds = seconds_since(factor_start);
@@ -239,9 +239,12 @@ class EigenBackend : public SolverBackend {
     const double nnz_l = lattice_cholesky_nonzeros(size.unknowns);
     const double ncv = std::max(2.0 * (request.modes + 2) + 1, 20.0);
     const double bytes = 12 * nnz_l + 12 * size.nonzeros + 8 * ncv * size.unknowns;
-    return MemoryEstimate{bytes, fmt::format("Cholesky factor with nnz(L) ≈ {:.2g} and a Krylov "
-                                             "basis of {:.0f} vectors",
-                                             nnz_l, ncv)};
+    return MemoryEstimate{bytes,
+                          fmt::format("Cholesky factor with nnz(L) ≈ {:.2g} and a Krylov "
+                                      "basis of {:.0f} vectors",
+                                      nnz_l, ncv),
+                          "use a coarser lattice, or a backend that needs no factorization "
+                          "(`chladni list` shows each backend's methods)"};
   }
 
  private:
@@ -253,9 +256,19 @@ class EigenBackend : public SolverBackend {
 
 }  // namespace
 
+// CHOLMOD with AMD on the 5-point membrane gives c = 1.66 at 150², 2.15 at 600², 2.24 at 1000²
+// and 2.44 at 2000², so c = 2.5 bounds it from above up to a few million unknowns; nested
+// dissection (METIS, which CHOLMOD's automatic ordering also tries) stays below.
+double lattice_cholesky_nonzeros(double unknowns) {
+  constexpr double kFill = 2.5;
+  const double n = std::max(unknowns, 2.0);
+  return kFill * n * std::log2(n);
+}
+
 BackendEntry eigen_backend_entry() {
   BackendEntry e;
   e.name = "eigen";
+  e.is_default = true;
   e.description =
       "sparse shift-invert block Lanczos (or Spectra's) on a sparse Cholesky factorization "
       "(CHOLMOD)";

@@ -7,4 +7,8 @@ namespace chladni {
 
 BackendEntry eigen_backend_entry();
 
+/// nnz(L) of CHOLMOD's factor of a 2-D lattice problem: c·n·log2(n) with c = 2.5, for the
+/// memory estimate (docs/performance.md has the measured c).
+double lattice_cholesky_nonzeros(double unknowns);
+
 }  // namespace chladni

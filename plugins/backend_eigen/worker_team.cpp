@@ -6,8 +6,8 @@
 
 namespace chladni {
 
-int default_team_size() {
-  if (const int budget = kernel_thread_budget(); budget > 0) return budget;
+int default_team_size(int requested) {
+  if (requested > 0) return requested;
   const int blas = blas_thread_count();
   return blas > 0 ? blas : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }

@@ -11,10 +11,10 @@
 
 namespace chladni {
 
-/// The backend's threads: the framework's kernel thread budget when set (1 per worker in a
+/// The backend's threads: `requested` (SolverRequest::threads) when positive (1 per worker in a
 /// parallel sweep), else the BLAS's count (OPENBLAS_NUM_THREADS when the user sets it), else the
 /// cores.
-int default_team_size();
+int default_team_size(int requested);
 
 class WorkerTeam {
  public:

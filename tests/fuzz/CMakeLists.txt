@@ -1,6 +1,6 @@
 # The libFuzzer target (CHLADNI_FUZZ=ON, clang only); tests/fuzz/run.sh builds and runs it.
 add_executable(fuzz_scenario_loader fuzz_scenario_loader.cpp)
-target_link_libraries(fuzz_scenario_loader PRIVATE chladni::framework chladni::builtin)
+target_link_libraries(fuzz_scenario_loader PRIVATE chladni::studies chladni::builtin)
 target_link_options(fuzz_scenario_loader PRIVATE -fsanitize=fuzzer)
 
 # Every saved crash input replays as a test of the fuzz build (the plain suite replays them too,

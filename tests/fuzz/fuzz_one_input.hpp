@@ -10,6 +10,8 @@
 #include "chladni/registry.hpp"
 #include "chladni/resource_guard.hpp"
 #include "chladni/scenario_loader.hpp"
+#include "chladni/study_sections.hpp"
+#include "register_builtin.hpp"
 
 namespace chladni::fuzz {
 
@@ -29,7 +31,7 @@ inline const Registry& fuzz_registry() {
 inline void fuzz_one_input(const std::string& text) {
   const Registry& registry = fuzz_registry();
   try {
-    const Scenario scenario = load_scenario_text(text, "fuzz.yaml", registry);
+    const Scenario scenario = load_scenario_text(text, "fuzz.yaml", registry, with_study_sections());
     if (scenario_size(scenario).nodes > static_cast<double>(kMaxFuzzNodes)) return;
     const Model model = build_model(scenario, registry, kMaxFuzzNodes);
     assemble_scenario(scenario, model);

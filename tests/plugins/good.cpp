@@ -6,7 +6,6 @@
 
 #include "chladni/plugin_api.hpp"
 #include "chladni/registry.hpp"
-#include "chladni/run_pipeline.hpp"
 
 namespace {
 
@@ -48,10 +47,10 @@ class EigenvalueList final : public OutputWriter {
  public:
   explicit EigenvalueList(const ParamSet& p)
       : file_(p.string("file")), count_(p.integer("count")) {}
-  std::vector<std::string> write(const RunData& run, const std::string& dir) const override {
+  std::vector<std::string> write(const WriterRun& run, const std::string& dir) const override {
     std::ofstream out(dir + "/" + file_);
-    for (long long k = 0; k < count_ && k < static_cast<long long>(run.modal.modes.size()); ++k)
-      out << run.modal.modes[static_cast<std::size_t>(k)].eigenvalue << "\n";
+    for (long long k = 0; k < count_ && k < static_cast<long long>(run.modes.size()); ++k)
+      out << run.modes[static_cast<std::size_t>(k)].eigenvalue << "\n";
     if (!out) throw std::runtime_error("cannot write " + file_);
     return {file_};
   }

@@ -1,0 +1,55 @@
+#pragma once
+// A built model: the node model, the component instances and the fixed nodes of a scenario.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "chladni/component.hpp"
+#include "chladni/node_model.hpp"
+#include "chladni/registry.hpp"
+
+namespace chladni {
+
+/// A structured lattice node source (`nodes: {sheet: {type: lattice, nx: 150, ny: 150}}`).
+struct LatticeSpec {
+  std::string name;
+  long long nx = 0, ny = 0;
+  double spacing = 1, x0 = 0, y0 = 0;
+  SourceMark mark;
+  std::string key_path;
+};
+
+/// One entry of `components:`, with parameters validated against the component's schema.
+struct ComponentSpec {
+  std::string type;
+  std::string name;
+  ParamSet params;
+  SourceMark mark;
+  std::string key_path;
+};
+
+/// What a model is made of, as read and checked from a scenario (the scenario layer fills it):
+/// the only part of a scenario that model building, assembly and the memory guard see.
+struct ModelSpec {
+  std::string file;  ///< the scenario's path as given, for messages
+  std::vector<LatticeSpec> lattices;
+  std::vector<ComponentSpec> components;
+  std::vector<NodeSelection> fixed;
+};
+
+struct Model {
+  NodeModel nodes;
+  std::vector<std::unique_ptr<Component>> components;
+  /// The scenario entry of each component (type, name, parameters and where they were written),
+  /// so that problems found in the assembled matrices point at the component behind them.
+  std::vector<ComponentSpec> specs;
+  std::vector<NodeId> fixed;
+};
+
+/// Creates lattices, instantiates components, lets them declare their nodes, and checks every
+/// node selection. Throws InputError with every problem found.
+/// No node group may take the model past `max_nodes` (see resource_guard.hpp's node_limit()).
+Model build_model(const ModelSpec& spec, const Registry& registry,
+                  std::size_t max_nodes = static_cast<std::size_t>(-1));
+
+}  // namespace chladni

@@ -1,0 +1,59 @@
+#pragma once
+// The binary interface between chladni and a plugin: one versioned C entry point.
+//
+// A plugin is a shared library that defines
+//
+//   extern "C" const chladni_plugin_info* chladni_plugin_entry(void);
+//
+// (write it with CHLADNI_PLUGIN_ENTRY). As in LLVM's pass plugins, the host reads only
+// `api_version` before anything else: a plugin built against other headers is refused with a
+// message naming both versions, and its registration function is never called.
+#include <cstdint>
+
+namespace chladni {
+class Registry;
+}
+
+/// The plugin API this chladni implements. Raise it whenever a header a plugin includes changes
+/// in a way that breaks binary compatibility (a class layout, a virtual function, an entry
+/// struct of the registry), so old plugins are refused instead of crashing.
+///   1: the first release.
+///   2: SolverRequest::start_basis, SolverResult::reused, BackendEntry::thread_safe and
+///      ::distributed (sweeps), Registry's output writers.
+///   3: SolverBackend::count_below (the completeness check), SolverResult::method.
+///   4: the layer split: plugins link chladni::core only; OutputWriter::write takes a WriterRun;
+///      SolverRequest::threads; BackendEntry::is_default; GeneralizedProblem without mirrors.
+#define CHLADNI_PLUGIN_API_VERSION 4
+
+/// The name of the entry point the host looks up with dlsym().
+#define CHLADNI_PLUGIN_ENTRY_SYMBOL "chladni_plugin_entry"
+
+/// Marks the entry point as exported even when the plugin hides its other symbols
+/// (chladni_add_plugin builds with -fvisibility=hidden).
+#define CHLADNI_PLUGIN_EXPORT __attribute__((visibility("default")))
+
+/// What a plugin tells the host about itself. `api_version` stays the first member in every
+/// version of this struct, so the host can always read it.
+struct chladni_plugin_info {
+  std::uint32_t
+      api_version;      ///< CHLADNI_PLUGIN_API_VERSION of the headers the plugin was built with
+  const char* name;     ///< the plugin's name, for messages and `chladni list`
+  const char* version;  ///< the plugin's own version
+  /// Adds the plugin's components and backends. It is called with an empty scratch registry;
+  /// the host merges the entries only when the call returns normally and adds something, and
+  /// sets each entry's origin to the plugin's file.
+  void (*register_fn)(chladni::Registry& registry);
+};
+
+/// The signature of the entry point.
+using chladni_plugin_entry_fn = const chladni_plugin_info* (*)();
+
+/// Defines the entry point of a plugin in one line:
+///   CHLADNI_PLUGIN_ENTRY("kirchhoff_plate", "1.0", register_plate)
+/// where `void register_plate(chladni::Registry&)` adds the plugin's entries.
+#define CHLADNI_PLUGIN_ENTRY(plugin_name, plugin_version, register_function)                       \
+  extern "C" CHLADNI_PLUGIN_EXPORT const chladni_plugin_info* chladni_plugin_entry(void) {         \
+    static const chladni_plugin_info info{CHLADNI_PLUGIN_API_VERSION, plugin_name, plugin_version, \
+                                          register_function};                                      \
+    return &info;                                                                                  \
+  }

@@ -1,0 +1,91 @@
+#pragma once
+// The registry: a plain object (not a singleton) that maps names to components and solver
+// backends. Built-ins are added by register_builtin(); plugins add to the same object.
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "chladni/component.hpp"
+#include "chladni/output_writer.hpp"
+#include "chladni/parameter.hpp"
+#include "chladni/solver_backend.hpp"
+
+namespace chladni {
+
+/// A component as the registry knows it: what `chladni list` shows and how to create one.
+struct ComponentEntry {
+  std::string name;         ///< the `type:` a scenario writes
+  std::string description;  ///< one line for `chladni list`
+  ParamSchema schema;       ///< the parameters the loader checks before the factory runs
+  ComponentFactory factory;  ///< creates one instance from validated parameters
+  std::string origin = "built-in";  ///< "built-in" or the plugin file it came from
+};
+
+/// Creates a solver backend for one run.
+using BackendFactory = std::function<std::unique_ptr<SolverBackend>()>;
+
+/// A solver backend as the registry knows it.
+struct BackendEntry {
+  std::string name;         ///< the `solver.backend` a scenario writes
+  std::string description;  ///< one line for `chladni list`
+  ParamSchema schema;       ///< the backend's options (solver.options)
+  BackendFactory factory;   ///< creates one backend per run
+  std::string origin = "built-in";  ///< "built-in" or the plugin file it came from
+  /// Whether several instances may solve at once in threads of one process (a sweep's workers);
+  /// false for a library with global state (PETSc), which then runs one point at a time.
+  bool thread_safe = true;
+  /// Whether it spreads each solve over the processes of an MPI launch (owned_rows).
+  bool distributed = false;
+  /// The backend a scenario without `solver.backend` uses. The first entry added with this flag
+  /// is the default; with none, the first backend added.
+  bool is_default = false;
+};
+
+/// Thrown for an unknown or duplicate name; the message lists the valid names.
+class RegistryError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Components, backends and output writers by name. One object, filled by register_builtin() and by plugins.
+class Registry {
+ public:
+  void add_component(ComponentEntry entry);  ///< throws RegistryError on a duplicate name
+  void add_backend(BackendEntry entry);      ///< throws RegistryError on a duplicate name
+  void add_writer(WriterEntry entry);        ///< throws RegistryError on a duplicate name
+  /// Adds every entry of `other`, or none: a name that is already taken throws RegistryError
+  /// before anything is added, so a failing plugin leaves this registry as it was.
+  void merge(Registry other);
+  /// Entries added from now on get this origin, whatever they say. The plugin loader sets it to
+  /// the plugin's file on the scratch registry a plugin fills, so `chladni list` and duplicate
+  /// errors name the file, and a plugin cannot pass itself off as built-in.
+  void set_origin(std::string origin) { origin_ = std::move(origin); }
+
+  const ComponentEntry* find_component(std::string_view name) const;  ///< nullptr if unknown
+  const BackendEntry* find_backend(std::string_view name) const;        ///< nullptr if unknown
+  const WriterEntry* find_writer(std::string_view name) const;          ///< nullptr if unknown
+  /// Throw RegistryError with the valid names and a did-you-mean.
+  const ComponentEntry& component(std::string_view name) const;
+  const BackendEntry& backend(std::string_view name) const;
+  const WriterEntry& writer(std::string_view name) const;
+
+  /// Entries in the order they were added.
+  const std::vector<ComponentEntry>& components() const { return components_; }
+  const std::vector<BackendEntry>& backends() const { return backends_; }
+  const std::vector<WriterEntry>& writers() const { return writers_; }
+  std::vector<std::string> component_names() const;  ///< in the order added
+  std::vector<std::string> backend_names() const;    ///< in the order added
+  /// The default backend's name (BackendEntry::is_default); empty when there is no backend.
+  std::string default_backend_name() const;
+  std::vector<std::string> writer_names() const;     ///< in the order added
+
+ private:
+  std::vector<ComponentEntry> components_;
+  std::vector<BackendEntry> backends_;
+  std::vector<WriterEntry> writers_;
+  std::string origin_;  ///< empty: entries keep their own origin
+};
+
+}  // namespace chladni

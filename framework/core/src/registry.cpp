@@ -1,0 +1,97 @@
+#include "chladni/registry.hpp"
+
+#include <fmt/format.h>
+
+#include "chladni/suggest.hpp"
+
+namespace chladni {
+namespace {
+
+template <class Entry>
+const Entry* find_entry(const std::vector<Entry>& entries, std::string_view name) {
+  for (const auto& e : entries)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+template <class Entry>
+std::vector<std::string> entry_names(const std::vector<Entry>& entries) {
+  std::vector<std::string> names;
+  for (const auto& e : entries) names.push_back(e.name);
+  return names;
+}
+
+template <class Entry>
+void check_new(const std::vector<Entry>& entries, const Entry& entry, std::string_view what) {
+  if (entry.name.empty()) throw RegistryError(fmt::format("a {} needs a name", what));
+  if (const Entry* old = find_entry(entries, entry.name))
+    throw RegistryError(fmt::format("duplicate {} name '{}' (from {}; already registered by {})",
+                                    what, entry.name, entry.origin, old->origin));
+}
+
+template <class Entry>
+void add_entry(std::vector<Entry>& entries, Entry entry, std::string_view what,
+               const std::string& origin) {
+  if (!origin.empty()) entry.origin = origin;
+  check_new(entries, entry, what);
+  entries.push_back(std::move(entry));
+}
+
+}  // namespace
+
+void Registry::add_component(ComponentEntry entry) {
+  add_entry(components_, std::move(entry), "component", origin_);
+}
+void Registry::add_backend(BackendEntry entry) {
+  add_entry(backends_, std::move(entry), "backend", origin_);
+}
+
+void Registry::add_writer(WriterEntry entry) {
+  add_entry(writers_, std::move(entry), "output writer", origin_);
+}
+
+void Registry::merge(Registry other) {
+  // Check everything first: all or nothing.
+  for (const auto& e : other.components_) check_new(components_, e, "component");
+  for (const auto& e : other.backends_) check_new(backends_, e, "backend");
+  for (const auto& e : other.writers_) check_new(writers_, e, "output writer");
+  for (auto& e : other.components_) components_.push_back(std::move(e));
+  for (auto& e : other.backends_) backends_.push_back(std::move(e));
+  for (auto& e : other.writers_) writers_.push_back(std::move(e));
+}
+
+const WriterEntry* Registry::find_writer(std::string_view name) const {
+  return find_entry(writers_, name);
+}
+const WriterEntry& Registry::writer(std::string_view name) const {
+  if (const auto* e = find_writer(name)) return *e;
+  throw RegistryError(unknown_name_message("output writer", name, writer_names()));
+}
+std::vector<std::string> Registry::writer_names() const { return entry_names(writers_); }
+
+const ComponentEntry* Registry::find_component(std::string_view name) const {
+  return find_entry(components_, name);
+}
+const BackendEntry* Registry::find_backend(std::string_view name) const {
+  return find_entry(backends_, name);
+}
+
+const ComponentEntry& Registry::component(std::string_view name) const {
+  if (const auto* e = find_component(name)) return *e;
+  throw RegistryError(unknown_name_message("component", name, component_names()));
+}
+const BackendEntry& Registry::backend(std::string_view name) const {
+  if (const auto* e = find_backend(name)) return *e;
+  throw RegistryError(unknown_name_message("backend", name, backend_names()));
+}
+
+std::vector<std::string> Registry::component_names() const { return entry_names(components_); }
+std::vector<std::string> Registry::backend_names() const { return entry_names(backends_); }
+
+std::string Registry::default_backend_name() const {
+  for (const auto& b : backends_)
+    if (b.is_default) return b.name;
+  return backends_.empty() ? std::string() : backends_.front().name;
+}
+
+}  // namespace chladni

@@ -1,0 +1,73 @@
+#pragma once
+// A scenario as loaded and validated from YAML: everything needed to build and solve a model.
+#include <any>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "chladni/model.hpp"
+#include "chladni/node_selection.hpp"
+#include "chladni/output_writer.hpp"
+#include "chladni/parameter.hpp"
+#include "chladni/plugin_loader.hpp"
+#include "chladni/solver_backend.hpp"
+
+namespace chladni {
+
+/// A named scenario parameter (`parameters: {Fs: 1}`), possibly overridden by `--set`.
+struct NamedParameter {
+  std::string name;
+  double value = 0;
+  std::string written;  ///< as written in the file (a number or a $-expression)
+  bool overridden = false;
+  SourceMark mark;
+};
+
+struct SolverSpec {
+  std::string backend;  ///< empty: the registry's default backend
+  SolverRequest request;
+  double cluster_tolerance = 1e-8;  ///< relative gap below which eigenvalues form one cluster
+  /// A zero (rigid-body) mode is within rounding of 0 and below this times the first nonzero
+  /// eigenvalue, and the inertia of K − τM confirms it (completeness.hpp).
+  double zero_tolerance = 1e-6;
+  /// "inertia": prove by Sylvester's law that no mode below the last reported one was missed
+  /// (completeness.hpp); "auto": the same up to kAutoInertiaUnknowns; "none": skip the proof (the
+  /// result is marked not verified).
+  std::string verify = "auto";
+  /// "canonical": rotate each cluster of repeated eigenvalues to the solver-independent basis of
+  /// canonical_basis.hpp; "solver": keep the basis the backend returned.
+  std::string basis = "canonical";
+};
+
+struct OutputSpec {
+  std::string figures = "chladni";  ///< none | chladni | all
+  int figure_size = 640;
+  bool vtk = true;
+  bool mode_csv = true;
+  std::vector<WriterSpec> writers;  ///< `writers:`, registered output writers to run as well
+};
+
+/// A scenario: the model (ModelSpec: node sources, components, fixed nodes, in core), how to
+/// solve it, what to write, and the sections that studies registered with the reader.
+struct Scenario : ModelSpec {
+  std::string name;          ///< `name:` or the file's stem
+  std::string description;
+  std::string content_hash;  ///< FNV-1a 64 of the file's bytes, hex
+  std::vector<PluginReference> plugins;  ///< `plugins:`, loaded before the rest was read
+  std::vector<NamedParameter> parameters;
+  SolverSpec solver;
+  OutputSpec output;
+  /// Sections owned by studies (`sweep:`, `drive:`), keyed by their top-level key, as each
+  /// study's registered reader returned them (scenario_sections.hpp); absent when not written.
+  std::map<std::string, std::any> sections;
+
+  /// The section `key` as type T, or nullptr when the scenario has none.
+  template <class T>
+  const T* section(const std::string& key) const {
+    const auto it = sections.find(key);
+    return it == sections.end() ? nullptr : std::any_cast<T>(&it->second);
+  }
+};
+
+}  // namespace chladni

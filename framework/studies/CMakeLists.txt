@@ -1,0 +1,25 @@
+# What a user runs: one run (run/), a parameter sweep (sweep/) and the driven response (drive/).
+# Each study registers the scenario section it owns (study_sections.cpp).
+add_library(chladni_studies STATIC
+  src/study_sections.cpp
+  src/run/run_pipeline.cpp
+  src/sweep/sweep_section.cpp
+  src/sweep/sweep_spec.cpp
+  src/sweep/sweep_plan.cpp
+  src/sweep/sweep_runner.cpp
+  src/sweep/sweep_tracks.cpp
+  src/sweep/sweep_outputs.cpp
+  src/sweep/sweep_figures.cpp
+  src/drive/drive_section.cpp
+  src/drive/harmonic_damping.cpp
+  src/drive/modal_response.cpp
+  src/drive/direct_response.cpp
+  src/drive/response_fields.cpp
+  src/drive/drive_load.cpp
+  src/drive/drive_run.cpp
+  src/drive/drive_outputs.cpp)
+add_library(chladni::studies ALIAS chladni_studies)
+target_include_directories(chladni_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(chladni_studies PUBLIC chladni::render
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)

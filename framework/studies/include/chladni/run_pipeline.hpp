@@ -1,0 +1,69 @@
+#pragma once
+// One run: build the model, assemble, solve, analyse, write results into one directory.
+#include <functional>
+#include <map>
+#include <vector>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "chladni/assembler.hpp"
+#include "chladni/modal_analysis.hpp"
+#include "chladni/model.hpp"
+#include "chladni/registry.hpp"
+#include "chladni/run_data.hpp"
+#include "chladni/scenario.hpp"
+
+namespace chladni {
+
+struct PhaseTimes {
+  double build = 0, assembly = 0, factorization = 0, iteration = 0, output = 0, figures = 0,
+         total = 0;
+};
+
+
+struct RunOptions {
+  std::string out_dir;      ///< empty: solve only, write nothing
+  FigureMaker figures;      ///< optional; called when scenario.output.figures != "none"
+  /// Writes more files into the result directory before it is committed (a sweep's mode
+  /// vectors); optional.
+  FigureMaker extra_outputs;
+  /// A backend kept from an earlier run (a sweep's worker), so it can reuse what does not change
+  /// between runs; nullptr: a new one from the registry.
+  SolverBackend* backend = nullptr;
+  /// This process's rank when an MPI launcher started several (the CLI reads it from the
+  /// launcher's environment): a backend that is not distributed leaves the solve to rank 0. A
+  /// sweep, which spreads its points over the processes, keeps 0: each solves its own points.
+  int launch_rank = 0;
+};
+
+struct RunOutcome {
+  ModalResult modal;
+  long long unknowns = 0, nodes = 0, nonzeros = 0;
+  PhaseTimes times;
+  bool converged = false;
+  /// False on the processes of an MPI launch (mpirun -np N) other than the one that prints and
+  /// writes the results: they took part in a distributed solve, or left a serial backend to rank 0.
+  bool reports = true;
+  /// Whether the result directory was written (never after a failed solve).
+  bool written = false;
+  /// Where each registry entry the run used came from ("built-in" or a plugin file), keyed
+  /// "component <type>", "backend <name>", "writer <type>"; recorded in summary.json.
+  std::map<std::string, std::string> origins;
+  /// Files each output writer of `output.writers` wrote, in the order of that list.
+  std::vector<std::pair<std::string, std::vector<std::string>>> writer_files;
+};
+
+/// Throws InputError for input problems found on the way (e.g. more modes than unknowns).
+RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
+                        const RunOptions& options, std::ostream& log);
+
+/// Solves an already assembled system with the scenario's backend and request.
+ModalResult solve_system(const Model& model, const AssembledSystem& system,
+                         const Scenario& scenario, const Registry& registry);
+/// The same with a backend already created (asked for its rows before assembly).
+ModalResult solve_system(const Model& model, const AssembledSystem& system,
+                         const Scenario& scenario, SolverBackend& backend);
+
+
+}  // namespace chladni

@@ -1,0 +1,293 @@
+#include "chladni/run_pipeline.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "chladni/completeness.hpp"
+#include "chladni/lattice_mirrors.hpp"
+#include "chladni/finite_check.hpp"
+#include "chladni/output_directory.hpp"
+#include "chladni/resource_guard.hpp"
+#include "chladni/result_writers.hpp"
+
+namespace chladni {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+std::string status_name(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::Converged:
+      return "converged";
+    case SolveStatus::NotConverged:
+      return "not_converged";
+    case SolveStatus::Failed:
+      return "failed";
+  }
+  return "?";
+}
+
+nlohmann::json writers_json(const RunOutcome& out) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& [type, files] : out.writer_files)
+    list.push_back(
+        {{"type", type}, {"origin", out.origins.at("writer " + type)}, {"files", files}});
+  return list;
+}
+
+// A bound that could not be computed (a distributed solve) is null, not a made-up number.
+nlohmann::json bound_json(double bound) {
+  return bound < 0 ? nlohmann::json() : nlohmann::json(bound);
+}
+
+nlohmann::json completeness_json(const CompletenessReport& c) {
+  auto count = [](long long n) { return n < 0 ? nlohmann::json() : nlohmann::json(n); };
+  return {{"method", c.method},
+          {"shift", c.method == "none" ? nlohmann::json() : nlohmann::json(c.shift)},
+          {"count_below_shift", count(c.count_below_shift)},
+          {"reported_below_shift", count(c.reported_below_shift)},
+          {"status", c.status},
+          {"solves", c.solves},
+          {"counter", c.counter},
+          {"seconds", c.seconds},
+          {"note", c.note}};
+}
+
+nlohmann::json zero_modes_json(const ModalResult& m) {
+  return {{"count", m.zero_modes},
+          {"decided_by", m.zero_decision.by_inertia ? "inertia" : "eigenvalues"},
+          {"shift",
+           m.zero_decision.by_inertia ? nlohmann::json(m.zero_decision.shift) : nlohmann::json()}};
+}
+
+nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
+  using nlohmann::json;
+  json params = json::object(), overridden = json::array();
+  for (const auto& p : sc.parameters) {
+    params[p.name] = p.value;
+    if (p.overridden) overridden.push_back(p.name);
+  }
+  json options = json::object();
+  for (const auto& [k, v] : sc.solver.request.options.as_strings()) options[k] = v;
+  const ModalResult& m = out.modal;
+  double max_res = 0;
+  json modes = json::array();
+  for (std::size_t k = 0; k < m.modes.size(); ++k) {
+    const ModeInfo& i = m.modes[k];
+    max_res = std::max(max_res, i.residual);
+    modes.push_back({{"mode", k + 1},
+                     {"eigenvalue", i.eigenvalue},
+                     {"frequency_hz", i.frequency_hz},
+                     {"cluster", i.cluster},
+                     {"multiplicity", i.multiplicity},
+                     {"residual", i.residual},
+                     {"eigenvalue_error_bound", bound_json(i.eigenvalue_error_bound)},
+                     {"angle_bound", bound_json(i.angle_bound)},
+                     {"zero_mode", i.zero_mode},
+                     {"symmetry", i.symmetry}});
+  }
+  const auto& t = out.times;
+  return json{{"chladni_version", CHLADNI_VERSION},
+              {"scenario",
+               {{"file", sc.file},
+                {"name", sc.name},
+                {"description", sc.description},
+                {"content_hash", sc.content_hash}}},
+              {"parameters", params},
+              {"overridden_parameters", overridden},
+              {"backend", sc.solver.backend},
+              {"backend_options", options},
+              {"unknowns", out.unknowns},
+              {"nodes", out.nodes},
+              {"stiffness_nonzeros", out.nonzeros},
+              {"modes_requested", sc.solver.request.modes},
+              {"times_seconds",
+               {{"build", t.build},
+                {"assembly", t.assembly},
+                {"factorization", t.factorization},
+                {"iteration", t.iteration},
+                {"output", t.output},
+                {"figures", t.figures},
+                {"completeness", m.completeness.seconds},
+                {"total", t.total}}},
+              {"convergence",
+               {{"status", status_name(m.solver.status)},
+                {"converged", m.solver.converged},
+                {"iterations", m.solver.iterations},
+                {"operations", m.solver.operations},
+                {"shift", m.solver.shift},
+                {"max_residual", max_res},
+                {"reused", m.solver.reused},
+                {"method", m.solver.method},
+                {"message", m.solver.message}}},
+              {"completeness", completeness_json(m.completeness)},
+              {"basis",
+               {{"requested", sc.solver.basis},
+                {"used", m.basis},
+                {"note", m.basis_note},
+                {"symmetries", m.symmetries}}},
+              {"origins", out.origins},
+              {"writers", writers_json(out)},
+              {"zero_modes", m.zero_modes},
+              {"zero_mode_decision", zero_modes_json(m)},
+              {"last_cluster_may_continue", m.cluster_cut},
+              {"modes", modes}};
+}
+
+using Writers = std::vector<std::pair<std::string, std::unique_ptr<OutputWriter>>>;
+
+// The scenario's output writers, created before the solve so that a writer that cannot be made
+// fails the run before it costs anything.
+Writers make_writers(const Scenario& scenario, const Registry& registry) {
+  Writers writers;
+  for (const WriterSpec& w : scenario.output.writers)
+    writers.emplace_back(w.type, registry.writer(w.type).factory(w.params));
+  return writers;
+}
+
+std::map<std::string, std::string> origins(const Scenario& sc, const Registry& registry) {
+  std::map<std::string, std::string> o;
+  for (const auto& c : sc.components) o["component " + c.type] = registry.component(c.type).origin;
+  o["backend " + sc.solver.backend] = registry.backend(sc.solver.backend).origin;
+  for (const auto& w : sc.output.writers) o["writer " + w.type] = registry.writer(w.type).origin;
+  return o;
+}
+
+void write_results(const RunData& data, const RunOptions& opts, const Writers& writers,
+                   RunOutcome& out) {
+  OutputDirectory dir(opts.out_dir);
+  const std::string d = dir.staging().string();
+  const auto t0 = Clock::now();
+  write_eigenvalues_csv(out.modal, d + "/eigenvalues.csv");
+  if (data.scenario.output.vtk)
+    write_modes_vtu(data.model.nodes, data.system.problem, out.modal, d + "/modes.vtu");
+  if (data.scenario.output.mode_csv) {
+    std::filesystem::create_directory(d + "/modes");
+    write_mode_csvs(data.model.nodes, data.system.problem, out.modal, d + "/modes");
+  }
+  out.times.output = since(t0);
+  const auto t1 = Clock::now();
+  if (opts.figures && data.scenario.output.figures != "none") opts.figures(data, d);
+  out.times.figures = since(t1);
+  if (opts.extra_outputs) opts.extra_outputs(data, d);
+  for (const auto& [type, writer] : writers)
+    out.writer_files.emplace_back(type, writer->write(writer_view(data), d));
+  out.times.total += out.times.output + out.times.figures;
+  std::ofstream summary(d + "/summary.json");
+  summary << summary_json(data.scenario, out).dump(2) << "\n";
+  summary.close();
+  if (!summary) throw std::runtime_error(fmt::format("cannot write '{}/summary.json'", d));
+  dir.commit();
+}
+
+std::string unverified_note(const std::string& verify, Eigen::Index unknowns) {
+  if (verify == "none") return "solver.verify: none";
+  return fmt::format(
+      "solver.verify: auto counts by inertia up to {} unknowns, and this problem has {} (the "
+      "simplicial LDLᵀ of 10⁶ unknowns costs about as much as the solve again); set "
+      "solver.verify: inertia "
+      "to count anyway",
+      kAutoInertiaUnknowns, unknowns);
+}
+
+}  // namespace
+
+ModalResult solve_system(const Model& model, const AssembledSystem& system,
+                         const Scenario& scenario, const Registry& registry) {
+  auto backend = registry.backend(scenario.solver.backend).factory();
+  return solve_system(model, system, scenario, *backend);
+}
+
+ModalResult solve_system(const Model& model, const AssembledSystem& system,
+                         const Scenario& scenario, SolverBackend& backend) {
+  const auto& problem = system.problem;
+  const auto n = problem.unknowns();
+  SolverRequest request = scenario.solver.request;
+  if (request.modes > n)
+    throw InputError(
+        SourceMark{scenario.file, 0, 0}, "solver.modes",
+        fmt::format("{} modes asked, but the problem has only {} unknowns", request.modes, n));
+  const int wanted = request.modes;
+  // Two extra modes tell whether the last reported cluster of repeated eigenvalues is complete.
+  request.modes = static_cast<int>(std::min<Eigen::Index>(wanted + 2, n));
+  const SolverSpec& spec = scenario.solver;
+  const CheckSettings settings{spec.cluster_tolerance, spec.zero_tolerance};
+  const bool verify =
+      spec.verify == "inertia" || (spec.verify == "auto" && n <= kAutoInertiaUnknowns);
+  CompletenessReport report;
+  SolverResult solved = verify ? solve_verified(problem, request, wanted, backend, settings, report)
+                               : backend.solve(problem, request);
+  if (!verify) report.note = unverified_note(spec.verify, n);
+  reject_non_finite(solved);
+  const double k_norm = solved.k_one_norm.value_or(one_norm(problem.K));
+  const ZeroModes zeros =
+      decide_zero_modes(problem, solved.eigenvalues, k_norm, zero_level(problem, solved),
+                        verify ? &backend : nullptr, request, settings);
+  // Mirrors are judged on the whole pencil; a process holding some rows cannot tell.
+  const std::vector<DofMirror> mirrors =
+      system.owned_rows ? std::vector<DofMirror>{} : lattice_mirrors(model.nodes, problem);
+  ModalResult modal = analyse_modes(problem, std::move(solved), spec, wanted, zeros, mirrors);
+  modal.completeness = std::move(report);
+  return modal;
+}
+
+RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
+                        const RunOptions& options, std::ostream& log) {
+  RunOutcome out;
+  const auto start = Clock::now();
+  std::unique_ptr<SolverBackend> own_backend;
+  SolverBackend* backend = options.backend;
+  if (!backend) backend = (own_backend = registry.backend(scenario.solver.backend).factory()).get();
+  const auto memory = available_memory_bytes();
+  const BackendInUse in_use{*backend, scenario.solver.backend, scenario.solver.request};
+  check_resources(scenario_size(scenario), in_use, scenario, memory);
+  out.origins = origins(scenario, registry);
+  const Writers writers = make_writers(scenario, registry);
+  Model model = build_model(scenario, registry, node_limit());
+  check_resources(model_size(model), in_use, scenario, memory);
+  out.times.build = since(start);
+  const auto t_asm = Clock::now();
+  AssembledSystem system = assemble_scenario(
+      scenario, model, [&](long long unknowns) { return backend->owned_rows(unknowns); });
+  out.times.assembly = since(t_asm);
+  out.unknowns = system.problem.unknowns();
+  out.nodes = static_cast<long long>(model.nodes.size());
+  out.nonzeros = system.problem.K.nonZeros();
+  if (!system.owned_rows && options.launch_rank > 0) {
+    // Every process of `mpirun -np N` runs this; a serial backend would solve N times and race
+    // to write one directory, so only rank 0 does the work.
+    fmt::print(log, "{}: backend '{}' is not distributed; rank {} leaves the solve to rank 0\n",
+               scenario.name, scenario.solver.backend, options.launch_rank);
+    out.reports = false;
+    out.converged = true;
+    return out;
+  }
+  fmt::print(log, "{}: {} nodes, {} unknowns, {} fixed, K has {} nonzeros{}\n", scenario.name,
+             out.nodes, out.unknowns, system.fixed_nodes, out.nonzeros,
+             system.owned_rows ? fmt::format(" in rows [{}, {}) assembled here",
+                                             system.owned_rows->first, system.owned_rows->second)
+                               : "");
+  out.modal = solve_system(model, system, scenario, *backend);
+  out.times.factorization = out.modal.solver.factorization_seconds;
+  out.times.iteration = out.modal.solver.iteration_seconds;
+  out.converged = out.modal.solver.status == SolveStatus::Converged;
+  out.reports = out.modal.solver.write_outputs;
+  out.times.total = since(start);
+  // A failed solve has nothing worth keeping; a non-converged one is written, marked as such.
+  out.written =
+      !options.out_dir.empty() && out.reports && out.modal.solver.status != SolveStatus::Failed;
+  if (out.written)
+    write_results(RunData{scenario, model, system, out.modal}, options, writers, out);
+  return out;
+}
+
+}  // namespace chladni

@@ -1,0 +1,113 @@
+#include "chladni/sweep_plan.hpp"
+
+#include "chladni/content_hash.hpp"
+#include "chladni/study_sections.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+
+namespace chladni {
+namespace {
+
+/// Diagnostics from many points are mostly the same mistake; show this many points in full.
+constexpr std::size_t kPointsReported = 5;
+
+// Everything a point's result depends on; the output settings too, since they decide which
+// files the point directory holds.
+std::string point_key(const Scenario& sc, const std::string& model_hash) {
+  std::string text = fmt::format("chladni {}\n{}\n", CHLADNI_VERSION, model_hash);
+  for (const auto& p : sc.parameters) text += fmt::format("{}={}\n", p.name, exact_text(p.value));
+  const auto& s = sc.solver;
+  text += fmt::format("{} {} {} {} {} {} {}\n", s.backend, s.request.modes,
+                      exact_text(s.request.tolerance), s.request.max_iterations, s.request.seed,
+                      s.basis, s.request.start_vector);
+  for (const auto& [k, v] : s.request.options.as_strings()) text += fmt::format("{}={}\n", k, v);
+  text += fmt::format("{} {} {} {}\n", sc.output.figures, sc.output.figure_size, sc.output.vtk,
+                      sc.output.mode_csv);
+  return fnv1a_hex(text);
+}
+
+// The scenario file without its `sweep:` section and comments, so that extending a sweep or
+// editing a comment does not make the points already computed stale.
+std::string model_hash(const std::string& file) {
+  YAML::Node root = YAML::LoadFile(file);
+  root.remove("sweep");
+  return fnv1a_hex(YAML::Dump(root));
+}
+
+SweepSpec choose_spec(const Scenario& base, const std::vector<SweepAxis>& over,
+                      std::optional<SweepCombine> combine) {
+  const SweepSpec* written = sweep_section(base);
+  SweepSpec spec = written ? *written : SweepSpec{};
+  if (!written) spec.mark = SourceMark{base.file, 0, 0};
+  if (!over.empty()) spec.axes = over;  // the command line replaces the file's axes
+  if (combine) spec.combine = *combine;
+  return spec;
+}
+
+void report_point(DiagnosticList& out, const SweepSpec& spec, const SweepPoint& p,
+                  const InputError& e) {
+  for (auto d : e.diagnostics().items()) {
+    d.message = fmt::format("at sweep point {} ({}): {}", p.index + 1, point_label(spec, p.values),
+                            d.message);
+    out.add(std::move(d));
+  }
+}
+
+}  // namespace
+
+std::string exact_text(double value) { return fmt::format("{}", value); }
+
+std::string point_label(const SweepSpec& spec, const std::vector<double>& values) {
+  std::string label;
+  for (std::size_t a = 0; a < spec.axes.size(); ++a)
+    label += fmt::format("{}{}={}", a ? ", " : "", spec.axes[a].name, exact_text(values[a]));
+  return label;
+}
+
+SweepPlan plan_sweep(const std::string& scenario_file, const Registry& registry,
+                     const LoadOptions& options, const std::vector<SweepAxis>& over,
+                     std::optional<SweepCombine> combine,
+                     const std::function<void(Scenario&)>& adjust) {
+  const Scenario base = load_scenario(scenario_file, registry, with_study_sections(options));
+  SweepPlan plan{choose_spec(base, over, combine), {}, scenario_file, base.name};
+  DiagnosticList problems;
+  std::vector<std::string> declared;
+  for (const auto& p : base.parameters) declared.push_back(p.name);
+  check_sweep_parameters(plan.spec, declared, problems);
+  for (const auto& a : plan.spec.axes)
+    for (const auto& [name, value] : options.set)
+      if (name == a.name)
+        problems.error(
+            SourceMark{"<command line>", 0, 0}, "--set " + name,
+            fmt::format("'{}' is swept, so --set {}={} would be ignored", name, name, value));
+  validate_sweep(plan.spec, kMaxSweepPoints, problems);
+  if (!problems.empty()) throw InputError(problems);
+
+  const std::string model = model_hash(scenario_file);
+  std::size_t failing = 0;
+  for (const SweepPoint& p : expand_sweep(plan.spec)) {
+    LoadOptions point_options = options;
+    for (std::size_t a = 0; a < plan.spec.axes.size(); ++a)
+      point_options.set.emplace_back(plan.spec.axes[a].name, exact_text(p.values[a]));
+    try {
+      Scenario sc = load_scenario(scenario_file, registry, with_study_sections(point_options));
+      if (adjust) adjust(sc);
+      const std::string key = point_key(sc, model);
+      plan.points.push_back({p, std::move(sc), key, fmt::format("points/point_{:04}", p.index + 1),
+                             point_label(plan.spec, p.values)});
+    } catch (const InputError& e) {
+      if (++failing <= kPointsReported) report_point(problems, plan.spec, p, e);
+    }
+  }
+  if (failing > kPointsReported)
+    problems.error(plan.spec.mark, "sweep",
+                   fmt::format("... and {} more points fail the same way or another",
+                               failing - kPointsReported));
+  if (!problems.empty()) throw InputError(problems);
+  return plan;
+}
+
+}  // namespace chladni
