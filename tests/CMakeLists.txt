@@ -1,7 +1,14 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-file(GLOB CHLADNI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# One folder per layer of framework/ (core, scenario, analysis, render, studies, cli) and per kind
+# of plugin (components, backends); the helpers they share stay here.
+set(CHLADNI_TEST_FOLDERS core scenario analysis render studies cli components backends)
+set(CHLADNI_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp)
+foreach(folder IN LISTS CHLADNI_TEST_FOLDERS)
+  file(GLOB folder_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
+  list(APPEND CHLADNI_TEST_SOURCES ${folder_sources})
+endforeach()
 add_executable(chladni_tests ${CHLADNI_TEST_SOURCES})
 # Plugin-level tests include plugin headers directly (e.g. backend_dense/dense_backend.hpp).
 target_include_directories(chladni_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins ${CMAKE_CURRENT_SOURCE_DIR})
