@@ -7,6 +7,7 @@ target_include_directories(chladni_builtin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(chladni_builtin PUBLIC chladni::core PRIVATE Spectra::Spectra chladni_cholmod)
 
 set(CHLADNI_BUILTIN_PLUGINS
+  node_sources
   membrane_patch
   anchor_spring
   string

@@ -1,4 +1,4 @@
-// The one list of built-in components and backends. Adding a built-in means adding its folder
+// The one list of built-in node sources, components and backends. Adding a built-in means adding its folder
 // to plugins/CMakeLists.txt and one line here; nothing registers itself behind your back.
 #include "anchor_spring/anchor_spring.hpp"
 #include "backend_dense/dense_backend.hpp"
@@ -8,6 +8,7 @@
 #include "register_builtin.hpp"
 #include "closed_wire/closed_wire.hpp"
 #include "membrane_patch/membrane_patch.hpp"
+#include "node_sources/node_sources.hpp"
 #ifdef CHLADNI_HAVE_SLEPC
 #include "backend_slepc/slepc_backend.hpp"
 #endif
@@ -16,6 +17,9 @@
 namespace chladni {
 
 void register_builtin(Registry& registry) {
+  registry.add_node_source(lattice_source_entry());
+  registry.add_node_source(chain_source_entry());
+  registry.add_node_source(ring_source_entry());
   registry.add_component(membrane_patch_entry());
   registry.add_component(anchor_spring_entry());
   registry.add_component(string_entry());

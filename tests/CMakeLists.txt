@@ -61,9 +61,14 @@ endforeach()
 target_compile_definitions(chladni_tests PRIVATE
   CHLADNI_FIXTURE_PLUGIN_DIR="${CHLADNI_FIXTURE_PLUGIN_DIR}")
 
-# The example plugin built against an installed chladni (docs/writing-a-plugin.md).
+# The example plugins built against an installed chladni (docs/writing-a-plugin.md): a component
+# (the Kirchhoff plate) and a node source (the circular drum).
 add_test(NAME plugin_example
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_example.sh ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND}
     ${CMAKE_GENERATOR} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-    ${CMAKE_CURRENT_BINARY_DIR}/plugin_example)
-set_tests_properties(plugin_example PROPERTIES TIMEOUT 600)
+    ${CMAKE_CURRENT_BINARY_DIR}/plugin_example plate_plugin)
+add_test(NAME circle_lattice_example
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_example.sh ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND}
+    ${CMAKE_GENERATOR} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/circle_lattice_example circle_lattice)
+set_tests_properties(plugin_example circle_lattice_example PROPERTIES TIMEOUT 600)

@@ -138,9 +138,9 @@ int check_command(Registry& registry, PluginLoader& plugins, const ScenarioArgs&
     const auto backend = registry.backend(scenario.solver.backend).factory();
     const auto memory = available_memory_bytes();
     const BackendInUse in_use{*backend, scenario.solver.backend, scenario.solver.request};
-    check_resources(scenario_size(scenario), in_use, scenario, memory);
+    check_resources(scenario_size(scenario, registry), in_use, scenario, registry, memory);
     const Model model = build_model(scenario, registry, node_limit());
-    check_resources(model_size(model), in_use, scenario, memory);
+    check_resources(model_size(model), in_use, scenario, registry, memory);
     const AssembledSystem system = assemble_scenario(scenario, model);
     const auto n = system.problem.unknowns();
     if (scenario.solver.request.modes > n)
@@ -194,7 +194,8 @@ nlohmann::json plugins_json(const PluginLoader& plugins) {
                     {"version", p.version},
                     {"components", p.components},
                     {"backends", p.backends},
-                    {"writers", p.writers}});
+                    {"writers", p.writers},
+                    {"node_sources", p.node_sources}});
   return list;
 }
 
@@ -202,8 +203,9 @@ void print_plugins(const PluginLoader& plugins) {
   if (plugins.loaded().empty()) return;
   fmt::print("\nPlugins:\n");
   for (const auto& p : plugins.loaded())
-    fmt::print("  {} {} [{}]: {} component(s), {} backend(s), {} output writer(s)\n", p.name,
-               p.version, p.file, p.components, p.backends, p.writers);
+    fmt::print("  {} {} [{}]: {} component(s), {} node source(s), {} backend(s), {} output "
+               "writer(s)\n",
+               p.name, p.version, p.file, p.components, p.node_sources, p.backends, p.writers);
 }
 
 }  // namespace
@@ -213,7 +215,13 @@ int list_command(const Registry& registry, const PluginLoader& plugins, bool jso
     nlohmann::json out{{"components", nlohmann::json::array()},
                        {"backends", nlohmann::json::array()},
                        {"writers", nlohmann::json::array()},
+                       {"node_sources", nlohmann::json::array()},
                        {"plugins", plugins_json(plugins)}};
+    for (const auto& n : registry.node_sources())
+      out["node_sources"].push_back({{"name", n.name},
+                                     {"description", n.description},
+                                     {"origin", n.origin},
+                                     {"parameters", schema_json(n.schema)}});
     for (const auto& c : registry.components())
       out["components"].push_back({{"name", c.name},
                                    {"description", c.description},
@@ -232,7 +240,12 @@ int list_command(const Registry& registry, const PluginLoader& plugins, bool jso
     fmt::print("{}\n", out.dump(2));
     return kOk;
   }
-  fmt::print("Components:\n");
+  fmt::print("Node sources (nodes: {{NAME: {{type: ...}}}}):\n");
+  for (const auto& n : registry.node_sources()) {
+    fmt::print("  {} [{}]\n    {}\n", n.name, n.origin, n.description);
+    print_schema(n.schema);
+  }
+  fmt::print("\nComponents:\n");
   for (const auto& c : registry.components()) {
     fmt::print("  {} [{}]\n    {}\n", c.name, c.origin, c.description);
     print_schema(c.schema);

@@ -1,6 +1,8 @@
 // Each lattice node is a mass m joined to its four neighbours by springs under tension Fs and
 // of length d, so each spring has stiffness Fs/d (seed §3.1). A fixed edge ties its nodes to
-// fixed points one spacing beyond the edge; a free edge has no such springs.
+// fixed points one spacing beyond the edge; a free edge has no such springs. On a lattice that
+// holds only some grid points (a circle), a neighbour the grid lacks is a fixed point too, or
+// nothing when `missing: free`.
 #include "membrane_patch/membrane_patch.hpp"
 
 #include <fmt/format.h>
@@ -25,6 +27,7 @@ class MembranePatch final : public Component {
               p.string("bottom") == "fixed", p.string("top") == "fixed"};
     corner_ties_ = static_cast<int>(p.integer("corner_ties"));
     boundary_external_ = p.string("boundary_nodes") == "external";
+    missing_fixed_ = p.string("missing") == "fixed";
   }
 
   void declare_nodes(NodeModel& model) override {
@@ -48,21 +51,25 @@ class MembranePatch final : public Component {
   void assemble(const NodeModel& model, AssemblySink& sink) const override {
     const NodeGroup& g = *model.find_group(lattice_);
     const double k = fs_ / spacing_;
-    const auto id = [&](long long i, long long j) { return g.nodes[(j - 1) * g.nx + (i - 1)]; };
     const auto on_boundary = [&](long long i, long long j) {
       return i == 1 || j == 1 || i == g.nx || j == g.ny;
     };
     for (long long j = 1; j <= g.ny; ++j)
       for (long long i = 1; i <= g.nx; ++i) {
+        const NodeId here = g.at(i, j);
+        if (here < 0) continue;
         // With an external boundary (a reinforcing wire), only springs that touch the canvas
         // interior belong to the membrane.
-        if (i < g.nx && !(boundary_external_ && on_boundary(i, j) && on_boundary(i + 1, j)))
-          sink.add_spring(id(i, j), id(i + 1, j), k);
-        if (j < g.ny && !(boundary_external_ && on_boundary(i, j) && on_boundary(i, j + 1)))
-          sink.add_spring(id(i, j), id(i, j + 1), k);
-        const int ties = fixed_edge_ties(i, j, g) + corner_tie_count(i, j, g);
-        if (ties > 0) sink.add_ground_spring(id(i, j), ties * k);
-        if (!(boundary_external_ && on_boundary(i, j))) sink.add_lumped_mass(id(i, j), mass_);
+        if (const NodeId right = g.at(i + 1, j);
+            right >= 0 && !(boundary_external_ && on_boundary(i, j) && on_boundary(i + 1, j)))
+          sink.add_spring(here, right, k);
+        if (const NodeId up = g.at(i, j + 1);
+            up >= 0 && !(boundary_external_ && on_boundary(i, j) && on_boundary(i, j + 1)))
+          sink.add_spring(here, up, k);
+        const int ties =
+            fixed_edge_ties(i, j, g) + corner_tie_count(i, j, g) + missing_ties(i, j, g);
+        if (ties > 0) sink.add_ground_spring(here, ties * k);
+        if (!(boundary_external_ && on_boundary(i, j))) sink.add_lumped_mass(here, mass_);
       }
   }
 
@@ -88,12 +95,25 @@ class MembranePatch final : public Component {
     return std::min(corner_ties_, free_sides);
   }
 
+  // One spring to a fixed point for each neighbour inside the grid that the lattice lacks.
+  int missing_ties(long long i, long long j, const NodeGroup& g) const {
+    if (g.full_grid() || !missing_fixed_) return 0;
+    int n = 0;
+    for (const auto& [di, dj] : {std::pair{-1, 0}, {1, 0}, {0, -1}, {0, 1}}) {
+      const long long a = i + di, b = j + dj;
+      const bool inside = a >= 1 && b >= 1 && a <= g.nx && b <= g.ny;
+      n += inside && g.at(a, b) < 0 ? 1 : 0;
+    }
+    return n;
+  }
+
   ParamSet params_;
   std::string lattice_;
   double fs_ = 1, mass_ = 1, spacing_ = 1;
   std::array<bool, 4> fixed_{};
   int corner_ties_ = 0;
   bool boundary_external_ = false;
+  bool missing_fixed_ = true;
 };
 
 ParamSchema membrane_schema() {
@@ -115,6 +135,10 @@ ParamSchema membrane_schema() {
            "external: the boundary ring belongs to another component (a reinforcing wire), so "
            "boundary–boundary springs and boundary masses are left out")
       .otherwise(std::string("canvas"));
+  s.choice("missing", {"fixed", "free"},
+           "on a lattice that is not a full rectangle (a circle): a neighbour the lattice lacks "
+           "is a fixed point one spacing away, or nothing")
+      .otherwise(std::string("fixed"));
   return s;
 }
 

@@ -83,9 +83,10 @@ Solved seed_sheet(const std::string& file, int nx, int ny, int modes, const std:
   opts.set = {{"Fs", "2.5"}, {"m", "0.5"}};
   opts.backend = backend;
   Scenario sc = load_scenario(source_path(file), builtin_registry(), with_study_sections(opts));
-  REQUIRE(sc.lattices.size() == 1);
-  sc.lattices[0].nx = nx;
-  sc.lattices[0].ny = ny;
+  REQUIRE(sc.node_sources.size() == 1);
+  ParamSet& lattice = sc.node_sources[0].params;
+  lattice.set("nx", static_cast<long long>(nx), {}, true);
+  lattice.set("ny", static_cast<long long>(ny), {}, true);
   sc.solver.request.modes = modes;
   return solve_scenario(sc);
 }

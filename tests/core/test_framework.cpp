@@ -16,7 +16,7 @@ TEST_CASE("the registry refuses duplicates and suggests names", "[registry]") {
   Registry r;
   register_builtin(r);
   CHECK_THROWS_WITH(register_builtin(r),
-                    Catch::Contains("duplicate component name 'membrane_patch'"));
+                    Catch::Contains("duplicate node source name 'lattice'"));
   CHECK_THROWS_WITH(r.component("membrane_pach"),
                     Catch::Contains("did you mean 'membrane_patch'?"));
   CHECK_THROWS_WITH(r.backend("dens"), Catch::Contains("did you mean 'dense'?"));

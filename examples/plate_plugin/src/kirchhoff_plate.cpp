@@ -41,6 +41,12 @@ class KirchhoffPlate final : public Component {
       params_.fail(
           "on", fmt::format("a plate needs a lattice of at least 3 x 3 nodes (got {} x {})", g->nx,
                             g->ny));
+    // The 13-point stencil's edge rows assume straight edges; a staircase outline would need
+    // its own boundary treatment, so such a lattice is refused rather than solved wrongly.
+    if (!g->full_grid())
+      params_.fail("on", fmt::format("a plate needs a full rectangular lattice; '{}' holds only "
+                                     "part of its {} x {} grid",
+                                     lattice_, g->nx, g->ny));
   }
 
   void assemble(const NodeModel& model, AssemblySink& sink) const override {

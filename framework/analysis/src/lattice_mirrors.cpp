@@ -19,11 +19,13 @@ std::vector<NodeId> node_image(const NodeModel& nodes, const NodeMap& map) {
   return image;
 }
 
-// nullopt-like empty result when a free node would map onto a fixed one.
+// Empty when a free node would map onto a fixed one, or onto a grid point a lattice lacks.
 std::vector<Eigen::Index> dof_image(const GeneralizedProblem& p, const std::vector<NodeId>& node) {
   std::vector<Eigen::Index> image(p.dof_node.size());
   for (std::size_t d = 0; d < p.dof_node.size(); ++d) {
-    const long long to = p.node_dof[static_cast<std::size_t>(node[p.dof_node[d]])];
+    const NodeId target = node[static_cast<std::size_t>(p.dof_node[d])];
+    if (target < 0) return {};
+    const long long to = p.node_dof[static_cast<std::size_t>(target)];
     if (to < 0) return {};
     image[d] = static_cast<Eigen::Index>(to);
   }
@@ -53,9 +55,7 @@ std::vector<DofMirror> lattice_mirrors(const NodeModel& nodes, const Generalized
       all_square = all_square && g.nx == g.ny;
     }
   if (!any_lattice) return {};
-  auto at = [](const NodeGroup& g, long long i, long long j) {
-    return g.nodes[(j - 1) * g.nx + i - 1];
-  };
+  auto at = [](const NodeGroup& g, long long i, long long j) { return g.at(i, j); };
   std::vector<std::pair<std::string, NodeMap>> maps = {
       {"x", [&](const NodeGroup& g, long long i, long long j) { return at(g, g.nx + 1 - i, j); }},
       {"y", [&](const NodeGroup& g, long long i, long long j) { return at(g, i, g.ny + 1 - j); }}};

@@ -28,21 +28,36 @@ void check_selections(const Model& model, const ModelSpec& scenario, const Regis
   }
 }
 
+// One entry of `nodes:`: its group, or diagnostics saying why not.
+void build_node_source(const NodeSourceSpec& source, const Registry& registry, Model& model,
+                       DiagnosticList& diags) {
+  const NodeSourceEntry& entry = registry.node_source(source.type);
+  if (model.nodes.find_group(source.name)) {
+    diags.error(source.mark, source.key_path,
+                fmt::format("node group '{}' is defined twice", source.name));
+    return;
+  }
+  if (const std::string full = model.nodes.refuse_nodes(entry.count(source.params)); !full.empty()) {
+    diags.error(source.mark, source.key_path, full);
+    return;
+  }
+  try {
+    entry.build(model.nodes, source.name, source.params);
+  } catch (const InputError& e) {
+    diags.append(e.diagnostics());
+  } catch (const std::exception& e) {
+    diags.error(source.mark, source.key_path,
+                fmt::format("node source '{}' ({}): {}", source.name, source.type, e.what()));
+  }
+}
+
 }  // namespace
 
 Model build_model(const ModelSpec& scenario, const Registry& registry, std::size_t max_nodes) {
   Model model;
   model.nodes.set_node_limit(max_nodes);
   DiagnosticList diags;
-  for (const auto& l : scenario.lattices) {
-    if (model.nodes.find_group(l.name))
-      diags.error(l.mark, l.key_path, fmt::format("node group '{}' is defined twice", l.name));
-    else if (const std::string full = model.nodes.refuse_nodes(double(l.nx) * double(l.ny));
-             !full.empty())
-      diags.error(l.mark, l.key_path, full);
-    else
-      model.nodes.add_lattice(l.name, l.nx, l.ny, l.spacing, l.x0, l.y0);
-  }
+  for (const auto& source : scenario.node_sources) build_node_source(source, registry, model, diags);
   for (const auto& spec : scenario.components) {
     const ComponentEntry& entry = registry.component(spec.type);
     guarded(diags, spec, [&] {

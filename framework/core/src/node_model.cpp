@@ -51,7 +51,7 @@ int NodeModel::add_group(NodeGroup g) {
 int NodeModel::add_lattice(const std::string& name, long long nx, long long ny, double spacing,
                            double x0, double y0) {
   admit(static_cast<double>(nx) * static_cast<double>(ny));
-  NodeGroup g{name, GroupKind::Lattice, nx, ny, spacing, {}, {}};
+  NodeGroup g{name, GroupKind::Lattice, nx, ny, spacing, {}, {}, {}};
   const int gi = static_cast<int>(groups_.size());
   auto id = [&](long long i, long long j) {
     return static_cast<NodeId>(nodes_.size() - static_cast<std::size_t>(nx * ny)) + (j - 1) * nx +
@@ -81,9 +81,38 @@ int NodeModel::add_lattice(const std::string& name, long long nx, long long ny, 
   return add_group(std::move(g));
 }
 
+int NodeModel::add_grid_subset(const std::string& name, long long nx, long long ny,
+                               double spacing, double x0, double y0,
+                               const std::function<bool(long long, long long)>& keep) {
+  admit(static_cast<double>(nx) * static_cast<double>(ny));
+  NodeGroup g{name, GroupKind::Lattice, nx, ny, spacing, {}, {}, {}};
+  g.grid.assign(static_cast<std::size_t>(nx * ny), -1);
+  const int gi = static_cast<int>(groups_.size());
+  for (long long j = 1; j <= ny; ++j)
+    for (long long i = 1; i <= nx; ++i) {
+      if (!keep(i, j)) continue;
+      const auto id = static_cast<NodeId>(nodes_.size());
+      g.grid[static_cast<std::size_t>((j - 1) * nx + (i - 1))] = id;
+      g.nodes.push_back(id);
+      nodes_.push_back({x0 + (i - 1) * spacing, y0 + (j - 1) * spacing, gi, i, j});
+    }
+  g.sets["all"] = g.nodes;
+  for (NodeId id : g.nodes) {
+    const Node& n = nodes_[static_cast<std::size_t>(id)];
+    const bool edge = g.at(n.i - 1, n.j) < 0 || g.at(n.i + 1, n.j) < 0 || g.at(n.i, n.j - 1) < 0 ||
+                      g.at(n.i, n.j + 1) < 0;
+    g.sets[edge ? "boundary" : "interior"].push_back(id);
+  }
+  return add_group(std::move(g));
+}
+
+void NodeModel::add_set(int group, const std::string& set, std::vector<NodeId> nodes) {
+  groups_.at(static_cast<std::size_t>(group)).sets[set] = std::move(nodes);
+}
+
 int NodeModel::add_chain(const std::string& name, long long n, double spacing) {
   admit(static_cast<double>(n));
-  NodeGroup g{name, GroupKind::Chain, n, 1, spacing, {}, {}};
+  NodeGroup g{name, GroupKind::Chain, n, 1, spacing, {}, {}, {}};
   const int gi = static_cast<int>(groups_.size());
   for (long long i = 1; i <= n; ++i) {
     g.nodes.push_back(static_cast<NodeId>(nodes_.size()));
@@ -97,7 +126,7 @@ int NodeModel::add_chain(const std::string& name, long long n, double spacing) {
 
 int NodeModel::add_ring(const std::string& name, long long n, double circumference) {
   admit(static_cast<double>(n));
-  NodeGroup g{name, GroupKind::Ring, n, 1, circumference / static_cast<double>(n), {}, {}};
+  NodeGroup g{name, GroupKind::Ring, n, 1, circumference / static_cast<double>(n), {}, {}, {}};
   const int gi = static_cast<int>(groups_.size());
   const double radius = circumference / (2 * std::numbers::pi);
   for (long long i = 1; i <= n; ++i) {

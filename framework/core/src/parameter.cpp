@@ -21,6 +21,8 @@ std::string_view type_name(ParamType t) {
       return "string";
     case ParamType::NodeSet:
       return "node set";
+    case ParamType::Point:
+      return "point";
   }
   return "?";
 }
@@ -31,6 +33,7 @@ std::string format_value(const ParamValue& v) {
     std::string operator()(long long x) const { return fmt::format("{}", x); }
     std::string operator()(bool x) const { return x ? "true" : "false"; }
     std::string operator()(const std::string& x) const { return x; }
+    std::string operator()(const Point2& p) const { return fmt::format("[{}, {}]", p.x, p.y); }
     std::string operator()(const NodeSelection& s) const {
       std::vector<std::string> terms;
       for (const auto& t : s.terms) {
@@ -139,6 +142,9 @@ ParamSchema::Builder ParamSchema::string(std::string n, std::string d) {
 ParamSchema::Builder ParamSchema::node_set(std::string n, std::string d) {
   return add(std::move(n), ParamType::NodeSet, std::move(d));
 }
+ParamSchema::Builder ParamSchema::point(std::string n, std::string d) {
+  return add(std::move(n), ParamType::Point, std::move(d));
+}
 
 const ParamSpec* ParamSchema::find(std::string_view name) const {
   for (const auto& s : specs_)
@@ -179,6 +185,7 @@ const std::string& ParamSet::string(std::string_view n) const {
 const NodeSelection& ParamSet::node_set(std::string_view n) const {
   return std::get<NodeSelection>(entry(n).value);
 }
+Point2 ParamSet::point(std::string_view n) const { return std::get<Point2>(entry(n).value); }
 bool ParamSet::has(std::string_view n) const { return values_.find(n) != values_.end(); }
 bool ParamSet::given(std::string_view n) const {
   auto it = values_.find(n);

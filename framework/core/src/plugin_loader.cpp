@@ -72,7 +72,8 @@ Registry register_into_scratch(const chladni_plugin_info& info, const std::strin
   } catch (...) {
     fail(file, "failed while registering: an exception that is not a std::exception");
   }
-  if (scratch.components().empty() && scratch.backends().empty() && scratch.writers().empty())
+  if (scratch.components().empty() && scratch.backends().empty() && scratch.writers().empty() &&
+      scratch.node_sources().empty())
     fail(file, "registered no component, backend or output writer");
   return scratch;
 }
@@ -124,7 +125,7 @@ void PluginLoader::load(const std::string& file, Registry& registry) {
   Registry scratch = register_into_scratch(info, file);
   LoadedPlugin record{file, text_or(info.name, "(unnamed)"), text_or(info.version, ""),
                       scratch.components().size(), scratch.backends().size(),
-                      scratch.writers().size()};
+                      scratch.writers().size(), scratch.node_sources().size()};
   try {
     registry.merge(std::move(scratch));
   } catch (const RegistryError& e) {

@@ -50,14 +50,20 @@ void Registry::add_writer(WriterEntry entry) {
   add_entry(writers_, std::move(entry), "output writer", origin_);
 }
 
+void Registry::add_node_source(NodeSourceEntry entry) {
+  add_entry(node_sources_, std::move(entry), "node source", origin_);
+}
+
 void Registry::merge(Registry other) {
   // Check everything first: all or nothing.
   for (const auto& e : other.components_) check_new(components_, e, "component");
   for (const auto& e : other.backends_) check_new(backends_, e, "backend");
   for (const auto& e : other.writers_) check_new(writers_, e, "output writer");
+  for (const auto& e : other.node_sources_) check_new(node_sources_, e, "node source");
   for (auto& e : other.components_) components_.push_back(std::move(e));
   for (auto& e : other.backends_) backends_.push_back(std::move(e));
   for (auto& e : other.writers_) writers_.push_back(std::move(e));
+  for (auto& e : other.node_sources_) node_sources_.push_back(std::move(e));
 }
 
 const WriterEntry* Registry::find_writer(std::string_view name) const {
@@ -68,6 +74,17 @@ const WriterEntry& Registry::writer(std::string_view name) const {
   throw RegistryError(unknown_name_message("output writer", name, writer_names()));
 }
 std::vector<std::string> Registry::writer_names() const { return entry_names(writers_); }
+
+const NodeSourceEntry* Registry::find_node_source(std::string_view name) const {
+  return find_entry(node_sources_, name);
+}
+const NodeSourceEntry& Registry::node_source(std::string_view name) const {
+  if (const auto* e = find_node_source(name)) return *e;
+  throw RegistryError(unknown_name_message("node source", name, node_source_names()));
+}
+std::vector<std::string> Registry::node_source_names() const {
+  return entry_names(node_sources_);
+}
 
 const ComponentEntry* Registry::find_component(std::string_view name) const {
   return find_entry(components_, name);

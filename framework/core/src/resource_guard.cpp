@@ -64,19 +64,22 @@ std::optional<double> cgroup_limit() {
   return std::max(*l - used, 0.0);
 }
 
-// The lattice that contributes most nodes: where the message points.
-const LatticeSpec* largest_lattice(const ModelSpec& scenario) {
-  const LatticeSpec* best = nullptr;
-  for (const auto& l : scenario.lattices)
-    if (!best || double(l.nx) * double(l.ny) > double(best->nx) * double(best->ny)) best = &l;
+// The node source that contributes most nodes: where the message points.
+const NodeSourceSpec* largest_source(const ModelSpec& spec, const Registry& registry) {
+  const NodeSourceSpec* best = nullptr;
+  double most = -1;
+  for (const auto& source : spec.node_sources)
+    if (const double n = registry.node_source(source.type).count(source.params); n > most)
+      best = &source, most = n;
   return best;
 }
 
 }  // namespace
 
-ProblemSize scenario_size(const ModelSpec& scenario) {
+ProblemSize scenario_size(const ModelSpec& spec, const Registry& registry) {
   ProblemSize s;
-  for (const auto& l : scenario.lattices) s.nodes += double(l.nx) * double(l.ny);
+  for (const auto& source : spec.node_sources)
+    s.nodes += registry.node_source(source.type).count(source.params);
   s.unknowns = s.nodes;
   s.nonzeros = kNonzerosPerNode * s.nodes;
   return s;
@@ -108,13 +111,13 @@ std::size_t node_limit() {
 }
 
 void check_resources(const ProblemSize& size, const BackendInUse& solver, const ModelSpec& spec,
-                     std::optional<double> available) {
+                     const Registry& registry, std::optional<double> available) {
   if (!available) return;
   const double assembly = assembly_bytes(size);
   const auto solve = solver.backend.estimate_memory(size, solver.request);
   const double need = assembly + (solve ? solve->bytes : 0);
   if (need <= *available) return;
-  const LatticeSpec* where = largest_lattice(spec);
+  const NodeSourceSpec* where = largest_source(spec, registry);
   const std::string solve_text =
       solve ? fmt::format(" and the '{}' backend about {} ({})", solver.name,
                           bytes_text(solve->bytes), solve->what)

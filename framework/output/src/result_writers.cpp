@@ -4,6 +4,7 @@
 #include <fmt/os.h>
 
 #include <cstdint>
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
@@ -52,10 +53,11 @@ Cells make_cells(const NodeModel& nodes) {
   for (const auto& g : nodes.groups()) {
     const auto& id = g.nodes;
     if (g.kind == GroupKind::Lattice) {
-      for (long long j = 0; j + 1 < g.ny; ++j)
-        for (long long i = 0; i + 1 < g.nx; ++i) {
-          const auto a = id[j * g.nx + i];
-          cells.add({a, a + 1, a + 1 + g.nx, a + g.nx}, kQuad);
+      // A quad wherever all four corners exist (every grid cell of a full lattice).
+      for (long long j = 1; j < g.ny; ++j)
+        for (long long i = 1; i < g.nx; ++i) {
+          const NodeId a = g.at(i, j), b = g.at(i + 1, j), c = g.at(i + 1, j + 1), d = g.at(i, j + 1);
+          if (a >= 0 && b >= 0 && c >= 0 && d >= 0) cells.add({a, b, c, d}, kQuad);
         }
       continue;
     }
@@ -138,9 +140,13 @@ void write_group_csv(const NodeModel& nodes, const NodeGroup& g, const std::vect
                      const std::string& path) {
   auto f = open_file(path);
   if (g.kind == GroupKind::Lattice) {
-    for (long long j = 0; j < g.ny; ++j)
-      for (long long i = 0; i < g.nx; ++i)
-        f << fmt::format("{:.10g}{}", field[g.nodes[j * g.nx + i]], i + 1 < g.nx ? ',' : '\n');
+    // The grid row by row; a grid point the lattice lacks (a circle's corners) is nan.
+    for (long long j = 1; j <= g.ny; ++j)
+      for (long long i = 1; i <= g.nx; ++i) {
+        const NodeId id = g.at(i, j);
+        const double v = id >= 0 ? field[static_cast<std::size_t>(id)] : std::nan("");
+        f << fmt::format("{:.10g}{}", v, i < g.nx ? ',' : '\n');
+      }
     return;
   }
   f << "index,x,y,value\n";

@@ -54,7 +54,8 @@ std::vector<Stop> stops(int pixels, long long nodes, bool upward) {
 // The arithmetic is detail::sample_bilinear's, unrolled over rows and columns (this loop is
 // most of a figure's drawing time).
 template <class ColourOf>
-void paint_field(cairo_t* cr, const LatticeField& f, const PlotArea& a, ColourOf colour_of) {
+void paint_field(cairo_t* cr, const LatticeField& f, const PlotArea& a, ColourOf colour_of,
+                 Rgb off_sheet) {
   cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, a.width, a.height);
   unsigned char* data = cairo_image_surface_get_data(img);
   const int stride = cairo_image_surface_get_stride(img);
@@ -73,7 +74,8 @@ void paint_field(cairo_t* cr, const LatticeField& f, const PlotArea& a, ColourOf
       const double bottom = (1.0 - s.fraction) * low[s.lower] + s.fraction * low[i1];
       const double top = (1.0 - s.fraction) * high[s.lower] + s.fraction * high[i1];
       const double u = ((1.0 - t.fraction) * bottom + t.fraction * top) * inv;
-      const Rgb col = colour_of(std::isfinite(u) ? std::min(std::abs(u), 1.0) : 0.0);
+      // Off the sheet (a grid point the lattice lacks): the page's background, not "still".
+      const Rgb col = std::isfinite(u) ? colour_of(std::min(std::abs(u), 1.0)) : off_sheet;
       row[c] = (byte(col.r) << 16) | (byte(col.g) << 8) | byte(col.b);
     }
   }
@@ -161,7 +163,7 @@ void render_seed_gray(const LatticeField& field, const FigureOptions& options,
   const double s = detail::layout_scale(options.width, options.height);
   const PlotArea a = field_plot_area(FieldStyle::seed_gray, options, field.nx, field.ny);
   canvas.clear({1.0, 1.0, 1.0});
-  paint_field(cr, field, a, [](double amp) { return gray_reversed(amp); });
+  paint_field(cr, field, a, [](double amp) { return gray_reversed(amp); }, Rgb{1, 1, 1});
   draw_frame(cr, a, kInk);
   draw_markers(cr, field, a, s);
   // The title follows the plot down when a wide lattice leaves room above it.
@@ -191,7 +193,7 @@ void render_sand(const LatticeField& field, const FigureOptions& options,
   paint_field(cr, field, a, [](double amp) {
     const double k = 1.0 - 0.4 * amp;
     return Rgb{kSandPlate.r * k, kSandPlate.g * k, kSandPlate.b * k};
-  });
+  }, kSandBackground);
   stroke_nodal_lines(cr, field, a, s);
   draw_frame(cr, a, {0.42, 0.43, 0.46});
   draw_markers(cr, field, a, s);

@@ -15,6 +15,23 @@
 #include "chladni/result_writers.hpp"
 
 namespace chladni {
+figures::LatticeField lattice_grid_field(const NodeModel& nodes, const NodeGroup& g,
+                                         const std::vector<double>& field,
+                                         const std::set<NodeId>& marked) {
+  figures::LatticeField f;
+  f.nx = g.nx;
+  f.ny = g.ny;
+  f.values.reserve(static_cast<std::size_t>(g.nx * g.ny));
+  for (long long j = 1; j <= g.ny; ++j)
+    for (long long i = 1; i <= g.nx; ++i) {
+      const NodeId id = g.at(i, j);
+      f.values.push_back(id >= 0 ? field[static_cast<std::size_t>(id)] : std::nan(""));
+    }
+  for (NodeId id : g.nodes)
+    if (marked.count(id)) f.marked.emplace_back(nodes.node(id).i, nodes.node(id).j);
+  return f;
+}
+
 namespace {
 
 namespace fig = chladni::figures;
@@ -40,15 +57,7 @@ std::set<NodeId> spring_nodes(const RunData& run) {
 
 fig::LatticeField lattice_field(const RunData& run, const NodeGroup& g,
                                 const std::vector<double>& field, const std::set<NodeId>& springs) {
-  fig::LatticeField f;
-  f.nx = g.nx;
-  f.ny = g.ny;
-  for (NodeId id : g.nodes) {
-    f.values.push_back(field[static_cast<std::size_t>(id)]);
-    if (springs.count(id))
-      f.marked.emplace_back(run.model.nodes.node(id).i, run.model.nodes.node(id).j);
-  }
-  return f;
+  return lattice_grid_field(run.model.nodes, g, field, springs);
 }
 
 class FigureWriter {

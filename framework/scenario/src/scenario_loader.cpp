@@ -30,7 +30,6 @@ const std::vector<std::string> kSolverKeys = {
     "backend",     "modes",         "tolerance",         "max_iterations", "shift",
     "seed",        "start_vector",  "start_scale",       "cluster_tolerance",
     "zero_tolerance", "basis", "verify", "options"};
-const std::vector<std::string> kLatticeKeys = {"type", "nx", "ny", "spacing", "origin"};
 const std::vector<std::string> kOutputKeys = {"figures", "figure_size", "vtk", "mode_csv",
                                               "writers"};
 
@@ -224,48 +223,30 @@ class Loader {
     for (const auto& kv : node) {
       const std::string name = kv.first.Scalar();
       const std::string path = "nodes." + name;
-      if (!reader_.check_keys(kv.second, path, kLatticeKeys)) continue;
-      read_lattice(name, kv.second, path);
+      if (!reader_.expect_map(kv.second, path)) continue;
+      read_node_source(name, kv.second, path);
     }
   }
 
-  void read_lattice(const std::string& name, const YAML::Node& n, const std::string& path) {
-    LatticeSpec spec{name, 0, 0, 1, 0, 0, reader_.mark(n), path};
+  // One entry of `nodes:`: its `type:` (lattice when not written) names a registered node
+  // source, whose schema checks the other keys.
+  void read_node_source(const std::string& name, const YAML::Node& n, const std::string& path) {
+    std::string type = "lattice";
     if (auto t = n["type"]) {
       auto s = reader_.string(t, path + ".type");
-      if (s && *s != "lattice")
-        reader_.error(t, path + ".type", unknown_name_message("node source", *s, {"lattice"}));
+      if (!s) return;
+      type = *s;
     }
-    bool ok = true;
-    for (const char* key : {"nx", "ny"}) {
-      if (!n[key]) {
-        reader_.error(n, path, fmt::format("missing required key '{}' (lattice {})", key,
-                                           std::string(key) == "nx" ? "columns" : "rows"));
-        ok = false;
-        continue;
-      }
-      auto v = reader_.integer(n[key], path + "." + key);
-      if (v && *v < 1) {
-        reader_.error(n[key], path + "." + key, fmt::format("must be >= 1 (got {})", *v));
-        v.reset();
-      }
-      if (!v) ok = false;
-      else (std::string(key) == "nx" ? spec.nx : spec.ny) = *v;
+    const NodeSourceEntry* entry = registry_.find_node_source(type);
+    if (!entry) {
+      reader_.error(n["type"], path + ".type",
+                    unknown_name_message("node source", type, registry_.node_source_names()));
+      return;
     }
-    if (auto s = n["spacing"]) {
-      auto v = reader_.real(s, path + ".spacing");
-      if (v && *v <= 0) reader_.error(s, path + ".spacing", fmt::format("must be > 0 (got {})", *v));
-      else if (v) spec.spacing = *v;
-    }
-    if (auto o = n["origin"]) {
-      if (!o.IsSequence() || o.size() != 2) {
-        reader_.error(o, path + ".origin", "expected [x, y]");
-      } else {
-        spec.x0 = reader_.real(o[0], path + ".origin[0]").value_or(0);
-        spec.y0 = reader_.real(o[1], path + ".origin[1]").value_or(0);
-      }
-    }
-    if (ok) scenario_.lattices.push_back(spec);
+    const std::size_t before = diagnostics_.size();
+    ParamSet params = reader_.bind(n, entry->schema, name, path, {"type"});
+    if (diagnostics_.size() == before)
+      scenario_.node_sources.push_back({type, name, std::move(params), reader_.mark(n), path});
   }
 
   void read_components(const YAML::Node& node) {

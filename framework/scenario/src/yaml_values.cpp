@@ -219,6 +219,17 @@ std::optional<NodeSelection> YamlReader::node_selection(const YAML::Node& node,
   return sel;
 }
 
+std::optional<Point2> YamlReader::point(const YAML::Node& node, const std::string& path) {
+  if (!node.IsSequence() || node.size() != 2) {
+    error(node, path, "expected [x, y]");
+    return std::nullopt;
+  }
+  const auto x = real(node[0], path + "[0]");
+  const auto y = real(node[1], path + "[1]");
+  if (!x || !y) return std::nullopt;
+  return Point2{*x, *y};
+}
+
 std::optional<ParamValue> YamlReader::value(const YAML::Node& node, const ParamSpec& spec,
                                             const std::string& path) {
   std::optional<ParamValue> v;
@@ -229,6 +240,7 @@ std::optional<ParamValue> YamlReader::value(const YAML::Node& node, const ParamS
     case ParamType::Choice:
     case ParamType::String: if (auto x = string(node, path)) v = *x; break;
     case ParamType::NodeSet: if (auto x = node_selection(node, path)) v = *x; break;
+    case ParamType::Point: if (auto x = point(node, path)) v = *x; break;
   }
   if (!v) return std::nullopt;
   if (const std::string problem = spec.check(*v); !problem.empty()) {

@@ -10,11 +10,12 @@
 
 namespace chladni {
 
-/// A structured lattice node source (`nodes: {sheet: {type: lattice, nx: 150, ny: 150}}`).
-struct LatticeSpec {
-  std::string name;
-  long long nx = 0, ny = 0;
-  double spacing = 1, x0 = 0, y0 = 0;
+/// One entry of `nodes:` (`sheet: {type: lattice, nx: 150, ny: 150}`), with parameters
+/// validated against the node source's schema.
+struct NodeSourceSpec {
+  std::string type;  ///< the registered node source (`type:`, default lattice)
+  std::string name;  ///< the group's name: the key under `nodes:`
+  ParamSet params;
   SourceMark mark;
   std::string key_path;
 };
@@ -32,7 +33,7 @@ struct ComponentSpec {
 /// the only part of a scenario that model building, assembly and the memory guard see.
 struct ModelSpec {
   std::string file;  ///< the scenario's path as given, for messages
-  std::vector<LatticeSpec> lattices;
+  std::vector<NodeSourceSpec> node_sources;
   std::vector<ComponentSpec> components;
   std::vector<NodeSelection> fixed;
 };

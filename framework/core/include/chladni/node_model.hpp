@@ -3,6 +3,7 @@
 // belong to groups (a lattice, a chain, a ring) that carry geometry for figures and named node
 // sets for scenarios.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -14,7 +15,8 @@ namespace chladni {
 /// A node's global id: its index in NodeModel, from 0.
 using NodeId = std::int64_t;
 
-/// What kind of node source made a group: a lattice (nodes:), a chain or a ring (components).
+/// The shape of a group: a lattice (nodes on a square grid, every grid point or a subset of them;
+/// figures draw it as a sheet), a chain or a ring.
 enum class GroupKind { Lattice, Chain, Ring };
 
 /// One node: its position, its group, and its place in the group.
@@ -24,14 +26,27 @@ struct Node {
   long long i = 0, j = 0;  ///< 1-based lattice column/row, or position along a chain/ring (j = 1)
 };
 
-/// A group of nodes created by one node source (a lattice) or by one component (a chain, a ring).
+/// A group of nodes created by one node source (`nodes:`) or by one component (a chain, a ring).
 struct NodeGroup {
   std::string name;
   GroupKind kind = GroupKind::Lattice;
-  long long nx = 0, ny = 1;  ///< lattice columns and rows; chains and rings have ny = 1
+  long long nx = 0, ny = 1;  ///< lattice columns and rows (of the bounding grid); chains and rings have ny = 1
   double spacing = 1.0;
   std::vector<NodeId> nodes;                          ///< in natural order
   std::map<std::string, std::vector<NodeId>> sets;    ///< named, ordered node sets
+  /// A lattice that holds only some points of its nx × ny grid: the node at each grid point,
+  /// (j-1)·nx + (i-1), or -1 where there is none. Empty when every grid point has a node.
+  std::vector<NodeId> grid;
+
+  /// The node at 1-based grid position (i, j) of a lattice, or -1 outside the grid or where the
+  /// grid has no node.
+  NodeId at(long long i, long long j) const {
+    if (i < 1 || j < 1 || i > nx || j > ny) return -1;
+    const auto k = static_cast<std::size_t>((j - 1) * nx + (i - 1));
+    return grid.empty() ? nodes[k] : grid[k];
+  }
+  /// Whether every point of the grid has a node (a rectangular sheet).
+  bool full_grid() const { return grid.empty(); }
 };
 
 /// Where v springs sit on an edge of n nodes (1-based positions).
@@ -49,6 +64,14 @@ class NodeModel {
   /// left, right (each in increasing coordinate) and corners (BL, BR, TR, TL).
   int add_lattice(const std::string& name, long long nx, long long ny, double spacing,
                   double x0 = 0, double y0 = 0);
+  /// The points (i, j) of an nx × ny grid for which `keep` is true, numbered in the same natural
+  /// order, placed like add_lattice's. Sets: all, boundary (nodes with a grid neighbour
+  /// missing, in natural order), interior (the others). A node source adds its own with add_set.
+  int add_grid_subset(const std::string& name, long long nx, long long ny, double spacing,
+                      double x0, double y0,
+                      const std::function<bool(long long i, long long j)>& keep);
+  /// Adds (or replaces) a named set of a group, e.g. a node source's "rim".
+  void add_set(int group, const std::string& set, std::vector<NodeId> nodes);
   /// n nodes in a straight line; sets: all, first, last.
   int add_chain(const std::string& name, long long n, double spacing);
   /// n nodes equally spaced on a circle of the given circumference; sets: all.

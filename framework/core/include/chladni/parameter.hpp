@@ -15,13 +15,19 @@
 namespace chladni {
 
 /// The type of a declared parameter, as `chladni list` names it.
-enum class ParamType { Real, Integer, Bool, Choice, String, NodeSet };
+enum class ParamType { Real, Integer, Bool, Choice, String, NodeSet, Point };
 
-/// "real", "integer", "bool", "choice", "string" or "node set".
+/// "real", "integer", "bool", "choice", "string", "node set" or "point".
 std::string_view type_name(ParamType t);
 
-/// A parameter's value: Real is double, Integer long long, Choice and String std::string.
-using ParamValue = std::variant<double, long long, bool, std::string, NodeSelection>;
+/// A point in the plane, written [x, y] (a lattice's origin).
+struct Point2 {
+  double x = 0, y = 0;
+};
+
+/// A parameter's value: Real is double, Integer long long, Choice and String std::string, Point
+/// Point2.
+using ParamValue = std::variant<double, long long, bool, std::string, NodeSelection, Point2>;
 
 /// A value as a user would write it ("1.5", "true", "fixed", "sheet.corners").
 std::string format_value(const ParamValue& v);
@@ -68,6 +74,7 @@ class ParamSchema {
   Builder choice(std::string name, std::vector<std::string> choices, std::string doc);
   Builder string(std::string name, std::string doc);
   Builder node_set(std::string name, std::string doc);
+  Builder point(std::string name, std::string doc);  ///< written [x, y]
 
   /// Accept keys that are not declared (passed through as strings), e.g. PETSc options.
   void allow_extra_keys() { allow_extra_ = true; }
@@ -98,6 +105,7 @@ class ParamSet {
   bool boolean(std::string_view name) const;
   const std::string& string(std::string_view name) const;  ///< String and Choice
   const NodeSelection& node_set(std::string_view name) const;
+  Point2 point(std::string_view name) const;
   bool has(std::string_view name) const;    ///< given or defaulted
   bool given(std::string_view name) const;  ///< written in the scenario
   const std::map<std::string, std::string>& extras() const { return extras_; }

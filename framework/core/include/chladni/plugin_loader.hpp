@@ -25,7 +25,7 @@ struct LoadedPlugin {
   std::string file;     ///< as found; also the origin of its entries
   std::string name;     ///< chladni_plugin_info::name
   std::string version;  ///< chladni_plugin_info::version
-  std::size_t components = 0, backends = 0, writers = 0;
+  std::size_t components = 0, backends = 0, writers = 0, node_sources = 0;
 };
 
 /// Every file named by a CHLADNI_PLUGIN_PATH-style list: colon-separated directories and files;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "chladni/component.hpp"
+#include "chladni/node_source.hpp"
 #include "chladni/output_writer.hpp"
 #include "chladni/parameter.hpp"
 #include "chladni/solver_backend.hpp"
@@ -49,12 +50,13 @@ class RegistryError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Components, backends and output writers by name. One object, filled by register_builtin() and by plugins.
+/// Components, node sources, backends and output writers by name. One object, filled by register_builtin() and by plugins.
 class Registry {
  public:
   void add_component(ComponentEntry entry);  ///< throws RegistryError on a duplicate name
   void add_backend(BackendEntry entry);      ///< throws RegistryError on a duplicate name
   void add_writer(WriterEntry entry);        ///< throws RegistryError on a duplicate name
+  void add_node_source(NodeSourceEntry entry);  ///< throws RegistryError on a duplicate name
   /// Adds every entry of `other`, or none: a name that is already taken throws RegistryError
   /// before anything is added, so a failing plugin leaves this registry as it was.
   void merge(Registry other);
@@ -66,25 +68,30 @@ class Registry {
   const ComponentEntry* find_component(std::string_view name) const;  ///< nullptr if unknown
   const BackendEntry* find_backend(std::string_view name) const;        ///< nullptr if unknown
   const WriterEntry* find_writer(std::string_view name) const;          ///< nullptr if unknown
+  const NodeSourceEntry* find_node_source(std::string_view name) const;  ///< nullptr if unknown
   /// Throw RegistryError with the valid names and a did-you-mean.
   const ComponentEntry& component(std::string_view name) const;
   const BackendEntry& backend(std::string_view name) const;
   const WriterEntry& writer(std::string_view name) const;
+  const NodeSourceEntry& node_source(std::string_view name) const;
 
   /// Entries in the order they were added.
   const std::vector<ComponentEntry>& components() const { return components_; }
   const std::vector<BackendEntry>& backends() const { return backends_; }
   const std::vector<WriterEntry>& writers() const { return writers_; }
+  const std::vector<NodeSourceEntry>& node_sources() const { return node_sources_; }
   std::vector<std::string> component_names() const;  ///< in the order added
   std::vector<std::string> backend_names() const;    ///< in the order added
   /// The default backend's name (BackendEntry::is_default); empty when there is no backend.
   std::string default_backend_name() const;
   std::vector<std::string> writer_names() const;     ///< in the order added
+  std::vector<std::string> node_source_names() const;  ///< in the order added
 
  private:
   std::vector<ComponentEntry> components_;
   std::vector<BackendEntry> backends_;
   std::vector<WriterEntry> writers_;
+  std::vector<NodeSourceEntry> node_sources_;
   std::string origin_;  ///< empty: entries keep their own origin
 };
 

@@ -7,12 +7,13 @@
 
 #include "chladni/model.hpp"
 #include "chladni/problem_size.hpp"
+#include "chladni/registry.hpp"
 #include "chladni/solver_backend.hpp"
 
 namespace chladni {
 
-/// The lattices' nodes, from the scenario alone (nothing is built).
-ProblemSize scenario_size(const ModelSpec& spec);
+/// The node sources' nodes, from the scenario alone (nothing is built).
+ProblemSize scenario_size(const ModelSpec& spec, const Registry& registry);
 /// The built model's nodes and unknowns (fixed nodes excluded), before assembly.
 ProblemSize model_size(const Model& model);
 
@@ -36,9 +37,9 @@ struct BackendInUse {
   const SolverRequest& request;
 };
 
-/// Throws InputError (naming the model's file and its largest lattice) when the estimated need
-/// exceeds `available`; the message gives the estimate and the backend's own advice.
+/// Throws InputError (naming the model's file and its largest node source) when the estimated
+/// need exceeds `available`; the message gives the estimate and the backend's own advice.
 void check_resources(const ProblemSize& size, const BackendInUse& solver, const ModelSpec& spec,
-                     std::optional<double> available);
+                     const Registry& registry, std::optional<double> available);
 
 }  // namespace chladni

@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include <set>
+
+#include "chladni/figures.hpp"
 #include "chladni/run_data.hpp"
 
 namespace chladni {
@@ -12,6 +15,12 @@ namespace chladni {
 struct FigureRequest {
   std::vector<int> animate;
 };
+
+/// A lattice group's node values on its grid, for the figure library: NaN at grid points the
+/// lattice lacks (drawn as background), `marked` nodes (anchor springs) flagged.
+figures::LatticeField lattice_grid_field(const NodeModel& nodes, const NodeGroup& g,
+                                         const std::vector<double>& field,
+                                         const std::set<NodeId>& marked);
 
 /// A FigureMaker for RunOptions::figures.
 FigureMaker make_figure_maker(FigureRequest request = {});

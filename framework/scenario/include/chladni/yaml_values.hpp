@@ -42,6 +42,8 @@ class YamlReader {
   std::optional<bool> boolean(const YAML::Node& node, const std::string& path);
   std::optional<std::string> string(const YAML::Node& node, const std::string& path);
   std::optional<NodeSelection> node_selection(const YAML::Node& node, const std::string& path);
+  /// [x, y], two reals (each may be a $-expression).
+  std::optional<Point2> point(const YAML::Node& node, const std::string& path);
 
   /// Reads and checks one value against its spec.
   std::optional<ParamValue> value(const YAML::Node& node, const ParamSpec& spec,

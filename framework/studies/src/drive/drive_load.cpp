@@ -23,8 +23,12 @@ const NodeGroup& DriveLocator::lattice(const std::string& name) const {
 
 NodeId DriveLocator::at_fraction(const std::string& name, double fx, double fy) const {
   const NodeGroup& g = lattice(name);
+  // Fractions of the grid's width and height, from grid point (1, 1), which a lattice that is
+  // not a full rectangle may lack.
   const Node& first = nodes_.node(g.nodes.front());
-  const double x = first.x + fx * (g.nx - 1) * g.spacing, y = first.y + fy * (g.ny - 1) * g.spacing;
+  const double x0 = first.x - static_cast<double>(first.i - 1) * g.spacing;
+  const double y0 = first.y - static_cast<double>(first.j - 1) * g.spacing;
+  const double x = x0 + fx * (g.nx - 1) * g.spacing, y = y0 + fy * (g.ny - 1) * g.spacing;
   NodeId best = -1;
   double best_d = std::numeric_limits<double>::infinity();
   for (NodeId id : g.nodes) {  // ties go to the lower id: deterministic
@@ -48,7 +52,11 @@ NodeId DriveLocator::parse_node(const std::string& text) const {
       throw InputError(
           kWhere, "--node",
           fmt::format("{} lies outside the {} x {} lattice '{}'", text, g.nx, g.ny, g.name));
-    return g.nodes[static_cast<std::size_t>((j - 1) * g.nx + (i - 1))];
+    const NodeId id = g.at(i, j);
+    if (id < 0)
+      throw InputError(kWhere, "--node",
+                       fmt::format("lattice '{}' has no node at ({}, {})", g.name, i, j));
+    return id;
   }
   char* end = nullptr;
   const long long id = std::strtoll(text.c_str(), &end, 10);

@@ -1,4 +1,5 @@
 #include "chladni/drive_outputs.hpp"
+#include "chladni/figure_outputs.hpp"
 
 #include <fmt/format.h>
 
@@ -111,15 +112,8 @@ class DriveWriter {
 
   fig::LatticeField lattice(const NodeGroup& g, const std::vector<double>& field,
                             std::string title) const {
-    fig::LatticeField f;
-    f.nx = g.nx;
-    f.ny = g.ny;
+    fig::LatticeField f = lattice_grid_field(run_.model.nodes, g, field, springs_);
     f.title = std::move(title);
-    for (NodeId id : g.nodes) {
-      f.values.push_back(field[static_cast<std::size_t>(id)]);
-      if (springs_.count(id))
-        f.marked.emplace_back(run_.model.nodes.node(id).i, run_.model.nodes.node(id).j);
-    }
     return f;
   }
 

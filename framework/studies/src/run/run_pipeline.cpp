@@ -249,11 +249,11 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
   if (!backend) backend = (own_backend = registry.backend(scenario.solver.backend).factory()).get();
   const auto memory = available_memory_bytes();
   const BackendInUse in_use{*backend, scenario.solver.backend, scenario.solver.request};
-  check_resources(scenario_size(scenario), in_use, scenario, memory);
+  check_resources(scenario_size(scenario, registry), in_use, scenario, registry, memory);
   out.origins = origins(scenario, registry);
   const Writers writers = make_writers(scenario, registry);
   Model model = build_model(scenario, registry, node_limit());
-  check_resources(model_size(model), in_use, scenario, memory);
+  check_resources(model_size(model), in_use, scenario, registry, memory);
   out.times.build = since(start);
   const auto t_asm = Clock::now();
   AssembledSystem system = assemble_scenario(

@@ -1,0 +1,12 @@
+#pragma once
+// The built-in node sources a scenario names under `nodes:` with `type:`: lattice (the default),
+// chain and ring.
+#include "chladni/registry.hpp"
+
+namespace chladni {
+
+NodeSourceEntry lattice_source_entry();
+NodeSourceEntry chain_source_entry();
+NodeSourceEntry ring_source_entry();
+
+}  // namespace chladni
