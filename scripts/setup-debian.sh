@@ -14,6 +14,7 @@ packages=(
   petsc-dev slepc-dev openmpi-bin libopenmpi-dev           # the distributed slepc backend
   catch2 chromium                                          # tests (chromium opens the gallery)
   clang libclang-rt-14-dev llvm                            # sanitizer build and libFuzzer
+  clang-format                                            # the format check (scripts/format-check.sh)
 )
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(octave python3-scipy python3-numpy hyperfine time)
