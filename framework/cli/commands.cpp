@@ -221,6 +221,7 @@ int list_command(const Registry& registry, const PluginLoader& plugins, bool jso
                                    {"parameters", schema_json(c.schema)}});
     for (const auto& b : registry.backends())
       out["backends"].push_back({{"name", b.name},
+                                 {"aliases", b.aliases},
                                  {"description", b.description},
                                  {"origin", b.origin},
                                  {"options", schema_json(b.schema)}});
@@ -238,9 +239,13 @@ int list_command(const Registry& registry, const PluginLoader& plugins, bool jso
     print_schema(c.schema);
   }
   fmt::print("\nBackends (solver.backend or --backend; options under solver.options):\n");
+  const BackendEntry* default_backend = registry.find_backend(registry.default_backend_name());
   for (const auto& b : registry.backends()) {
-    fmt::print("  {} [{}]{}\n    {}\n", b.name, b.origin, b.name == registry.default_backend_name() ? " (default)" : "",
-               b.description);
+    std::vector<std::string> notes;
+    if (&b == default_backend) notes.emplace_back("default");
+    if (!b.aliases.empty()) notes.push_back(fmt::format("alias: {}", fmt::join(b.aliases, ", ")));
+    fmt::print("  {} [{}]{}\n    {}\n", b.name, b.origin,
+               notes.empty() ? "" : fmt::format(" ({})", fmt::join(notes, "; ")), b.description);
     print_schema(b.schema);
   }
   if (!registry.writers().empty()) {

@@ -82,4 +82,5 @@ TEST_CASE("chladni list shows components, backends and their parameters", "[cli]
   const Ran j = run("list --json");
   CHECK(j.code == 0);
   CHECK(j.output.find("\"components\"") != std::string::npos);
+  CHECK(j.output.find("\"aliases\"") != std::string::npos);
 }

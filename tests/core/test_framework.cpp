@@ -24,6 +24,50 @@ TEST_CASE("the registry refuses duplicates and suggests names", "[registry]") {
   CHECK(r.find_backend("eigen") != nullptr);
 }
 
+TEST_CASE("a backend answers to its aliases, which no other entry may take", "[registry]") {
+  const auto backend = [](std::string name, std::vector<std::string> aliases, bool is_default) {
+    BackendEntry e;
+    e.name = std::move(name);
+    e.aliases = std::move(aliases);
+    e.is_default = is_default;
+    return e;
+  };
+  Registry r;
+  r.add_backend(backend("plain", {}, false));
+  r.add_backend(backend("descriptive_name", {"old_name"}, true));
+  REQUIRE(r.find_backend("old_name") != nullptr);
+  CHECK(r.find_backend("old_name")->name == "descriptive_name");
+  CHECK(&r.backend("old_name") == &r.backend("descriptive_name"));
+  // A scenario without solver.backend records the default under the name it had before.
+  CHECK(r.default_backend_name() == "old_name");
+  CHECK(r.backend_names() == std::vector<std::string>{"plain", "descriptive_name"});
+  CHECK(r.backend_names_and_aliases() ==
+        std::vector<std::string>{"plain", "descriptive_name", "old_name"});
+  CHECK_THROWS_WITH(r.backend("old_nme"), Catch::Contains("did you mean 'old_name'?"));
+  CHECK_THROWS_WITH(r.backend("old_nme"), Catch::Contains("(valid: plain, descriptive_name, old_name)"));
+  // An alias may not take a name or an alias, nor a name an alias, nor an entry a word twice.
+  CHECK_THROWS_WITH(r.add_backend(backend("other", {"plain"}, false)),
+                    Catch::Contains("duplicate backend name 'plain'"));
+  CHECK_THROWS_WITH(r.add_backend(backend("old_name", {}, false)),
+                    Catch::Contains("as an alias of 'descriptive_name'"));
+  CHECK_THROWS_WITH(r.add_backend(backend("other", {"other"}, false)),
+                    Catch::Contains("names 'other' twice"));
+  CHECK_THROWS_WITH(r.add_backend(backend("other", {""}, false)),
+                    Catch::Contains("empty alias"));
+  // merge() checks aliases too, and adds nothing when one is taken.
+  Registry plugin;
+  plugin.add_backend(backend("fresh", {}, false));
+  plugin.add_backend(backend("another", {"old_name"}, false));
+  CHECK_THROWS_WITH(r.merge(std::move(plugin)), Catch::Contains("duplicate backend name 'old_name'"));
+  CHECK(r.backends().size() == 2);
+  CHECK(r.find_backend("fresh") == nullptr);
+  // Without aliases the default is recorded by its name.
+  Registry bare;
+  bare.add_backend(backend("only", {}, false));
+  CHECK(bare.default_backend_name() == "only");
+  CHECK(Registry().default_backend_name().empty());
+}
+
 TEST_CASE("did-you-mean accepts typos and rejects unrelated words", "[registry]") {
   const std::vector<std::string> names{"tolerance", "modes", "backend"};
   CHECK(did_you_mean("tolerence", names) == "tolerance");

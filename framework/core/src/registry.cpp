@@ -7,10 +7,20 @@
 namespace chladni {
 namespace {
 
+/// The entry's name, and its aliases when it has any (backends).
+template <class Entry>
+std::vector<std::string_view> names_of(const Entry& e) {
+  std::vector<std::string_view> names{e.name};
+  if constexpr (requires { e.aliases; })
+    for (const auto& a : e.aliases) names.emplace_back(a);
+  return names;
+}
+
 template <class Entry>
 const Entry* find_entry(const std::vector<Entry>& entries, std::string_view name) {
   for (const auto& e : entries)
-    if (e.name == name) return &e;
+    for (std::string_view n : names_of(e))
+      if (n == name) return &e;
   return nullptr;
 }
 
@@ -24,9 +34,20 @@ std::vector<std::string> entry_names(const std::vector<Entry>& entries) {
 template <class Entry>
 void check_new(const std::vector<Entry>& entries, const Entry& entry, std::string_view what) {
   if (entry.name.empty()) throw RegistryError(fmt::format("a {} needs a name", what));
-  if (const Entry* old = find_entry(entries, entry.name))
-    throw RegistryError(fmt::format("duplicate {} name '{}' (from {}; already registered by {})",
-                                    what, entry.name, entry.origin, old->origin));
+  const std::vector<std::string_view> names = names_of(entry);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i].empty())
+      throw RegistryError(fmt::format("{} '{}' has an empty alias", what, entry.name));
+    for (std::size_t j = 0; j < i; ++j)
+      if (names[j] == names[i])
+        throw RegistryError(fmt::format("{} '{}' (from {}) names '{}' twice", what, entry.name,
+                                        entry.origin, names[i]));
+    if (const Entry* old = find_entry(entries, names[i]))
+      throw RegistryError(fmt::format(
+          "duplicate {} name '{}' (from {}; already registered by {}{})", what, names[i],
+          entry.origin, old->origin,
+          old->name == names[i] ? "" : fmt::format(" as an alias of '{}'", old->name)));
+  }
 }
 
 template <class Entry>
@@ -82,16 +103,28 @@ const ComponentEntry& Registry::component(std::string_view name) const {
 }
 const BackendEntry& Registry::backend(std::string_view name) const {
   if (const auto* e = find_backend(name)) return *e;
-  throw RegistryError(unknown_name_message("backend", name, backend_names()));
+  throw RegistryError(unknown_name_message("backend", name, backend_names_and_aliases()));
 }
 
 std::vector<std::string> Registry::component_names() const { return entry_names(components_); }
 std::vector<std::string> Registry::backend_names() const { return entry_names(backends_); }
 
-std::string Registry::default_backend_name() const {
+std::vector<std::string> Registry::backend_names_and_aliases() const {
+  std::vector<std::string> names;
   for (const auto& b : backends_)
-    if (b.is_default) return b.name;
-  return backends_.empty() ? std::string() : backends_.front().name;
+    for (std::string_view n : names_of(b)) names.emplace_back(n);
+  return names;
+}
+
+std::string Registry::default_backend_name() const {
+  const BackendEntry* chosen = backends_.empty() ? nullptr : &backends_.front();
+  for (const auto& b : backends_)
+    if (b.is_default) {
+      chosen = &b;
+      break;
+    }
+  if (!chosen) return {};
+  return chosen->aliases.empty() ? chosen->name : chosen->aliases.front();
 }
 
 }  // namespace chladni

@@ -23,6 +23,7 @@ class Registry;
 ///   3: SolverBackend::count_below (the completeness check), SolverResult::method.
 ///   4: the layer split: plugins link chladni::core only; OutputWriter::write takes a WriterRun;
 ///      SolverRequest::threads; BackendEntry::is_default; GeneralizedProblem without mirrors.
+///      BackendEntry::aliases (other names a backend answers to).
 #define CHLADNI_PLUGIN_API_VERSION 4
 
 /// The name of the entry point the host looks up with dlsym().

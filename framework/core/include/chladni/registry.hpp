@@ -41,6 +41,11 @@ struct BackendEntry {
   /// The backend a scenario without `solver.backend` uses. The first entry added with this flag
   /// is the default; with none, the first backend added.
   bool is_default = false;
+  /// Other names `solver.backend` and `--backend` accept for it, e.g. the one it had before it
+  /// was renamed. A scenario keeps the name it wrote (summary.json records it). The first alias
+  /// is also the name a scenario without `solver.backend` records when this is the default, so
+  /// that such runs record what they did before the rename (default_backend_name).
+  std::vector<std::string> aliases;
 };
 
 /// Thrown for an unknown or duplicate name; the message lists the valid names.
@@ -53,10 +58,10 @@ class RegistryError : public std::runtime_error {
 class Registry {
  public:
   void add_component(ComponentEntry entry);  ///< throws RegistryError on a duplicate name
-  void add_backend(BackendEntry entry);      ///< throws RegistryError on a duplicate name
+  void add_backend(BackendEntry entry);      ///< throws RegistryError on a duplicate name or alias
   void add_writer(WriterEntry entry);        ///< throws RegistryError on a duplicate name
-  /// Adds every entry of `other`, or none: a name that is already taken throws RegistryError
-  /// before anything is added, so a failing plugin leaves this registry as it was.
+  /// Adds every entry of `other`, or none: a name (or backend alias) that is already taken throws
+  /// RegistryError before anything is added, so a failing plugin leaves this registry as it was.
   void merge(Registry other);
   /// Entries added from now on get this origin, whatever they say. The plugin loader sets it to
   /// the plugin's file on the scratch registry a plugin fills, so `chladni list` and duplicate
@@ -64,7 +69,7 @@ class Registry {
   void set_origin(std::string origin) { origin_ = std::move(origin); }
 
   const ComponentEntry* find_component(std::string_view name) const;  ///< nullptr if unknown
-  const BackendEntry* find_backend(std::string_view name) const;        ///< nullptr if unknown
+  const BackendEntry* find_backend(std::string_view name) const;  ///< by name or alias; nullptr if unknown
   const WriterEntry* find_writer(std::string_view name) const;          ///< nullptr if unknown
   /// Throw RegistryError with the valid names and a did-you-mean.
   const ComponentEntry& component(std::string_view name) const;
@@ -77,7 +82,12 @@ class Registry {
   const std::vector<WriterEntry>& writers() const { return writers_; }
   std::vector<std::string> component_names() const;  ///< in the order added
   std::vector<std::string> backend_names() const;    ///< in the order added
-  /// The default backend's name (BackendEntry::is_default); empty when there is no backend.
+  /// Every name solver.backend accepts: each backend's name followed by its aliases, in the
+  /// order added (what an unknown backend's message lists and suggests from).
+  std::vector<std::string> backend_names_and_aliases() const;
+  /// The name a scenario without solver.backend is loaded with: the default backend's
+  /// (BackendEntry::is_default) first alias if it has one, else its name; empty when there is
+  /// no backend.
   std::string default_backend_name() const;
   std::vector<std::string> writer_names() const;     ///< in the order added
 
