@@ -1,11 +1,11 @@
-// The eigen backend's block triangular solves against CHOLMOD's own, on the factor of the
+// The cholmod_lanczos backend's block triangular solves against CHOLMOD's own, on the factor of the
 // 5-point fixed-edge membrane (the seed's type 0, K − σM with unit masses), per right-hand side,
 // for block widths 1, 2, 4, 8 and 16 and one or two threads. Every result is checked by its
 // residual ‖A·Y − X‖/‖X‖.
 //
 // Then the block Gram–Schmidt's two basis products, C = QᵀY and Y −= Q·C (10⁶ x 60 basis, 4
 // columns), through OpenBLAS on two threads and through the backend's row split over a worker
-// team of two single-threaded dgemm calls (team_products.hpp).
+// team of two single-threaded dgemm calls (block/team_products.hpp).
 //
 // usage: build/bin/chladni_bench_solves [n ...]     (default: 150 1000; n x n lattice)
 #include <cholmod.h>
@@ -17,14 +17,15 @@
 #include <cstdlib>
 #include <vector>
 
-#include "backend_eigen/cholmod_view.hpp"
-#include "backend_eigen/dense_kernels.hpp"
-#include "backend_eigen/supernodal_solve.hpp"
-#include "backend_eigen/team_products.hpp"
+#include "backend_cholmod_lanczos/block/dense_kernels.hpp"
+#include "backend_cholmod_lanczos/block/team_products.hpp"
+#include "backend_cholmod_lanczos/factorization/cholmod_view.hpp"
+#include "backend_cholmod_lanczos/factorization/supernodal_solve.hpp"
 #include "chladni/blas_threads.hpp"
 
 namespace {
 
+namespace backend = chladni::cholmod_lanczos;
 using Sparse = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 using Clock = std::chrono::steady_clock;
 
@@ -75,8 +76,8 @@ void bench(int n) {
               n * n, factor_s, cholmod.cholmod().lnz, cholmod.factor()->xsize);
   std::printf("%6s %14s %14s %14s   (ms per right-hand side; residuals below 1e-12)\n", "width",
               "CHOLMOD", "ours 1 thread", "ours 2 threads");
-  const chladni::SupernodalFactor f = chladni::supernodal_view(cholmod.factor()).value();
-  chladni::SupernodalSolve one(f, 1), two(f, 2);
+  const backend::SupernodalFactor f = backend::supernodal_view(cholmod.factor()).value();
+  backend::SupernodalSolve one(f, 1), two(f, 2);
   for (int width : {1, 2, 4, 8, 16}) {
     double r1 = 0, r2 = 0, r3 = 0;
     const double a = per_vector_ms(
@@ -90,7 +91,7 @@ void bench(int n) {
     std::printf("%6d %14.3f %14.3f %14.3f%s\n", width, a, b, c, ok ? "" : "   RESIDUAL TOO LARGE");
   }
   std::printf("two-thread schedule: estimated %.2f of the serial time; AVX2 kernels: %s\n\n",
-              two.estimated_ratio(), chladni::SupernodalSolve::uses_avx2() ? "yes" : "no");
+              two.estimated_ratio(), backend::SupernodalSolve::uses_avx2() ? "yes" : "no");
 }
 
 /// Milliseconds per call of f, repeated until ~0.5 s have passed.
@@ -113,11 +114,11 @@ void bench_products() {
   Eigen::MatrixXd Y = Eigen::MatrixXd::Random(n, b);
   const Eigen::MatrixXd C = 1e-9 * Eigen::MatrixXd::Random(k, b);
   const int previous = chladni::set_blas_threads(2);
-  const double gram_blas = per_call_ms([&] { chladni::transpose_times(Q, Y); });
-  const double sub_blas = per_call_ms([&] { chladni::subtract_product(Q, C, Y); });
+  const double gram_blas = per_call_ms([&] { backend::transpose_times(Q, Y); });
+  const double sub_blas = per_call_ms([&] { backend::subtract_product(Q, C, Y); });
   chladni::set_blas_threads(1);
-  chladni::WorkerTeam team(2);
-  const chladni::TeamProducts products(team);
+  backend::WorkerTeam team(2);
+  const backend::TeamProducts products(team);
   const double gram_team = per_call_ms([&] { products.transpose_times(Q, Y); });
   const double sub_team = per_call_ms([&] { products.subtract_product(Q, C, Y); });
   if (previous > 0) chladni::set_blas_threads(previous);

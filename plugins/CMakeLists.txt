@@ -4,7 +4,7 @@ add_library(chladni_builtin STATIC register_builtin.cpp)
 add_library(chladni::builtin ALIAS chladni_builtin)
 # register_builtin.hpp is what the program, the tests and the benchmarks include.
 target_include_directories(chladni_builtin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(chladni_builtin PUBLIC chladni::core PRIVATE Spectra::Spectra chladni_cholmod)
+target_link_libraries(chladni_builtin PUBLIC chladni::core)
 
 set(CHLADNI_BUILTIN_PLUGINS
   membrane_patch
@@ -13,11 +13,15 @@ set(CHLADNI_BUILTIN_PLUGINS
   beam_segment
   closed_wire
   backend_dense
-  backend_eigen
 )
 foreach(plugin IN LISTS CHLADNI_BUILTIN_PLUGINS)
   add_subdirectory(${plugin})
 endforeach()
+
+# The cholmod_lanczos backend (alias eigen) is a target of its own, with its own folders and
+# namespace: Spectra, CHOLMOD and the BLAS stay behind it.
+add_subdirectory(backend_cholmod_lanczos)
+target_link_libraries(chladni_builtin PRIVATE chladni::backend_cholmod_lanczos)
 
 # Optional: the slepc backend, built when PETSc and SLEPc are found through pkg-config (Debian:
 # petsc-dev slepc-dev). Without them chladni builds and tests as before.

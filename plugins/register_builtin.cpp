@@ -1,8 +1,8 @@
 // The one list of built-in components and backends. Adding a built-in means adding its folder
 // to plugins/CMakeLists.txt and one line here; nothing registers itself behind your back.
 #include "anchor_spring/anchor_spring.hpp"
+#include "backend_cholmod_lanczos/cholmod_lanczos_backend.hpp"
 #include "backend_dense/dense_backend.hpp"
-#include "backend_eigen/eigen_backend.hpp"
 #include "beam_segment/beam_segment.hpp"
 #include "chladni/registry.hpp"
 #include "register_builtin.hpp"
@@ -21,7 +21,7 @@ void register_builtin(Registry& registry) {
   registry.add_component(string_entry());
   registry.add_component(beam_segment_entry());
   registry.add_component(closed_wire_entry());
-  registry.add_backend(eigen_backend_entry());
+  registry.add_backend(cholmod_lanczos_backend_entry());
   registry.add_backend(dense_backend_entry());
 #ifdef CHLADNI_HAVE_SLEPC
   registry.add_backend(slepc_backend_entry());

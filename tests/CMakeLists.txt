@@ -14,9 +14,10 @@ add_executable(chladni_tests ${CHLADNI_TEST_SOURCES})
 target_include_directories(chladni_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins ${CMAKE_CURRENT_SOURCE_DIR})
 # The tests read PNG and GIF figures back with the libraries that wrote them.
 find_package(GIF REQUIRED)
-target_link_libraries(chladni_tests PRIVATE chladni::studies chladni::builtin Catch2::Catch2
-  Spectra::Spectra chladni_cholmod nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::PNG
-  GIF::GIF)
+# tests/backends reach into the cholmod_lanczos backend's internals (its own target).
+target_link_libraries(chladni_tests PRIVATE chladni::studies chladni::builtin
+  chladni::backend_cholmod_lanczos Catch2::Catch2 Spectra::Spectra chladni_cholmod
+  nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::PNG GIF::GIF)
 target_compile_definitions(chladni_tests PRIVATE
   CHLADNI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CHLADNI_BINARY="$<TARGET_FILE:chladni>")

@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
+#include "backend_cholmod_lanczos/cholmod_lanczos_backend.hpp"
 #include "backend_dense/dense_backend.hpp"
-#include "backend_eigen/eigen_backend.hpp"
 #include "solver_checks.hpp"
 
 namespace {
@@ -90,7 +90,9 @@ SolverResult run(const BackendEntry& entry, const GeneralizedProblem& p, int mod
   return entry.factory()->solve(p, request);
 }
 
-std::vector<BackendEntry> all_backends() { return {dense_backend_entry(), eigen_backend_entry()}; }
+std::vector<BackendEntry> all_backends() {
+  return {dense_backend_entry(), cholmod_lanczos_backend_entry()};
+}
 
 /// Checks a converged result: the expected eigenvalues, M-normalised vectors, small residuals.
 void check_modes(const GeneralizedProblem& p, const SolverResult& r,
@@ -182,7 +184,7 @@ TEST_CASE("random diagonal mass: sparse eigenvalues match the dense ones", "[bac
   for (auto& v : m) v = 0.2 + 2.0 * static_cast<double>(engine() >> 11) * 0x1.0p-53;
   const auto p = pencil(membrane(nx, ny), diagonal(m));
   const auto dense = run(dense_backend_entry(), p, 20);
-  const auto sparse = run(eigen_backend_entry(), p, 20);
+  const auto sparse = run(cholmod_lanczos_backend_entry(), p, 20);
   check_modes(p, dense, dense.eigenvalues);
   check_modes(p, sparse, dense.eigenvalues);
   for (int k = 0; k < 20; ++k)
@@ -193,7 +195,7 @@ TEST_CASE("symmetric random mass: repeated eigenspaces agree by principal angles
   const int n = 16, modes = 24;
   const auto p = pencil(membrane(n, n), diagonal(symmetric_masses(n, 7)));
   const auto dense = run(dense_backend_entry(), p, n * n);
-  const auto sparse = run(eigen_backend_entry(), p, modes);
+  const auto sparse = run(cholmod_lanczos_backend_entry(), p, modes);
   check_modes(p, sparse, dense.eigenvalues.head(modes));
   int repeated = 0;
   for (const auto& [first, last] : clusters(dense.eigenvalues)) {
@@ -225,7 +227,7 @@ TEST_CASE("free chain: singular K gives a zero mode, the rest 2 - 2cos(j pi/n)",
 
 TEST_CASE("eigen backend: result bookkeeping is filled", "[backends]") {
   const auto p = unit_mass(membrane(30, 20));
-  const auto r = run(eigen_backend_entry(), p, 20);
+  const auto r = run(cholmod_lanczos_backend_entry(), p, 20);
   REQUIRE(r.status == SolveStatus::Converged);
   CHECK(r.shift < 0);
   CHECK(r.shift == automatic_shift(p));
@@ -237,7 +239,7 @@ TEST_CASE("eigen backend: result bookkeeping is filled", "[backends]") {
 
 TEST_CASE("every factorization and ordering option gives the same modes", "[backends]") {
   const auto p = unit_mass(membrane(30, 20));
-  const auto entry = eigen_backend_entry();
+  const auto entry = cholmod_lanczos_backend_entry();
   for (const char* method : {"cholmod", "simplicial"})
     for (const char* ordering : {"auto", "amd", "metis", "nesdis"})
       for (long long ncv : {0LL, 60LL}) {
@@ -299,7 +301,7 @@ TEST_CASE("as many modes as unknowns, or more, do not crash", "[backends]") {
 }
 
 TEST_CASE("eigen backend fails without throwing on bad input", "[backends]") {
-  const auto entry = eigen_backend_entry();
+  const auto entry = cholmod_lanczos_backend_entry();
   const auto p = unit_mass(chain(100, false));
   SolverRequest request;
   request.options = default_options(entry);
@@ -323,7 +325,7 @@ TEST_CASE("the eigen backend's methods agree on a pencil scaled far from 1", "[b
   // Spectra's Lanczos once returned wrong eigenpairs marked converged when M's entries were
   // 1e35 (an absolute test on M-normalised vectors of size 1e-17); the pencil's scale changes
   // no eigenvalue, and the vectors keep xᵀMx = 1.
-  const auto entry = eigen_backend_entry();
+  const auto entry = cholmod_lanczos_backend_entry();
   for (const double scale : {1e-100, 1e35, 1e100}) {
     const auto p = pencil(scale * membrane(10, 10), scale * diagonal(Eigen::VectorXd::Ones(100)));
     const Eigen::VectorXd expected = membrane_eigenvalues(10, 10, 4);

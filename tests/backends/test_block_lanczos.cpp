@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "backend_cholmod_lanczos/cholmod_lanczos_backend.hpp"
 #include "backend_dense/dense_backend.hpp"
 #include "chladni/dense_solve.hpp"
-#include "backend_eigen/eigen_backend.hpp"
 #include "solver_checks.hpp"
 
 namespace {
@@ -70,7 +70,7 @@ Eigen::VectorXd random_masses(Eigen::Index n, std::uint64_t seed) {
 }
 
 SolverRequest request_for(const std::string& method, int modes, long long block_size = 0) {
-  const BackendEntry entry = eigen_backend_entry();
+  const BackendEntry entry = cholmod_lanczos_backend_entry();
   SolverRequest request;
   request.modes = modes;
   request.options = ParamSet(entry.name, {}, "solver.options");
@@ -82,7 +82,7 @@ SolverRequest request_for(const std::string& method, int modes, long long block_
 }
 
 SolverResult solve(const GeneralizedProblem& p, const SolverRequest& request) {
-  return eigen_backend_entry().factory()->solve(p, request);
+  return cholmod_lanczos_backend_entry().factory()->solve(p, request);
 }
 
 SolverResult block(const GeneralizedProblem& p, int modes, long long block_size = 0) {

@@ -9,12 +9,13 @@
 #include <stdexcept>
 #include <vector>
 
-#include "backend_eigen/cholmod_view.hpp"
-#include "backend_eigen/supernodal_solve.hpp"
+#include "backend_cholmod_lanczos/factorization/cholmod_view.hpp"
+#include "backend_cholmod_lanczos/factorization/supernodal_solve.hpp"
 
 namespace {
 
 using namespace chladni;
+using namespace chladni::cholmod_lanczos;
 using Sparse = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
 /// 5-point Laplacian on nx x ny plus `links` random long-range springs, which make supernodes

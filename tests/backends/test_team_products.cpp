@@ -3,10 +3,10 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 
-#include "backend_eigen/team_products.hpp"
+#include "backend_cholmod_lanczos/block/team_products.hpp"
 
-using chladni::TeamProducts;
-using chladni::WorkerTeam;
+using chladni::cholmod_lanczos::TeamProducts;
+using chladni::cholmod_lanczos::WorkerTeam;
 
 TEST_CASE("team products match Eigen's for every thread count") {
   const Eigen::Index n = 3 * 8192 + 777;  // enough rows for three threads, and a ragged split

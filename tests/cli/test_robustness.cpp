@@ -15,8 +15,8 @@
 #include <sstream>
 #include <thread>
 
+#include "backend_cholmod_lanczos/cholmod_lanczos_backend.hpp"
 #include "chladni/finite_check.hpp"
-#include "backend_eigen/eigen_backend.hpp"
 #include "support.hpp"
 
 extern char** environ;
@@ -149,7 +149,7 @@ TEST_CASE("a problem too large for the memory is refused before assembly", "[rob
 TEST_CASE("the Cholesky fill estimate matches CHOLMOD's measured nnz(L)", "[robust]") {
   // CHOLMOD (AMD) on the fixed sheet: 5.406e5 at 150², 1.425e7 at 600², 4.467e7 at 1000².
   for (auto [n, measured] : {std::pair{150.0, 5.406e5}, {600.0, 1.425e7}, {1000.0, 4.467e7}}) {
-    const double estimate = chladni::lattice_cholesky_nonzeros(n * n);
+    const double estimate = chladni::cholmod_lanczos::lattice_cholesky_nonzeros(n * n);
     CHECK(estimate >= measured);
     CHECK(estimate <= 1.6 * measured);
   }

@@ -1,0 +1,176 @@
+#include "backend_cholmod_lanczos/block/block_shift_invert.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+#include <random>
+
+#include "backend_cholmod_lanczos/block/block_lanczos.hpp"
+#include "backend_cholmod_lanczos/block/mass_matrix.hpp"
+#include "backend_cholmod_lanczos/factorization/worker_team.hpp"
+#include "chladni/blas_threads.hpp"
+
+namespace chladni::cholmod_lanczos {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Memory for the Krylov basis (n x max_basis doubles): 87 vectors at 10⁶ unknowns. 20 modes at
+/// block width 4 need ~112 without a restart; 1e9 bytes (125 vectors) avoided it but the CLI run
+/// of the 1000² membrane peaked at 2.04 GB (factor 0.54 GB with CHOLMOD's relaxed supernodes,
+/// model and solve workspace besides), and 0.8e9 still at 2.05 GB; 0.7e9 peaked at 1.94 GB, with
+/// the same 120 operator applications (one thick restart either way), and at 1.83 GB since the
+/// Ritz vectors are formed in place (BlockLanczos::finish).
+constexpr double kBasisBytes = 0.7e9;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Measured with CHOLMOD's own solves (2 cores shared with other builds, load 5-8, so absolute
+/// times are ~1.7x those of an idle machine; one CHOLMOD solve took 0.24 s instead of 0.145 s),
+/// 20 modes, tol 1e-10 (the supernodal solves since then: docs/performance.md):
+///
+///   grid   method        ops  factor  iteration  total  peak RSS
+///   150²   Spectra        75  0.28 s    1.81 s   2.12 s    37 MB
+///   150²   block b=4     108  0.34 s    1.73 s   2.08 s    48 MB
+///   150²   block b=2      82  0.32 s    4.56 s   4.89 s    43 MB   (noise: b=2 took 0.34 s before)
+///   600²   Spectra        75  8.87 s   28.75 s  37.8 s    492 MB
+///   600²   block b=4     108  1.51 s    9.64 s  11.3 s    669 MB
+///   600²   block b=2      80  1.58 s    8.86 s  10.5 s    574 MB
+///   1000²  Spectra        75  3.03 s   35.50 s  39.0 s   1.34 GB
+///   1000²  block b=4     112  2.88 s   23.94 s  27.0 s   1.84 GB   (solves 15 s, G–S 10 s)
+///   1000²  block b=2      84  7.28 s   27.84 s  35.3 s     -       (solves 17 s, G–S 9.5 s)
+///   1000²  block b=8     160  3.71 s  58-134 s    -         -      (G–S 2-3x the solves)
+///
+/// Idle, with the supernodal solves on two threads, at 1000²: b = 4 takes 120 applications
+/// (solves 4.3 s, Gram–Schmidt 3.7 s); b = 8 168 (5.6 s, 5.3 s); b = 16 304 (6.3 s, 9.5 s).
+///
+/// Ops grow with the block (73, 82, 108, 160 for b = 1, 2, 4, 8 at 150²: block Krylov spaces
+/// have lower polynomial degree) while a CHOLMOD solve per vector drops (0.24, 0.17, 0.115,
+/// 0.086, 0.074 s for 1, 2, 4, 8, 16 right-hand sides at 1000²), and the reorthogonalization,
+/// memory-bound, reads the basis once per block step (∝ basis²/b). b = 4 balances the three.
+constexpr Eigen::Index kAutomaticBlock = 4;
+
+/// The block width, narrowed so that the basis has room for the wanted vectors and two blocks.
+Eigen::Index choose_block(long long requested, Eigen::Index n, Eigen::Index wanted) {
+  const Eigen::Index b = requested > 0 ? static_cast<Eigen::Index>(requested) : kAutomaticBlock;
+  return std::max<Eigen::Index>(1, std::min(b, (n - wanted) / 3));
+}
+
+/// The smallest basis that holds the wanted vectors, the block being built and one more.
+Eigen::Index minimum_basis(Eigen::Index wanted, Eigen::Index b) { return wanted + 3 * b; }
+
+/// The basis size: `ncv` when asked for, else what the memory budget allows, but no more than a
+/// few times the wanted count, beyond which the reorthogonalization (∝ basis²) costs more than
+/// restarting.
+Eigen::Index choose_max_basis(long long ncv, Eigen::Index n, Eigen::Index wanted, Eigen::Index b) {
+  if (ncv > 0) return std::min(n - b, static_cast<Eigen::Index>(ncv));
+  const auto budget = static_cast<Eigen::Index>(kBasisBytes / (8.0 * static_cast<double>(n)));
+  const Eigen::Index useful = 8 * wanted + 4 * b;
+  return std::min(n - b, std::max(std::min(budget, useful), minimum_basis(wanted, b)));
+}
+
+/// make_start_vector's vector first, so that a one-column block is Spectra's start; the other
+/// columns from their own seeded stream, so that results repeat bit for bit.
+Eigen::MatrixXd start_block(Eigen::Index n, Eigen::Index b, const SolverRequest& request) {
+  Eigen::MatrixXd X(n, b);
+  X.col(0) = make_start_vector(n, request);
+  std::mt19937_64 engine(request.seed ^ 0x9e3779b97f4a7c15ULL);
+  for (Eigen::Index j = 1; j < b; ++j)
+    for (Eigen::Index i = 0; i < n; ++i)
+      X(i, j) = static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5;
+  return X;
+}
+
+SolverResult failed(std::string message, double shift) {
+  SolverResult r;
+  r.status = SolveStatus::Failed;
+  r.message = std::move(message);
+  r.shift = shift;
+  return r;
+}
+
+/// λ = σ + 1/ν, ascending, with the vectors in the same order.
+void collect(const BlockLanczosResult& out, double sigma, SolverResult& r) {
+  const Eigen::Index count = out.values.size();
+  const Eigen::VectorXd lambda = (sigma + out.values.array().inverse()).matrix();
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(count));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](Eigen::Index a, Eigen::Index b) { return lambda[a] < lambda[b]; });
+  r.eigenvalues.resize(count);
+  r.vectors.resize(out.vectors.rows(), count);
+  for (Eigen::Index k = 0; k < count; ++k) {
+    r.eigenvalues[k] = lambda[order[static_cast<std::size_t>(k)]];
+    r.vectors.col(k) = out.vectors.col(order[static_cast<std::size_t>(k)]);
+  }
+  r.converged = static_cast<int>(count);
+  r.iterations = out.cycles;
+  r.operations = out.operations;
+}
+
+}  // namespace
+
+SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const SolverRequest& request,
+                                 const BlockSolveOptions& options) {
+  const Eigen::Index n = problem.unknowns();
+  const double sigma = request.shift ? *request.shift : automatic_shift(problem);
+  CholeskyShiftInvert op(problem.K, problem.M, options.method, options.ordering, options.cache,
+                         request.threads);
+  const auto factor_start = Clock::now();
+  op.set_shift(sigma);
+  const double factor_seconds = seconds_since(factor_start);
+  if (!op.ok()) return failed(op.error(), sigma);
+
+  BlockLanczosSettings s;
+  s.wanted = request.modes;
+  s.block = choose_block(options.block_size, n, s.wanted);
+  s.max_basis = choose_max_basis(options.basis_size, n, s.wanted, s.block);
+  if (s.max_basis < minimum_basis(s.wanted, s.block))
+    return failed(fmt::format("solver.options.ncv = {} is too small for the block method: {} "
+                              "modes (the wanted ones and two to check the last cluster) at "
+                              "block width {} need a basis of at least {} vectors",
+                              options.basis_size, s.wanted, s.block,
+                              minimum_basis(s.wanted, s.block)),
+                  sigma);
+  s.tolerance = request.tolerance;
+  s.max_restarts = request.max_iterations;
+  s.seed = request.seed;
+  s.threads = default_team_size(request.threads);  // before the BLAS goes to one thread below
+  Eigen::MatrixXd start = start_block(n, s.block, request);
+  if (start.col(0).squaredNorm() == 0) return failed("the start vector is zero", sigma);
+
+  const MassMatrix mass(problem.M);
+  const auto apply = [&](BlockLanczos::Block X, Eigen::MatrixXd& Y) {
+    op.solve_block(mass.times(X), Y);
+  };
+  const auto iteration_start = Clock::now();
+  // OpenBLAS's idle threads spin for work; next to the worker teams of the solves and products
+  // they turned a 1.0 s iteration into 46 s on a loaded machine (300², two busy processes
+  // beside it; 1.2 s with the BLAS on one thread), so the iteration runs the BLAS on the
+  // calling threads and splits the products itself (team_products.hpp).
+  const ScopedBlasThreads one_blas_thread(1);
+  const BlockLanczosResult out = BlockLanczos(apply, problem.M, s).run(std::move(start));
+  SolverResult r;
+  r.shift = sigma;
+  r.factorization_seconds = factor_seconds;
+  r.iteration_seconds = seconds_since(iteration_start);
+  if (op.reused_analysis()) r.reused = "symbolic factorization";
+  r.method = fmt::format("block Lanczos, block {}, basis {}; {}", s.block, s.max_basis,
+                         op.description());
+  collect(out, sigma, r);
+  r.status = out.converged ? SolveStatus::Converged : SolveStatus::NotConverged;
+  if (!out.converged)
+    r.message = fmt::format(
+        "block Lanczos did not converge within {} restarts: {} modes converged; raise "
+        "solver.max_iterations, or loosen solver.tolerance",
+        request.max_iterations, r.converged);
+  if (op.description().find("LDL") != std::string::npos)
+    r.message += (r.message.empty() ? "" : "; ") + op.description();
+  return r;
+}
+
+}  // namespace chladni::cholmod_lanczos

@@ -1,0 +1,208 @@
+#include "backend_cholmod_lanczos/cholmod_lanczos_backend.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <string_view>
+
+#include "backend_cholmod_lanczos/block/block_shift_invert.hpp"
+#include "backend_cholmod_lanczos/factorization/cholesky_shift_invert.hpp"
+#include "backend_cholmod_lanczos/factorization/inertia.hpp"
+#include "backend_cholmod_lanczos/spectra/spectra_lanczos.hpp"
+#include "chladni/dense_solve.hpp"
+
+namespace chladni::cholmod_lanczos {
+namespace {
+
+/// Below this many unknowns the dense solver is exact and instantaneous, and Lanczos (which
+/// needs nev < ncv <= n) has no room to work.
+constexpr Eigen::Index kMinLanczosUnknowns = 16;
+
+/// From this many unknowns on, "method: auto" picks the block method. With the supernodal block
+/// solves (supernodal_solve.hpp) it iterates 2x faster than Spectra at 150² (0.13 s against
+/// 0.25 s, 20 modes) and 300² (0.74 s against 1.5 s); at 50² the two take the same 25 ms, and
+/// below that Spectra's single-vector Krylov space wastes the fewest solves.
+constexpr Eigen::Index kBlockUnknowns = 2500;
+
+enum class Method { Auto, Lanczos, Block };
+
+struct Options {
+  FactorMethod method = FactorMethod::Cholmod;
+  FactorOrdering ordering = FactorOrdering::Auto;
+  long long ncv = 0;
+  Method solver = Method::Auto;
+  long long block_size = 0;
+};
+
+// The loader fills defaults from the schema; these fallbacks only serve callers that build a
+// SolverRequest by hand with an empty ParamSet.
+std::string option(const ParamSet& o, std::string_view name, const char* fallback) {
+  return o.has(name) ? o.string(name) : fallback;
+}
+
+Options read_options(const ParamSet& o) {
+  Options opt;
+  if (option(o, "factorization", "cholmod") == "simplicial") opt.method = FactorMethod::Simplicial;
+  const std::string ordering = option(o, "ordering", "auto");
+  if (ordering == "amd") opt.ordering = FactorOrdering::Amd;
+  if (ordering == "metis") opt.ordering = FactorOrdering::Metis;
+  if (ordering == "nesdis") opt.ordering = FactorOrdering::Nesdis;
+  opt.ncv = o.has("ncv") ? o.integer("ncv") : 0;
+  const std::string method = option(o, "method", "auto");
+  if (method == "lanczos") opt.solver = Method::Lanczos;
+  if (method == "block") opt.solver = Method::Block;
+  opt.block_size = o.has("block_size") ? o.integer("block_size") : 0;
+  return opt;
+}
+
+// A library's own words (Spectra's "TridiagEigen: eigen decomposition failed") mean nothing to
+// a user without chladni's account of what failed and what to try.
+std::string library_failure(std::string_view what) {
+  return fmt::format(
+      "the eigen backend's iteration stopped with an error from a library it uses (Spectra, "
+      "CHOLMOD or Eigen); this happens when K − σM is singular or nearly so (σ on an "
+      "eigenvalue: set solver.shift) or when stiffness and mass span too many orders of "
+      "magnitude (rescale the units; `chladni check` reports the worst ones). The library "
+      "said: {}",
+      what);
+}
+
+SolverResult failed(std::string message, double shift) {
+  SolverResult r;
+  r.status = SolveStatus::Failed;
+  r.message = std::move(message);
+  r.shift = shift;
+  return r;
+}
+
+SolverResult solve_small(const GeneralizedProblem& problem, const SolverRequest& request) {
+  SolverResult r = solve_dense(problem, request);
+  const std::string note =
+      fmt::format("solved densely: {} unknowns are too few for Lanczos with {} modes",
+                  problem.unknowns(), request.modes);
+  r.message = r.message.empty() ? note : r.message + "; " + note;
+  r.method = "dense generalized eigensolver (Eigen)";
+  return r;
+}
+
+bool use_block(const Options& opt, Eigen::Index n, Eigen::Index nev) {
+  if (n < nev + 3) return false;  // no room for even a one-column block next to the wanted
+  return opt.solver == Method::Block || (opt.solver == Method::Auto && n >= kBlockUnknowns);
+}
+
+/// A recovery solve (the completeness check counted eigenvalues the first solve missed): the
+/// block method, whose block of b start vectors finds up to b members of a repeated eigenvalue
+/// where single-vector Lanczos can find one only through rounding; wider at each recovery.
+Options recovery_options(Options opt, int recovery) {
+  if (recovery <= 0) return opt;
+  opt.solver = Method::Block;
+  opt.block_size = std::max<long long>(opt.block_size, 4LL << (recovery - 1));
+  return opt;
+}
+
+SolverResult solve_sparse(const GeneralizedProblem& problem, const SolverRequest& request,
+                          const Options& asked, SymbolicCache& cache) {
+  const Options opt = recovery_options(asked, request.recovery);
+  if (!use_block(opt, problem.unknowns(), request.modes))
+    return solve_spectra_lanczos(problem, request, {opt.method, opt.ordering, opt.ncv, &cache});
+  return solve_block_lanczos(problem, request,
+                             {opt.method, opt.ordering, opt.block_size, opt.ncv, &cache});
+}
+
+class CholmodLanczosBackend : public SolverBackend {
+ public:
+  SolverResult solve(const GeneralizedProblem& problem, const SolverRequest& request) override {
+    const Eigen::Index n = problem.unknowns();
+    if (n == 0) return failed("the problem has no unknowns (every node is fixed)", 0);
+    if (request.modes < 1)
+      return failed(fmt::format("modes must be >= 1 (got {})", request.modes), 0);
+    try {
+      if (n < kMinLanczosUnknowns || request.modes > n - 1) return solve_small(problem, request);
+      return solve_sparse(problem, request, read_options(request.options), cache_);
+    } catch (const std::bad_alloc&) {
+      return failed(
+          "the eigen backend ran out of memory during the solve; ask for fewer modes "
+          "(solver.modes) or a smaller lattice, or use the slepc backend under mpirun",
+          request.shift.value_or(0));
+    } catch (const std::exception& e) {  // Spectra throws on, e.g., a zero start vector
+      return failed(library_failure(e.what()), request.shift.value_or(0));
+    }
+  }
+
+  std::optional<InertiaCount> count_below(const GeneralizedProblem& problem,
+                                          const SolverRequest& request, double sigma) override {
+    (void)request;
+    return cholmod_inertia(problem, sigma);
+  }
+
+  // CHOLMOD's supernodal factor holds 8-byte values plus padding and indices, about 12 bytes
+  // per entry of L; K − σM is copied for it, and the Krylov basis holds ncv vectors.
+  std::optional<MemoryEstimate> estimate_memory(const ProblemSize& size,
+                                                const SolverRequest& request) const override {
+    const double nnz_l = lattice_cholesky_nonzeros(size.unknowns);
+    const double ncv = std::max(2.0 * (request.modes + 2) + 1, 20.0);
+    const double bytes = 12 * nnz_l + 12 * size.nonzeros + 8 * ncv * size.unknowns;
+    return MemoryEstimate{bytes,
+                          fmt::format("Cholesky factor with nnz(L) ≈ {:.2g} and a Krylov "
+                                      "basis of {:.0f} vectors",
+                                      nnz_l, ncv),
+                          "use a coarser lattice, or a backend that needs no factorization "
+                          "(`chladni list` shows each backend's methods)"};
+  }
+
+ private:
+  // A backend object serves one run, or every point of one sweep worker: there the pattern of
+  // K − σM rarely changes (anchor springs only add to the diagonal), so CHOLMOD's analysis is
+  // done once.
+  SymbolicCache cache_;
+};
+
+}  // namespace
+
+// CHOLMOD with AMD on the 5-point membrane gives c = 1.66 at 150², 2.15 at 600², 2.24 at 1000²
+// and 2.44 at 2000², so c = 2.5 bounds it from above up to a few million unknowns; nested
+// dissection (METIS, which CHOLMOD's automatic ordering also tries) stays below.
+double lattice_cholesky_nonzeros(double unknowns) {
+  constexpr double kFill = 2.5;
+  const double n = std::max(unknowns, 2.0);
+  return kFill * n * std::log2(n);
+}
+
+}  // namespace chladni::cholmod_lanczos
+
+namespace chladni {
+
+BackendEntry cholmod_lanczos_backend_entry() {
+  BackendEntry e;
+  e.name = "eigen";
+  e.is_default = true;
+  e.description =
+      "sparse shift-invert block Lanczos (or Spectra's) on a sparse Cholesky factorization "
+      "(CHOLMOD)";
+  e.schema
+      .choice("ordering", {"auto", "amd", "metis", "nesdis"}, "fill-reducing ordering of CHOLMOD")
+      .otherwise(std::string("auto"));
+  e.schema
+      .choice("factorization", {"cholmod", "simplicial"},
+              "sparse Cholesky: CHOLMOD supernodal, or Eigen's simplicial LLᵀ")
+      .otherwise(std::string("cholmod"));
+  e.schema
+      .integer("ncv",
+               "Krylov basis size of either method; 0 = automatic (Spectra: max(2·modes + 1, 20); "
+               "block: what 0.7 GB holds, at most 8·modes + 4·block), capped at the unknowns")
+      .non_negative()
+      .otherwise(0LL);
+  e.schema
+      .choice("method", {"auto", "lanczos", "block"},
+              "eigensolver: Spectra's Lanczos, block Lanczos, or auto (block from 2500 unknowns)")
+      .otherwise(std::string("auto"));
+  e.schema.integer("block_size", "block Lanczos block width; 0 = automatic")
+      .non_negative()
+      .otherwise(0LL);
+  e.factory = [] { return std::make_unique<cholmod_lanczos::CholmodLanczosBackend>(); };
+  return e;
+}
+
+}  // namespace chladni

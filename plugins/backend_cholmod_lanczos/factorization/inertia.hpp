@@ -1,0 +1,14 @@
+#pragma once
+// Sylvester's law of inertia for the completeness check: with M positive definite, the number of
+// eigenvalues of (K, M) below σ equals the number of negative pivots of an LDLᵀ factorization of
+// K − σM. CHOLMOD's supernodal factor is LLᵀ only (it stops at the first non-positive pivot), so
+// the count uses CHOLMOD's simplicial LDLᵀ, with the same fill-reducing orderings.
+#include "chladni/solver_backend.hpp"
+
+namespace chladni::cholmod_lanczos {
+
+/// The inertia of K − σM from CHOLMOD's simplicial LDLᵀ (no pivoting: a zero, tiny or non-finite
+/// pivot is reported as `singular`, and the caller moves σ).
+InertiaCount cholmod_inertia(const GeneralizedProblem& problem, double sigma);
+
+}  // namespace chladni::cholmod_lanczos

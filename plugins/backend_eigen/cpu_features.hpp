@@ -1,8 +1,0 @@
-#pragma once
-// Which build of the eigen backend's kernels this CPU runs (supernodal_kernels.inc): the AVX2 +
-// FMA one when the build has it and the CPU supports both.
-namespace chladni {
-
-bool use_avx2_kernels();
-
-}  // namespace chladni

@@ -1,3 +1,0 @@
-// The supernodal solve kernels for baseline x86-64 (or any other architecture).
-#define CHLADNI_KERNELS kernels_generic
-#include "backend_eigen/supernodal_kernels.inc"
