@@ -20,10 +20,11 @@ namespace {
 /// needs nev < ncv <= n) has no room to work.
 constexpr Eigen::Index kMinLanczosUnknowns = 16;
 
-/// From this many unknowns on, "method: auto" picks the block method. With the supernodal block
-/// solves (supernodal_solve.hpp) it iterates 2x faster than Spectra at 150² (0.13 s against
-/// 0.25 s, 20 modes) and 300² (0.74 s against 1.5 s); at 50² the two take the same 25 ms, and
-/// below that Spectra's single-vector Krylov space wastes the fewest solves.
+/// From this many unknowns on, "method: auto" picks the block method: with the supernodal block
+/// solves (factorization/supernodal_solve.hpp) it iterates faster than Spectra on the seed's
+/// sheets; at 50² the two take the same time, and below that Spectra's single-vector Krylov space
+/// wastes the fewest solves (measurements: docs/performance.md, "Inside the cholmod_lanczos
+/// backend").
 constexpr Eigen::Index kBlockUnknowns = 2500;
 
 enum class Method { Auto, Lanczos, Block };
@@ -161,9 +162,10 @@ class CholmodLanczosBackend : public SolverBackend {
 
 }  // namespace
 
-// CHOLMOD with AMD on the 5-point membrane gives c = 1.66 at 150², 2.15 at 600², 2.24 at 1000²
-// and 2.44 at 2000², so c = 2.5 bounds it from above up to a few million unknowns; nested
-// dissection (METIS, which CHOLMOD's automatic ordering also tries) stays below.
+// c = 2.5 bounds CHOLMOD's fill (AMD) on the 5-point membrane from above up to a few million
+// unknowns, c growing slowly with the size; nested dissection (METIS, which CHOLMOD's automatic
+// ordering also tries) stays below (the measured c: docs/performance.md, "Inside the
+// cholmod_lanczos backend").
 double lattice_cholesky_nonzeros(double unknowns) {
   constexpr double kFill = 2.5;
   const double n = std::max(unknowns, 2.0);

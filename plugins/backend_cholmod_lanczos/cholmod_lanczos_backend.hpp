@@ -13,7 +13,7 @@ BackendEntry cholmod_lanczos_backend_entry();
 namespace chladni::cholmod_lanczos {
 
 /// nnz(L) of CHOLMOD's factor of a 2-D lattice problem: c·n·log2(n) with c = 2.5, for the
-/// memory estimate (docs/performance.md has the measured c).
+/// memory estimate (docs/performance.md, "Inside the cholmod_lanczos backend", has the measured c).
 double lattice_cholesky_nonzeros(double unknowns);
 
 }  // namespace chladni::cholmod_lanczos

@@ -18,40 +18,20 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 /// Memory for the Krylov basis (n x max_basis doubles): 87 vectors at 10⁶ unknowns. 20 modes at
-/// block width 4 need ~112 without a restart; 1e9 bytes (125 vectors) avoided it but the CLI run
-/// of the 1000² membrane peaked at 2.04 GB (factor 0.54 GB with CHOLMOD's relaxed supernodes,
-/// model and solve workspace besides), and 0.8e9 still at 2.05 GB; 0.7e9 peaked at 1.94 GB, with
-/// the same 120 operator applications (one thick restart either way), and at 1.83 GB since the
-/// Ritz vectors are formed in place (BlockLanczos::finish).
+/// block width 4 need ~112 without a restart; a budget that avoids it takes the 1000² run over
+/// 2 GB, while this one costs one thick restart and no more operator applications (the peaks
+/// measured: docs/performance.md, "Inside the cholmod_lanczos backend").
 constexpr double kBasisBytes = 0.7e9;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// Measured with CHOLMOD's own solves (2 cores shared with other builds, load 5-8, so absolute
-/// times are ~1.7x those of an idle machine; one CHOLMOD solve took 0.24 s instead of 0.145 s),
-/// 20 modes, tol 1e-10 (the supernodal solves since then: docs/performance.md):
-///
-///   grid   method        ops  factor  iteration  total  peak RSS
-///   150²   Spectra        75  0.28 s    1.81 s   2.12 s    37 MB
-///   150²   block b=4     108  0.34 s    1.73 s   2.08 s    48 MB
-///   150²   block b=2      82  0.32 s    4.56 s   4.89 s    43 MB   (noise: b=2 took 0.34 s before)
-///   600²   Spectra        75  8.87 s   28.75 s  37.8 s    492 MB
-///   600²   block b=4     108  1.51 s    9.64 s  11.3 s    669 MB
-///   600²   block b=2      80  1.58 s    8.86 s  10.5 s    574 MB
-///   1000²  Spectra        75  3.03 s   35.50 s  39.0 s   1.34 GB
-///   1000²  block b=4     112  2.88 s   23.94 s  27.0 s   1.84 GB   (solves 15 s, G–S 10 s)
-///   1000²  block b=2      84  7.28 s   27.84 s  35.3 s     -       (solves 17 s, G–S 9.5 s)
-///   1000²  block b=8     160  3.71 s  58-134 s    -         -      (G–S 2-3x the solves)
-///
-/// Idle, with the supernodal solves on two threads, at 1000²: b = 4 takes 120 applications
-/// (solves 4.3 s, Gram–Schmidt 3.7 s); b = 8 168 (5.6 s, 5.3 s); b = 16 304 (6.3 s, 9.5 s).
-///
-/// Ops grow with the block (73, 82, 108, 160 for b = 1, 2, 4, 8 at 150²: block Krylov spaces
-/// have lower polynomial degree) while a CHOLMOD solve per vector drops (0.24, 0.17, 0.115,
-/// 0.086, 0.074 s for 1, 2, 4, 8, 16 right-hand sides at 1000²), and the reorthogonalization,
-/// memory-bound, reads the basis once per block step (∝ basis²/b). b = 4 balances the three.
+/// The automatic block width. Operator applications grow with the block (a block Krylov space has
+/// a lower polynomial degree) while a solve per vector gets cheaper (one pass over the factor
+/// serves the whole block), and the reorthogonalization, memory-bound, reads the basis once per
+/// block step (∝ basis²/b). b = 4 balances the three (measurements: docs/performance.md,
+/// "Inside the cholmod_lanczos backend").
 constexpr Eigen::Index kAutomaticBlock = 4;
 
 /// The block width, narrowed so that the basis has room for the wanted vectors and two blocks.
@@ -149,9 +129,9 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
   };
   const auto iteration_start = Clock::now();
   // OpenBLAS's idle threads spin for work; next to the worker teams of the solves and products
-  // they turned a 1.0 s iteration into 46 s on a loaded machine (300², two busy processes
-  // beside it; 1.2 s with the BLAS on one thread), so the iteration runs the BLAS on the
-  // calling threads and splits the products itself (team_products.hpp).
+  // they made the iteration many times slower on a loaded machine (docs/performance.md, "Inside
+  // the cholmod_lanczos backend"), so the iteration runs the BLAS on the calling threads and
+  // splits the products itself (team_products.hpp).
   const ScopedBlasThreads one_blas_thread(1);
   const BlockLanczosResult out = BlockLanczos(apply, problem.M, s).run(std::move(start));
   SolverResult r;

@@ -1,9 +1,9 @@
 #pragma once
 // The tall-skinny products of block Gram–Schmidt and of Ritz vectors, C = QᵀY, Y −= Q·C and
 // P = Q·S, through the BLAS
-// (dgemm): Eigen's own kernels are compiled for the baseline x86-64 (SSE2) and measured 2.5-3x
-// slower here than OpenBLAS, which picks AVX2/AVX-512 kernels at run time and also serves
-// CHOLMOD. Results are bit-identical run to run for a fixed BLAS thread count.
+// (dgemm): Eigen's own kernels are compiled for the baseline x86-64 (SSE2) and are several times
+// slower than OpenBLAS (docs/performance.md), which picks AVX2/AVX-512 kernels at run time and
+// also serves CHOLMOD. Results are bit-identical run to run for a fixed BLAS thread count.
 #include <Eigen/Dense>
 
 namespace chladni::cholmod_lanczos {

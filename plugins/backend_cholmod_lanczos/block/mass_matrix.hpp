@@ -1,8 +1,8 @@
 #pragma once
 // The mass matrix as the block method uses it: products M·Y and M-norms, done without the
 // sparse product (and without n x b temporaries for the norms) when M is diagonal or the
-// identity, as lumped masses make it. At 10⁶ unknowns the sparse M·Y before every block solve
-// and the norms' temporaries were each a few hundred milliseconds of a run.
+// identity, as lumped masses make it: at 10⁶ unknowns each had been a noticeable part of a run
+// (docs/performance.md).
 #include <Eigen/Dense>
 
 #include "chladni/generalized_problem.hpp"

@@ -2,8 +2,8 @@
 // The block method's tall-skinny BLAS products with their rows split over a worker team, each
 // share one single-threaded dgemm. The block iteration runs the BLAS on one thread
 // (block_shift_invert.cpp says why), and two row halves on two threads beat OpenBLAS's own two
-// threads on these shapes (10⁶ x 60 times 60 x 4, build/bin/chladni_bench_solves: QᵀY 44 against
-// 55 ms, Y −= QC 33 against 37 ms), whose partitioning does not split the long dimension.
+// threads on these shapes, whose partitioning does not split the long dimension
+// (build/bin/chladni_bench_solves times both; docs/performance.md has the figures).
 #include <Eigen/Dense>
 
 #include "backend_cholmod_lanczos/factorization/worker_team.hpp"

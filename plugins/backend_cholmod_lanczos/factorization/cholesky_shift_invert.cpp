@@ -46,14 +46,10 @@ const char* ordering_name(int cholmod_ordering) {
 /// Restricts CHOLMOD to one ordering method; "auto" keeps CHOLMOD's own strategy (AMD, and
 /// METIS as well when AMD's fill-in is poor, keeping the better one).
 ///
-/// Measured on the 1000x1000 5-point membrane (10⁶ unknowns, 2 cores, OpenBLAS):
-///   AMD    analyse 0.6 s, factor 2.2 s, nnz(L) 4.5e7, one solve 0.15 s
-///   METIS  analyse 5.5 s, factor ~3 s,  nnz(L) 3.4e7, one solve 0.15 s
-///   NESDIS analyse 8.1 s, factor 2.1 s, nnz(L) 3.5e7, one solve 0.14 s
-///   Eigen SimplicialLLT (AMD): factor 19-27 s, one solve 0.21 s
-/// The solves are memory-bound and cost the same, so the cheap AMD analysis wins; CHOLMOD's
-/// automatic strategy picks AMD there. Hence "auto" is the default and CHOLMOD supernodal the
-/// default factorization.
+/// The solves are memory-bound and cost about the same whatever the ordering, so the cheap AMD
+/// analysis wins, and CHOLMOD's automatic strategy picks AMD on a lattice. Hence "auto" is the
+/// default, and CHOLMOD supernodal the default factorization: Eigen's simplicial LLᵀ factors
+/// several times slower (measurements: docs/performance.md, "Inside the cholmod_lanczos backend").
 void configure_ordering(cholmod_common& c, FactorOrdering ordering) {
   c.print = 0;  // failures are reported in the SolverResult, not on stderr
   if (ordering == FactorOrdering::Auto) return;
@@ -70,10 +66,9 @@ void apply(const Solver& solver, Eigen::Index n, const double* x, double* y) {
 }
 
 /// Below this many flops (CHOLMOD's count after the analysis) the factorization runs the BLAS on
-/// one thread: a second one gains nothing there (150², 4.4e7 flops: 0.04 s either way), and
-/// OpenBLAS's spinning threads made it 14x slower on a loaded machine (0.55 s instead of 0.04 s
-/// at 150² during a CI run). From 300² on two threads pay (0.18 s against 0.23 s; at 10⁶,
-/// 1.8e10 flops, 1.8 s against 2.9 s).
+/// one thread: a second one gains nothing on a small factorization, and OpenBLAS's spinning
+/// threads make it many times slower on a loaded machine. From 300² on (above this count) two
+/// threads pay (measurements: docs/performance.md, "Inside the cholmod_lanczos backend").
 constexpr double kThreadedFactorFlops = 2e8;
 
 /// Eigen's LDLᵀ does not pivot: a zero or non-finite pivot means σ is (numerically) an eigenvalue.

@@ -3,9 +3,8 @@
 // namespace: the same loops compiled for baseline x86-64 and for AVX2 + FMA.
 //
 // Why not CHOLMOD's own solve: it calls a BLAS routine per supernode, and a 5-point lattice's
-// factor is mostly small supernodes, where the call overhead dominates (measured at 10⁶
-// unknowns, one thread, permutations included: 54 ms per vector with 8 right-hand sides against
-// 35 ms here; bench/solve_kernels.cpp). These loops take four
+// factor is mostly small supernodes, where the call overhead dominates (bench/solve_kernels.cpp
+// times both; docs/performance.md, "Inside the cholmod_lanczos backend"). These loops take four
 // columns of a supernode at a time, so each row of Z is loaded and stored once per four columns
 // and the four accumulations are independent (no FMA latency chain).
 //

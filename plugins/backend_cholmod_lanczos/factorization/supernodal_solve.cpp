@@ -65,8 +65,8 @@ void SupernodalSolve::backward(int width) {
 }
 
 /// Permutes a chunk of columns into the row-major workspace, sweeps L and Lᵀ, and permutes back.
-/// The permutations read or write scattered rows, latency-bound: at 10⁶ unknowns they were a
-/// quarter of a solve on one thread, so they are split over the threads too.
+/// The permutations read or write scattered rows, latency-bound and a sizeable part of a solve
+/// on one thread (docs/performance.md), so they are split over the threads too.
 void SupernodalSolve::solve_chunk(const double* X, double* Y, std::size_t first, int count) {
   const std::size_t n = static_cast<std::size_t>(L_.n), w = static_cast<std::size_t>(count);
   const int threads = schedule_.threads();

@@ -1,10 +1,8 @@
 #pragma once
 // (LLᵀ)⁻¹ applied to a block of right-hand sides on a CHOLMOD supernodal factor, with the
-// elimination tree's subtrees spread over threads (supernodal_schedule.hpp). Measured on the
-// 2-core machine, 10⁶ unknowns (1000² membrane, AMD), per vector, permutations included
-// (build/bin/chladni_bench_solves): CHOLMOD's solve 148 / 86 / 54 ms with 1 / 4 / 8 right-hand
-// sides; these 148 / 58 / 35 ms on one thread, 85 / 34 / 20 ms on two (supernodal_kernels.inc
-// says why they beat CHOLMOD's on few columns).
+// elimination tree's subtrees spread over threads (supernodal_schedule.hpp). Faster than
+// CHOLMOD's own solve on a lattice's factor, most of all on a few columns (supernodal_kernels.inc
+// says why; build/bin/chladni_bench_solves times both, docs/performance.md has the figures).
 #include <Eigen/Dense>
 #include <vector>
 

@@ -1,8 +1,8 @@
 #pragma once
 // A fixed team of threads that runs one task at a time on all of them: the supernodal solves
 // fork and join four times per chunk of right-hand sides, and starting threads each time cost
-// more than the solve itself on small problems (measured at 22 500 unknowns: 0.31 → 0.48 ms per
-// vector when the permutations were forked with new threads).
+// more than the solve itself on small problems (docs/performance.md, "Inside the
+// cholmod_lanczos backend"). The block method's products share the team (block/team_products.hpp).
 #include <condition_variable>
 #include <functional>
 #include <mutex>
