@@ -30,8 +30,7 @@ constexpr Eigen::Index kBlockUnknowns = 2500;
 enum class Method { Auto, Lanczos, Block };
 
 struct Options {
-  FactorMethod method = FactorMethod::Cholmod;
-  FactorOrdering ordering = FactorOrdering::Auto;
+  FactorSettings factor;
   long long ncv = 0;
   Method solver = Method::Auto;
   long long block_size = 0;
@@ -45,11 +44,13 @@ std::string option(const ParamSet& o, std::string_view name, const char* fallbac
 
 Options read_options(const ParamSet& o) {
   Options opt;
-  if (option(o, "factorization", "cholmod") == "simplicial") opt.method = FactorMethod::Simplicial;
+  FactorSettings& f = opt.factor;
+  if (option(o, "factorization", "cholmod") == "simplicial") f.method = FactorMethod::Simplicial;
   const std::string ordering = option(o, "ordering", "auto");
-  if (ordering == "amd") opt.ordering = FactorOrdering::Amd;
-  if (ordering == "metis") opt.ordering = FactorOrdering::Metis;
-  if (ordering == "nesdis") opt.ordering = FactorOrdering::Nesdis;
+  if (ordering == "amd") f.ordering = FactorOrdering::Amd;
+  if (ordering == "metis") f.ordering = FactorOrdering::Metis;
+  if (ordering == "nesdis") f.ordering = FactorOrdering::Nesdis;
+  if (option(o, "solve", "kernels") == "cholmod") f.solves = TriangularSolves::Cholmod;
   opt.ncv = o.has("ncv") ? o.integer("ncv") : 0;
   const std::string method = option(o, "method", "auto");
   if (method == "lanczos") opt.solver = Method::Lanczos;
@@ -107,9 +108,8 @@ SolverResult solve_sparse(const GeneralizedProblem& problem, const SolverRequest
                           const Options& asked, SymbolicCache& cache) {
   const Options opt = recovery_options(asked, request.recovery);
   if (!use_block(opt, problem.unknowns(), request.modes))
-    return solve_spectra_lanczos(problem, request, {opt.method, opt.ordering, opt.ncv, &cache});
-  return solve_block_lanczos(problem, request,
-                             {opt.method, opt.ordering, opt.block_size, opt.ncv, &cache});
+    return solve_spectra_lanczos(problem, request, {opt.factor, opt.ncv, &cache});
+  return solve_block_lanczos(problem, request, {opt.factor, opt.block_size, opt.ncv, &cache});
 }
 
 class CholmodLanczosBackend : public SolverBackend {
@@ -203,6 +203,11 @@ BackendEntry cholmod_lanczos_backend_entry() {
   e.schema.integer("block_size", "block Lanczos block width; 0 = automatic")
       .non_negative()
       .otherwise(0LL);
+  e.schema
+      .choice("solve", {"kernels", "cholmod"},
+              "triangular solves on CHOLMOD's factor: chladni's supernodal block kernels, or "
+              "CHOLMOD's own cholmod_solve (for comparison, and a fallback)")
+      .otherwise(std::string("kernels"));
   e.factory = [] { return std::make_unique<cholmod_lanczos::CholmodLanczosBackend>(); };
   return e;
 }

@@ -50,6 +50,8 @@ TEST_CASE("eigen backend: every option changes what it says", "[backend_options]
       {"ordering: metis", "METIS ordering"},
       {"ordering: nesdis", "NESDIS ordering"},
       {"factorization: simplicial", "Eigen simplicial LLᵀ"},
+      {"solve: cholmod", "CHOLMOD's own triangular solves (solve: cholmod)"},
+      {"method: lanczos, solve: cholmod", "CHOLMOD's own triangular solves (solve: cholmod)"},
   };
   for (const Case& c : cases) {
     CAPTURE(c.options);
@@ -58,6 +60,9 @@ TEST_CASE("eigen backend: every option changes what it says", "[backend_options]
     CHECK(s.modal.completeness.status == "verified");
     same_eigenvalues(s, base);
   }
+  // The default is chladni's supernodal kernels, which say nothing more.
+  CHECK_THAT(base.modal.solver.method, !Catch::Contains("CHOLMOD's own"));
+  CHECK(sheet("solve: kernels").modal.solver.method == base.modal.solver.method);
   // Spectra is the automatic choice below 2500 unknowns.
   CHECK_THAT(sheet("", 20).modal.solver.method, Catch::StartsWith("Spectra Lanczos"));
 }

@@ -98,8 +98,7 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
                                  const BlockSolveOptions& options) {
   const Eigen::Index n = problem.unknowns();
   const double sigma = request.shift ? *request.shift : automatic_shift(problem);
-  CholeskyShiftInvert op(problem.K, problem.M, options.method, options.ordering, options.cache,
-                         request.threads);
+  CholeskyShiftInvert op(problem.K, problem.M, options.factor, options.cache, request.threads);
   const auto factor_start = Clock::now();
   op.set_shift(sigma);
   const double factor_seconds = seconds_since(factor_start);

@@ -125,9 +125,9 @@ struct CholeskyShiftInvert::Factors {
 };
 
 CholeskyShiftInvert::CholeskyShiftInvert(const SparseMatrix& K, const SparseMatrix& M,
-                                         FactorMethod method, FactorOrdering ordering,
-                                         SymbolicCache* cache, int threads)
-    : K_(K), M_(M), method_(method), ordering_(ordering), cache_(cache), threads_(threads) {}
+                                         FactorSettings settings, SymbolicCache* cache,
+                                         int threads)
+    : K_(K), M_(M), settings_(settings), cache_(cache), threads_(threads) {}
 
 CholeskyShiftInvert::~CholeskyShiftInvert() = default;
 
@@ -145,28 +145,29 @@ void CholeskyShiftInvert::set_shift(double sigma) {
 }
 
 bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A) {
-  if (method_ == FactorMethod::Simplicial) {
+  if (settings_.method == FactorMethod::Simplicial) {
     factors_->llt = std::make_unique<EigenLLT>(A);
     description_ = "Eigen simplicial LLᵀ, AMD ordering";
     if (factors_->llt->info() == Eigen::Success) return true;
     factors_->llt.reset();
     return false;
   }
-  const bool reuse = cache_ && cache_->state->matches(A, ordering_);
+  const bool reuse = cache_ && cache_->state->matches(A, settings_.ordering);
   if (cache_ && !reuse) cache_->state->cholmod.reset();  // never two factors at once
   auto& f = factors_->cholmod = reuse ? cache_->state->cholmod : std::make_shared<CholmodLLT>();
   reused_ = reuse;
   if (reuse) {
     ++cache_->reuses;
   } else {
-    configure_ordering(f->cholmod(), ordering_);
+    configure_ordering(f->cholmod(), settings_.ordering);
     f->analyzePattern(A);
   }
   std::optional<ScopedBlasThreads> one_thread;  // small factors: see kThreadedFactorFlops
   if (f->cholmod().fl < kThreadedFactorFlops) one_thread.emplace(1);
   if (f->cholmod().status >= CHOLMOD_OK) f->factorize(A);
   one_thread.reset();
-  if (cache_ && !reuse && f->cholmod().status >= CHOLMOD_OK) cache_->state->keep(f, A, ordering_);
+  if (cache_ && !reuse && f->cholmod().status >= CHOLMOD_OK)
+    cache_->state->keep(f, A, settings_.ordering);
   const cholmod_common& c = f->cholmod();
   if (c.status < CHOLMOD_OK) {  // out of memory or a CHOLMOD error, not an indefinite matrix
     error_ = cholmod_failure(c.status);
@@ -177,17 +178,31 @@ bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A) {
   description_ = fmt::format("CHOLMOD supernodal LLᵀ, {} ordering, nnz(L) = {:.3g}",
                              ordering_name(c.method[c.selected].ordering), c.lnz);
   if (f->info() == Eigen::Success) {
-    if (const auto view = supernodal_view(f->factor())) {
-      try {
-        factors_->fast = std::make_unique<SupernodalSolve>(*view, default_team_size(threads_));
-      } catch (const std::system_error&) {  // no threads to be had: CHOLMOD's solve serves
-        factors_->fast.reset();
-      }
-    }
+    choose_solves(f->factor());
     return true;
   }
   factors_->cholmod.reset();
   return false;
+}
+
+/// Our block solves on the factor, unless solve: cholmod asks for CHOLMOD's, or they cannot
+/// serve it; then CHOLMOD's cholmod_solve (through Eigen's wrapper) does, and the description
+/// says so.
+void CholeskyShiftInvert::choose_solves(const cholmod_factor* factor) {
+  const char* why = nullptr;
+  if (settings_.solves == TriangularSolves::Cholmod) {
+    why = "solve: cholmod";
+  } else if (const auto view = supernodal_view(factor)) {
+    try {
+      factors_->fast = std::make_unique<SupernodalSolve>(*view, default_team_size(threads_));
+    } catch (const std::system_error&) {  // no threads to be had
+      factors_->fast.reset();
+      why = "no threads for chladni's supernodal solves";
+    }
+  } else {
+    why = "a factor chladni's supernodal solves cannot read";
+  }
+  if (why) description_ += fmt::format("; CHOLMOD's own triangular solves ({})", why);
 }
 
 bool CholeskyShiftInvert::factor_ldlt(const SparseMatrix& A) {

@@ -8,10 +8,22 @@
 
 #include "chladni/generalized_problem.hpp"
 
+struct cholmod_factor_struct;
+
 namespace chladni::cholmod_lanczos {
 
 enum class FactorMethod { Cholmod, Simplicial };
 enum class FactorOrdering { Auto, Amd, Metis, Nesdis };
+/// The triangular solves on CHOLMOD's supernodal factor: chladni's block kernels
+/// (supernodal_solve.hpp), or CHOLMOD's own cholmod_solve, for comparison and as a fallback.
+enum class TriangularSolves { Kernels, Cholmod };
+
+/// How K − σM is factored and solved: solver.options.factorization, ordering and solve.
+struct FactorSettings {
+  FactorMethod method = FactorMethod::Cholmod;
+  FactorOrdering ordering = FactorOrdering::Auto;
+  TriangularSolves solves = TriangularSolves::Kernels;  ///< only for FactorMethod::Cholmod
+};
 
 /// What a backend keeps between solves of pencils with one sparsity pattern (a sweep's points):
 /// CHOLMOD's symbolic analysis (ordering and supernodes), so the next factorization is numeric
@@ -34,8 +46,8 @@ class CholeskyShiftInvert {
   /// Keeps references to K and M; they must outlive the operator.
   /// With a cache, a CHOLMOD analysis of the same pattern and ordering is reused, and this
   /// one's is kept for the next operator.
-  CholeskyShiftInvert(const SparseMatrix& K, const SparseMatrix& M, FactorMethod method,
-                      FactorOrdering ordering, SymbolicCache* cache = nullptr, int threads = 0);
+  CholeskyShiftInvert(const SparseMatrix& K, const SparseMatrix& M, FactorSettings settings,
+                      SymbolicCache* cache = nullptr, int threads = 0);
   ~CholeskyShiftInvert();
   CholeskyShiftInvert(const CholeskyShiftInvert&) = delete;
   CholeskyShiftInvert& operator=(const CholeskyShiftInvert&) = delete;
@@ -55,7 +67,8 @@ class CholeskyShiftInvert {
   bool ok() const { return ok_; }
   /// Why the factorization failed, when !ok().
   const std::string& error() const { return error_; }
-  /// Which factorization is in use, e.g. "CHOLMOD supernodal LLᵀ, METIS ordering".
+  /// Which factorization is in use, e.g. "CHOLMOD supernodal LLᵀ, METIS ordering", and when
+  /// CHOLMOD's own solves serve its factor, that too.
   const std::string& description() const { return description_; }
   /// Whether the factorization reused the cache's symbolic analysis.
   bool reused_analysis() const { return reused_; }
@@ -64,11 +77,11 @@ class CholeskyShiftInvert {
   struct Factors;  // the factorization objects; keeps CHOLMOD's headers out of this one
   bool factor_llt(const SparseMatrix& A);
   bool factor_ldlt(const SparseMatrix& A);
+  void choose_solves(const cholmod_factor_struct* factor);
 
   const SparseMatrix& K_;
   const SparseMatrix& M_;
-  FactorMethod method_;
-  FactorOrdering ordering_;
+  FactorSettings settings_;
   SymbolicCache* cache_;
   int threads_;  ///< SolverRequest::threads: 0 = the BLAS's count or the cores
   std::unique_ptr<Factors> factors_;

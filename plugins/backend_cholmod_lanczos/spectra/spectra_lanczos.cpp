@@ -65,8 +65,7 @@ SolverResult solve_as_given(const GeneralizedProblem& problem, const SolverReque
   SolverResult r;
   r.shift = sigma;
 
-  CholeskyShiftInvert op(problem.K, problem.M, opt.method, opt.ordering, opt.cache,
-                         request.threads);
+  CholeskyShiftInvert op(problem.K, problem.M, opt.factor, opt.cache, request.threads);
   const auto factor_start = Clock::now();
   op.set_shift(sigma);  // Spectra's constructor calls it again; the operator factors only once
   r.factorization_seconds = seconds_since(factor_start);

@@ -8,8 +8,7 @@
 namespace chladni::cholmod_lanczos {
 
 struct SpectraSolveOptions {
-  FactorMethod method = FactorMethod::Cholmod;
-  FactorOrdering ordering = FactorOrdering::Auto;
+  FactorSettings factor;           ///< solver.options.factorization, ordering and solve
   long long ncv = 0;               ///< Krylov basis size (solver.options.ncv); 0 = automatic
   SymbolicCache* cache = nullptr;  ///< the backend's, reused between solves; optional
 };
