@@ -43,10 +43,10 @@ void check_new(const std::vector<Entry>& entries, const Entry& entry, std::strin
         throw RegistryError(fmt::format("{} '{}' (from {}) names '{}' twice", what, entry.name,
                                         entry.origin, names[i]));
     if (const Entry* old = find_entry(entries, names[i]))
-      throw RegistryError(fmt::format(
-          "duplicate {} name '{}' (from {}; already registered by {}{})", what, names[i],
-          entry.origin, old->origin,
-          old->name == names[i] ? "" : fmt::format(" as an alias of '{}'", old->name)));
+      throw RegistryError(
+          fmt::format("duplicate {} name '{}' (from {}; already registered by {}{})", what,
+                      names[i], entry.origin, old->origin,
+                      old->name == names[i] ? "" : fmt::format(" as an alias of '{}'", old->name)));
   }
 }
 

@@ -338,9 +338,9 @@ class Loader {
       const SourceMark where = options_.backend ? kCommandLine
                                : node && node["backend"] ? reader_.mark(node["backend"])
                                                          : SourceMark{reader_.file(), 0, 0};
-      diagnostics_.error(where, options_.backend ? "--backend" : "solver.backend",
-                         unknown_name_message("backend", s.backend,
-                                              registry_.backend_names_and_aliases()));
+      diagnostics_.error(
+          where, options_.backend ? "--backend" : "solver.backend",
+          unknown_name_message("backend", s.backend, registry_.backend_names_and_aliases()));
       return;
     }
     const YAML::Node opts = options ? *options : YAML::Node(YAML::NodeType::Map);

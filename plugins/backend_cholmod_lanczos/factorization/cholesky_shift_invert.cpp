@@ -125,8 +125,7 @@ struct CholeskyShiftInvert::Factors {
 };
 
 CholeskyShiftInvert::CholeskyShiftInvert(const SparseMatrix& K, const SparseMatrix& M,
-                                         FactorSettings settings, SymbolicCache* cache,
-                                         int threads)
+                                         FactorSettings settings, SymbolicCache* cache, int threads)
     : K_(K), M_(M), settings_(settings), cache_(cache), threads_(threads) {}
 
 CholeskyShiftInvert::~CholeskyShiftInvert() = default;

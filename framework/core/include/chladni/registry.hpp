@@ -69,7 +69,8 @@ class Registry {
   void set_origin(std::string origin) { origin_ = std::move(origin); }
 
   const ComponentEntry* find_component(std::string_view name) const;  ///< nullptr if unknown
-  const BackendEntry* find_backend(std::string_view name) const;  ///< by name or alias; nullptr if unknown
+  /// A backend by its name or one of its aliases (BackendEntry::aliases).
+  const BackendEntry* find_backend(std::string_view name) const;        ///< nullptr if unknown
   const WriterEntry* find_writer(std::string_view name) const;          ///< nullptr if unknown
   /// Throw RegistryError with the valid names and a did-you-mean.
   const ComponentEntry& component(std::string_view name) const;
