@@ -89,6 +89,17 @@ std::vector<std::string> shared_libraries_in(const fs::path& dir) {
 
 }  // namespace
 
+std::string module_backend_name(std::string_view file) {
+  const std::string name = fs::path(file).filename().string();
+  constexpr std::string_view suffix = ".so";
+  if (name.size() <= kBackendModulePrefix.size() + suffix.size() ||
+      name.compare(0, kBackendModulePrefix.size(), kBackendModulePrefix) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return {};
+  return name.substr(kBackendModulePrefix.size(),
+                     name.size() - kBackendModulePrefix.size() - suffix.size());
+}
+
 std::vector<std::string> expand_plugin_path(std::string_view list) {
   std::vector<std::string> files;
   std::size_t start = 0;
@@ -117,14 +128,23 @@ bool PluginLoader::already_loaded(const std::string& file) const {
 }
 
 void PluginLoader::load(const std::string& file, Registry& registry) {
+  load_file(file, registry, nullptr);
+}
+
+void PluginLoader::load_file(const std::string& file, Registry& registry,
+                             const std::string* module_backend) {
   if (already_loaded(file)) return;  // e.g. on CHLADNI_PLUGIN_PATH and in the scenario
   check_file(file);
   void* handle = open_library(file);
   const chladni_plugin_info& info = plugin_info(handle, file);
   Registry scratch = register_into_scratch(info, file);
+  if (module_backend && !scratch.find_backend(*module_backend))
+    fail(file, fmt::format("is the module of backend '{}' by its name, but registers no such "
+                           "backend",
+                           *module_backend));
   LoadedPlugin record{file, text_or(info.name, "(unnamed)"), text_or(info.version, ""),
                       scratch.components().size(), scratch.backends().size(),
-                      scratch.writers().size()};
+                      scratch.writers().size(), module_backend != nullptr};
   try {
     registry.merge(std::move(scratch));
   } catch (const RegistryError& e) {
@@ -150,6 +170,34 @@ void PluginLoader::load_references(const std::vector<PluginReference>& reference
     }
   }
   if (!problems.empty()) throw InputError(problems);
+}
+
+void PluginLoader::add_modules(std::string_view list, Registry& registry) {
+  for (const auto& file : expand_plugin_path(list)) {
+    std::string backend = module_backend_name(file);
+    if (backend.empty()) continue;  // another kind of module, or not a module
+    registry.add_module_backend(std::move(backend), fs::path(file).lexically_normal().string());
+  }
+}
+
+bool PluginLoader::open_backend_module(std::string_view name, Registry& registry) {
+  const ModuleBackend* module = registry.module_backend(name);
+  if (!module) return false;
+  const ModuleBackend wanted = *module;  // opening it ends the registry's offer
+  load_file(wanted.file, registry, &wanted.name);
+  return true;
+}
+
+std::vector<std::string> PluginLoader::open_all_modules(Registry& registry) {
+  std::vector<std::string> failures;
+  for (const auto& m : registry.unopened_module_backends()) {
+    try {
+      load_file(m.file, registry, &m.name);
+    } catch (const PluginError& e) {
+      failures.push_back(e.what());
+    }
+  }
+  return failures;
 }
 
 }  // namespace chladni

@@ -86,7 +86,27 @@ const BackendEntry& Registry::backend(std::string_view name) const {
 }
 
 std::vector<std::string> Registry::component_names() const { return entry_names(components_); }
-std::vector<std::string> Registry::backend_names() const { return entry_names(backends_); }
+std::vector<std::string> Registry::backend_names() const {
+  std::vector<std::string> names = entry_names(backends_);
+  for (const auto& m : unopened_module_backends()) names.push_back(m.name);
+  return names;
+}
+
+void Registry::add_module_backend(std::string name, std::string file) {
+  if (name.empty() || find_backend(name) || find_entry(module_backends_, name)) return;
+  module_backends_.push_back({std::move(name), std::move(file)});
+}
+
+const ModuleBackend* Registry::module_backend(std::string_view name) const {
+  return find_backend(name) ? nullptr : find_entry(module_backends_, name);
+}
+
+std::vector<ModuleBackend> Registry::unopened_module_backends() const {
+  std::vector<ModuleBackend> unopened;
+  for (const auto& m : module_backends_)
+    if (!find_backend(m.name)) unopened.push_back(m);
+  return unopened;
+}
 
 std::string Registry::default_backend_name() const {
   for (const auto& b : backends_)

@@ -338,8 +338,15 @@ class Loader {
       const SourceMark where = options_.backend ? kCommandLine
                                : node && node["backend"] ? reader_.mark(node["backend"])
                                                          : SourceMark{reader_.file(), 0, 0};
+      // A module's backend is opened before loading (PluginLoader::open_backend_module); one that
+      // was not is the caller's omission, not an unknown name.
+      const ModuleBackend* module = registry_.module_backend(s.backend);
       diagnostics_.error(where, options_.backend ? "--backend" : "solver.backend",
-                         unknown_name_message("backend", s.backend, registry_.backend_names()));
+                         module ? fmt::format("backend '{}' is in the run-time module '{}', "
+                                              "which was not opened",
+                                              s.backend, module->file)
+                                : unknown_name_message("backend", s.backend,
+                                                       registry_.backend_names()));
       return;
     }
     const YAML::Node opts = options ? *options : YAML::Node(YAML::NodeType::Map);

@@ -1,6 +1,7 @@
 // The `plugins:` list is read twice: once on its own, before anything else, so its plugins are in
 // the registry when the components are checked; and again with the rest of the scenario, which
-// reports its malformed entries together with every other error.
+// reports its malformed entries together with every other error. `solver.backend` is read on its
+// own too, so that the module of the backend it names can be opened before loading.
 #include "scenario_plugins.hpp"
 
 #include <fmt/format.h>
@@ -45,19 +46,50 @@ std::vector<PluginReference> read_plugin_references(const YAML::Node& node, Yaml
   return refs;
 }
 
-std::vector<PluginReference> scenario_plugins(const std::string& path) {
+namespace {
+
+// The scenario's root map, or a null node when the file is missing or is not YAML: load_scenario
+// reports that.
+YAML::Node scenario_root(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return {};  // load_scenario reports a missing file
+  if (!in) return {};
   std::ostringstream text;
   text << in.rdbuf();
   try {
-    const YAML::Node root = YAML::Load(text.str());
-    if (!root.IsMap()) return {};
+    YAML::Node root = YAML::Load(text.str());
+    return root.IsMap() ? root : YAML::Node();
+  } catch (const YAML::Exception&) {
+    return {};
+  }
+}
+
+}  // namespace
+
+std::vector<PluginReference> scenario_plugins(const std::string& path) {
+  const YAML::Node root = scenario_root(path);
+  if (!root.IsMap()) return {};
+  try {
     DiagnosticList ignored;  // reported again, with everything else, by load_scenario
     YamlReader reader(path, ignored);
     return read_plugin_references(root["plugins"], reader);
   } catch (const YAML::Exception&) {
-    return {};  // load_scenario reports invalid YAML
+    return {};
+  }
+}
+
+std::optional<BackendChoice> scenario_backend(const std::string& path) {
+  const YAML::Node root = scenario_root(path);
+  if (!root.IsMap()) return std::nullopt;
+  try {
+    const YAML::Node solver = root["solver"];
+    if (!solver || !solver.IsMap()) return std::nullopt;
+    const YAML::Node backend = solver["backend"];
+    if (!backend || !backend.IsScalar()) return std::nullopt;
+    DiagnosticList ignored;
+    YamlReader reader(path, ignored);
+    return BackendChoice{backend.Scalar(), reader.mark(backend)};
+  } catch (const YAML::Exception&) {
+    return std::nullopt;
   }
 }
 

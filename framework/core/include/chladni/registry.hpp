@@ -43,6 +43,13 @@ struct BackendEntry {
   bool is_default = false;
 };
 
+/// A backend of a run-time module (plugin_loader.hpp) that is known by name, from the module's
+/// file name, before the module is opened.
+struct ModuleBackend {
+  std::string name;  ///< the backend's name
+  std::string file;  ///< the module that provides it
+};
+
 /// Thrown for an unknown or duplicate name; the message lists the valid names.
 class RegistryError : public std::runtime_error {
  public:
@@ -76,16 +83,29 @@ class Registry {
   const std::vector<BackendEntry>& backends() const { return backends_; }
   const std::vector<WriterEntry>& writers() const { return writers_; }
   std::vector<std::string> component_names() const;  ///< in the order added
-  std::vector<std::string> backend_names() const;    ///< in the order added
+  /// In the order added, then the backends of run-time modules not opened yet.
+  std::vector<std::string> backend_names() const;
   /// The default backend's name (BackendEntry::is_default); empty when there is no backend.
   std::string default_backend_name() const;
   std::vector<std::string> writer_names() const;     ///< in the order added
+
+  /// Makes `name` known as a backend of the run-time module `file` without opening the module:
+  /// backend_names() lists it (so an unknown name's did-you-mean offers it), and module_backend()
+  /// says which file to open (PluginLoader::open_backend_module). A name that is registered or
+  /// offered by another module already is left as it is.
+  void add_module_backend(std::string name, std::string file);
+  /// The module that offers backend `name`, if no backend of that name is registered yet;
+  /// nullptr otherwise.
+  const ModuleBackend* module_backend(std::string_view name) const;
+  /// The backends of modules not opened yet, in the order added.
+  std::vector<ModuleBackend> unopened_module_backends() const;
 
  private:
   std::vector<ComponentEntry> components_;
   std::vector<BackendEntry> backends_;
   std::vector<WriterEntry> writers_;
   std::string origin_;  ///< empty: entries keep their own origin
+  std::vector<ModuleBackend> module_backends_;
 };
 
 }  // namespace chladni

@@ -37,6 +37,18 @@ Scenario load_scenario_text(const std::string& text, const std::string& file,
 /// that key and never throws: every problem of the file is reported by load_scenario.
 std::vector<PluginReference> scenario_plugins(const std::string& path);
 
+/// The backend a scenario names under `solver.backend`, and where.
+struct BackendChoice {
+  std::string name;
+  SourceMark mark;
+};
+
+/// `solver.backend` of a scenario, read on its own before loading, like scenario_plugins(), so
+/// that the run-time module providing it can be opened first (PluginLoader::open_backend_module).
+/// Never throws; nullopt when the scenario names no backend or cannot be read (load_scenario
+/// reports why).
+std::optional<BackendChoice> scenario_backend(const std::string& path);
+
 /// Splits "NAME=VALUE"; throws InputError (command line) when there is no '='.
 std::pair<std::string, std::string> parse_set_option(const std::string& text);
 
