@@ -52,6 +52,7 @@ pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 
 include(GNUInstallDirs)
 include(cmake/chladniPlugin.cmake)  # chladni_add_plugin(), for in-tree test plugins too
+include(cmake/chladniModule.cmake)  # chladni_module(): the run-time modules' folder
 add_subdirectory(framework)
 add_subdirectory(plugins)
 add_subdirectory(framework/cli)

@@ -20,7 +20,9 @@ foreach(plugin IN LISTS CHLADNI_BUILTIN_PLUGINS)
 endforeach()
 
 # Optional: the slepc backend, built when PETSc and SLEPc are found through pkg-config (Debian:
-# petsc-dev slepc-dev). Without them chladni builds and tests as before.
+# petsc-dev slepc-dev). Without them chladni builds and tests as before. It is not part of
+# chladni_builtin but a run-time module (backend_slepc/CMakeLists.txt), so that the chladni
+# program links neither PETSc nor MPI.
 pkg_check_modules(CHLADNI_SLEPC IMPORTED_TARGET SLEPc PETSc)
 find_package(MPI COMPONENTS C)
 if(CHLADNI_SLEPC_FOUND AND MPI_C_FOUND)

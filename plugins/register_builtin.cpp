@@ -1,5 +1,7 @@
 // The one list of built-in components and backends. Adding a built-in means adding its folder
-// to plugins/CMakeLists.txt and one line here; nothing registers itself behind your back.
+// to plugins/CMakeLists.txt and one line here; nothing registers itself behind your back. A
+// backend that pulls in heavy libraries (slepc: PETSc, MPI) is a run-time module instead, opened
+// only when it is chosen (plugins/CMakeLists.txt).
 #include "anchor_spring/anchor_spring.hpp"
 #include "backend_dense/dense_backend.hpp"
 #include "backend_eigen/eigen_backend.hpp"
@@ -8,9 +10,6 @@
 #include "register_builtin.hpp"
 #include "closed_wire/closed_wire.hpp"
 #include "membrane_patch/membrane_patch.hpp"
-#ifdef CHLADNI_HAVE_SLEPC
-#include "backend_slepc/slepc_backend.hpp"
-#endif
 #include "string/string.hpp"
 
 namespace chladni {
@@ -23,9 +22,6 @@ void register_builtin(Registry& registry) {
   registry.add_component(closed_wire_entry());
   registry.add_backend(eigen_backend_entry());
   registry.add_backend(dense_backend_entry());
-#ifdef CHLADNI_HAVE_SLEPC
-  registry.add_backend(slepc_backend_entry());
-#endif
 }
 
 }  // namespace chladni

@@ -19,8 +19,14 @@ target_link_libraries(chladni_tests PRIVATE chladni::studies chladni::builtin Ca
   GIF::GIF)
 target_compile_definitions(chladni_tests PRIVATE
   CHLADNI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  CHLADNI_BINARY="$<TARGET_FILE:chladni>")
+  CHLADNI_BINARY="$<TARGET_FILE:chladni>"
+  CHLADNI_MODULE_DIR="${CHLADNI_MODULE_DIR}")
 add_dependencies(chladni_tests chladni)
+# The slepc backend is a run-time module (plugins/backend_slepc); its tests open it from the
+# build's modules folder (support.hpp, module_registry()), so this binary links no PETSc either.
+if(CHLADNI_WITH_SLEPC)
+  target_compile_definitions(chladni_tests PRIVATE CHLADNI_HAVE_SLEPC)
+endif()
 catch_discover_tests(chladni_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The slepc backend under mpirun: 2 processes must give the eigenvalues of 1 (to 1e-10).

@@ -2,11 +2,14 @@
 // Shared helpers for the tests: load and solve a scenario through the real pipeline, closed
 // forms, and eigenspace comparison by principal angles.
 #include <Eigen/Dense>
+#include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "chladni/assembler.hpp"
 #include "chladni/model.hpp"
+#include "chladni/plugin_loader.hpp"
 #include "chladni/registry.hpp"
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_loader.hpp"
@@ -19,10 +22,35 @@ inline std::string source_path(const std::string& rel) {
   return std::string(CHLADNI_SOURCE_DIR) + "/" + rel;
 }
 
+/// The build's run-time modules folder (cmake/chladniModule.cmake); it exists only when some
+/// module is built.
+inline std::string build_module_dir() {
+  std::error_code ec;
+  return std::filesystem::is_directory(CHLADNI_MODULE_DIR, ec) ? CHLADNI_MODULE_DIR : "";
+}
+
+/// What the chladni program starts with: the built-ins, and the backends of the build's run-time
+/// modules known by name, none opened.
 inline const Registry& builtin_registry() {
   static const Registry registry = [] {
     Registry r;
     register_builtin(r);
+    PluginLoader().add_modules(build_module_dir(), r);
+    return r;
+  }();
+  return registry;
+}
+
+/// The built-ins and every run-time module of the build, opened (the slepc backend): what
+/// `chladni list` shows. For tests of a module's backend; the others need not load its libraries.
+inline const Registry& module_registry() {
+  static const Registry registry = [] {
+    Registry r;
+    register_builtin(r);
+    PluginLoader loader;  // the modules stay loaded when it is gone
+    loader.add_modules(build_module_dir(), r);
+    const auto failures = loader.open_all_modules(r);
+    if (!failures.empty()) throw std::runtime_error(failures.front());
     return r;
   }();
   return registry;
@@ -34,19 +62,23 @@ struct Solved {
   ModalResult modal;
 };
 
-inline Solved solve_scenario(const Scenario& sc) {
-  Model model = build_model(sc, builtin_registry());
+inline Solved solve_scenario(const Scenario& sc, const Registry& registry = builtin_registry()) {
+  Model model = build_model(sc, registry);
   AssembledSystem sys = assemble(model);
-  ModalResult modal = solve_system(model, sys, sc, builtin_registry());
+  ModalResult modal = solve_system(model, sys, sc, registry);
   return {sc, std::move(sys), std::move(modal)};
 }
 
-inline Solved solve_file(const std::string& rel, const LoadOptions& opts = {}) {
-  return solve_scenario(load_scenario(source_path(rel), builtin_registry(), with_study_sections(opts)));
+inline Solved solve_file(const std::string& rel, const LoadOptions& opts = {},
+                         const Registry& registry = builtin_registry()) {
+  return solve_scenario(load_scenario(source_path(rel), registry, with_study_sections(opts)),
+                        registry);
 }
 
-inline Solved solve_text(const std::string& text, const LoadOptions& opts = {}) {
-  return solve_scenario(load_scenario_text(text, "test.yaml", builtin_registry(), with_study_sections(opts)));
+inline Solved solve_text(const std::string& text, const LoadOptions& opts = {},
+                         const Registry& registry = builtin_registry()) {
+  return solve_scenario(
+      load_scenario_text(text, "test.yaml", registry, with_study_sections(opts)), registry);
 }
 
 /// Cosines of the principal angles between span(A) and span(B), both M-orthonormal.

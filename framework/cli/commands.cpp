@@ -75,8 +75,32 @@ void print_completeness(const ModalResult& modal) {
 
 }  // namespace
 
+namespace {
+
+const SourceMark kCommandLine{"<command line>", 0, 0};
+
+// The backend's module, if one provides it, is opened before the scenario is loaded, which checks
+// `solver.options` against the backend's schema. An unknown name is left to the loader, whose
+// message lists every backend, those of modules not opened included.
+void open_chosen_backend(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
+  std::optional<BackendChoice> choice;
+  if (args.backend)
+    choice = BackendChoice{*args.backend, kCommandLine};
+  else
+    choice = scenario_backend(args.scenario);
+  if (!choice) return;
+  try {
+    plugins.open_backend_module(choice->name, registry);
+  } catch (const PluginError& e) {
+    throw InputError(choice->mark, args.backend ? "--backend" : "solver.backend", e.what());
+  }
+}
+
+}  // namespace
+
 LoadOptions prepare_load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
   plugins.load_references(scenario_plugins(args.scenario), registry);
+  open_chosen_backend(registry, plugins, args);
   LoadOptions opts = with_study_sections();
   for (const auto& s : args.set) opts.set.push_back(parse_set_option(s));
   opts.backend = args.backend;
@@ -198,17 +222,29 @@ nlohmann::json plugins_json(const PluginLoader& plugins) {
   return list;
 }
 
+// Where an entry comes from, as `chladni list` shows it: built-in, a plugin's file, or
+// "module <file>" for a run-time module's.
+std::string origin_label(const std::string& origin, const PluginLoader& plugins) {
+  for (const auto& p : plugins.loaded())
+    if (p.module && p.file == origin) return "module " + origin;
+  return origin;
+}
+
 void print_plugins(const PluginLoader& plugins) {
   if (plugins.loaded().empty()) return;
   fmt::print("\nPlugins:\n");
   for (const auto& p : plugins.loaded())
     fmt::print("  {} {} [{}]: {} component(s), {} backend(s), {} output writer(s)\n", p.name,
-               p.version, p.file, p.components, p.backends, p.writers);
+               p.version, origin_label(p.file, plugins), p.components, p.backends, p.writers);
 }
 
 }  // namespace
 
-int list_command(const Registry& registry, const PluginLoader& plugins, bool json) {
+int list_command(Registry& registry, PluginLoader& plugins, bool json) {
+  // A module that cannot be opened (a library missing at run time) costs its backend, not the
+  // list.
+  for (const auto& failure : plugins.open_all_modules(registry))
+    fmt::print(stderr, "chladni: {}; its backend is not listed\n", failure);
   if (json) {
     nlohmann::json out{{"components", nlohmann::json::array()},
                        {"backends", nlohmann::json::array()},
@@ -234,19 +270,20 @@ int list_command(const Registry& registry, const PluginLoader& plugins, bool jso
   }
   fmt::print("Components:\n");
   for (const auto& c : registry.components()) {
-    fmt::print("  {} [{}]\n    {}\n", c.name, c.origin, c.description);
+    fmt::print("  {} [{}]\n    {}\n", c.name, origin_label(c.origin, plugins), c.description);
     print_schema(c.schema);
   }
   fmt::print("\nBackends (solver.backend or --backend; options under solver.options):\n");
   for (const auto& b : registry.backends()) {
-    fmt::print("  {} [{}]{}\n    {}\n", b.name, b.origin, b.name == registry.default_backend_name() ? " (default)" : "",
+    fmt::print("  {} [{}]{}\n    {}\n", b.name, origin_label(b.origin, plugins),
+               b.name == registry.default_backend_name() ? " (default)" : "",
                b.description);
     print_schema(b.schema);
   }
   if (!registry.writers().empty()) {
     fmt::print("\nOutput writers (output.writers):\n");
     for (const auto& w : registry.writers()) {
-      fmt::print("  {} [{}]\n    {}\n", w.name, w.origin, w.description);
+      fmt::print("  {} [{}]\n    {}\n", w.name, origin_label(w.origin, plugins), w.description);
       print_schema(w.schema);
     }
   }

@@ -40,12 +40,15 @@ struct RunArgs : ScenarioArgs {
 void print_errors(const InputError& e);
 
 /// Loads the scenario's `plugins:` into the registry (before its components are checked against
-/// it) and returns the load options of the command line (--set, --backend, --modes, --basis).
+/// it), opens the run-time module of the backend that --backend or the scenario's
+/// `solver.backend` chooses, if a module provides it, and returns the load options of the command
+/// line (--set, --backend, --modes, --basis).
 LoadOptions prepare_load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args);
 
 // run and check first load the scenario's `plugins:` into the registry.
 int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args);
 int check_command(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args);
-int list_command(const Registry& registry, const PluginLoader& plugins, bool json);
+/// Opens every run-time module first, so that every backend is listed with its options.
+int list_command(Registry& registry, PluginLoader& plugins, bool json);
 
 }  // namespace chladni::cli

@@ -10,6 +10,7 @@
 #include "register_builtin.hpp"
 #include "commands.hpp"
 #include "drive_command.hpp"
+#include "module_path.hpp"
 #include "sweep_command.hpp"
 
 namespace {
@@ -34,6 +35,18 @@ bool load_environment_plugins(chladni::PluginLoader& plugins, chladni::Registry&
     return true;
   } catch (const chladni::PluginError& e) {
     fmt::print(stderr, "chladni: {} (from CHLADNI_PLUGIN_PATH)\n", e.what());
+    return false;
+  }
+}
+
+// The backends of the run-time modules become known by name; a module is opened only when its
+// backend is chosen (prepare_load) or listed (list_command).
+bool add_modules(chladni::PluginLoader& plugins, chladni::Registry& registry) {
+  try {
+    plugins.add_modules(chladni::cli::module_path(), registry);
+    return true;
+  } catch (const chladni::PluginError& e) {
+    fmt::print(stderr, "chladni: {} (from CHLADNI_MODULE_PATH)\n", e.what());
     return false;
   }
 }
@@ -149,7 +162,8 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : cli::kInputError;
   }
   PluginLoader plugins;
-  if (!load_environment_plugins(plugins, registry)) return cli::kInputError;
+  if (!load_environment_plugins(plugins, registry) || !add_modules(plugins, registry))
+    return cli::kInputError;
   if (*run_cmd) return cli::run_command(registry, plugins, run);
   if (*drive_cmd && run.backend_arguments.empty())
     return cli::drive_command(registry, plugins, drive);

@@ -113,7 +113,7 @@ solver: {modes: 16}
 #ifdef CHLADNI_HAVE_SLEPC
   LoadOptions slepc;
   slepc.backend = "slepc";
-  const Solved c = solve_text(text, slepc);
+  const Solved c = solve_text(text, slepc, module_registry());
   CHECK(worst_mac(a, c, 0, 16) >= kSameShapeMac);
 #endif
 }

@@ -14,7 +14,8 @@ namespace {
 
 /// A fixed n x n sheet (60 x 60 = 3600 unknowns: the block method by default) solved by
 /// `backend` with these options.
-Solved sheet(const std::string& options, int n = 60, const std::string& backend = "eigen") {
+Solved sheet(const std::string& options, int n = 60, const std::string& backend = "eigen",
+             const Registry& registry = builtin_registry()) {
   return solve_text(fmt::format(R"(
 nodes:
   sheet: {{type: lattice, nx: {0}, ny: {0}, spacing: 1}}
@@ -23,7 +24,8 @@ components:
     on: sheet
 solver: {{backend: {2}, modes: 10, options: {{{1}}}}}
 )",
-                                n, options, backend));
+                                n, options, backend),
+                    {}, registry);
 }
 
 void same_eigenvalues(const Solved& a, const Solved& b) {
@@ -77,7 +79,7 @@ TEST_CASE("dense backend: max_unknowns refuses larger problems", "[backend_optio
 #ifdef CHLADNI_HAVE_SLEPC
 TEST_CASE("slepc backend: solver.options.ncv reaches SLEPc", "[backend_options][slepc]") {
   const Solved base = sheet("", 30);
-  const Solved wide = sheet("ncv: 37", 30, "slepc");
+  const Solved wide = sheet("ncv: 37", 30, "slepc", module_registry());
   CHECK_THAT(wide.modal.solver.method, Catch::Contains("krylovschur"));
   CHECK_THAT(wide.modal.solver.method, Catch::EndsWith("ncv 37"));
   CHECK(wide.modal.completeness.status == "verified");

@@ -1,6 +1,7 @@
 // The slepc backend against closed forms and against the eigen backend (eigenvalues to 1e-10
 // relative, eigenspaces of repeated eigenvalues by principal angles), and the pass-through of
-// PETSc options from the scenario. Built only with CHLADNI_WITH_SLEPC.
+// PETSc options from the scenario. Built only with CHLADNI_WITH_SLEPC (which defines
+// CHLADNI_HAVE_SLEPC for the tests).
 #ifdef CHLADNI_HAVE_SLEPC
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
@@ -15,19 +16,14 @@
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_loader.hpp"
 #include "chladni/study_sections.hpp"
-#include "register_builtin.hpp"
+#include "support.hpp"
 
 namespace chladni {
 namespace {
 
-const Registry& registry() {
-  static const Registry r = [] {
-    Registry reg;
-    register_builtin(reg);
-    return reg;
-  }();
-  return r;
-}
+// The backend is the run-time module libchladni_backend_slepc.so, opened from the build's modules
+// folder as the chladni program opens it.
+const Registry& registry() { return test::module_registry(); }
 
 std::string seed_path(const std::string& name) {
   return std::string(CHLADNI_SOURCE_DIR) + "/scenarios/seed/" + name + ".yaml";

@@ -93,8 +93,9 @@ TEST_CASE("every bad input gives its pinned message and a nonzero exit",
   CHECK(files.size() >= 50);
   for (const auto &yaml : files) {
     const Case c = read_case(yaml);
-    if (!c.requires_backend.empty() &&
-        !chladni::test::builtin_registry().find_backend(c.requires_backend))
+    const chladni::Registry &known = chladni::test::builtin_registry();
+    if (!c.requires_backend.empty() && !known.find_backend(c.requires_backend) &&
+        !known.module_backend(c.requires_backend))
       continue; // e.g. the ASan build, which leaves the slepc backend out
     const Outcome o = run_case(dir, c);
     if (update)
