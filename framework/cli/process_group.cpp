@@ -1,15 +1,14 @@
 #include "process_group.hpp"
 
+#include <dlfcn.h>
+#include <fmt/format.h>
+
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
 
-#ifdef CHLADNI_WITH_MPI
-// The C interface only: Open MPI's mpi.h would otherwise pull in its C++ bindings' library.
-#define OMPI_SKIP_MPICXX 1
-#define MPICH_SKIP_MPICXX 1
-#include <mpi.h>
-#endif
+#include "module_path.hpp"
+#include "mpi/mpi_group_api.hpp"
 
 namespace chladni::cli {
 namespace {
@@ -19,6 +18,28 @@ int launcher_size() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_SIZE", "PMI_SIZE"})
     if (const char* v = std::getenv(name)) return std::max(1, std::atoi(v));
   return 1;
+}
+
+// The MPI module (mpi/mpi_group_api.hpp), opened for the life of the process; nullptr when this
+// chladni has none. A module that is there but cannot be used is an error.
+const chladni_mpi_group* open_mpi_module() {
+  const std::string file = find_module(CHLADNI_MPI_MODULE_FILE);
+  if (file.empty()) return nullptr;
+  dlerror();
+  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* why = dlerror();
+    throw std::runtime_error(fmt::format("the MPI module '{}' cannot be loaded: {}", file,
+                                         why ? why : "unknown dlopen error"));
+  }
+  const auto entry =
+      reinterpret_cast<chladni_mpi_group_entry_fn>(dlsym(handle, CHLADNI_MPI_GROUP_ENTRY_SYMBOL));
+  const chladni_mpi_group* group = entry ? entry() : nullptr;
+  if (!group || group->api_version != CHLADNI_MPI_GROUP_API_VERSION)
+    throw std::runtime_error(fmt::format(
+        "the MPI module '{}' does not belong to this chladni (no entry point of version {})", file,
+        CHLADNI_MPI_GROUP_API_VERSION));
+  return group;
 }
 
 }  // namespace
@@ -32,38 +53,26 @@ int launcher_rank() {
 
 SweepProcesses::SweepProcesses() {
   if (launcher_size() <= 1) return;
-#ifdef CHLADNI_WITH_MPI
-  int provided = 0;
-  // Worker threads solve points, but only the main thread calls MPI.
-  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-  mpi_ = true;
-  if (provided < MPI_THREAD_FUNNELED)
-    throw std::runtime_error("the MPI library does not support threads (MPI_THREAD_FUNNELED)");
-  MPI_Comm_rank(MPI_COMM_WORLD, &group_.rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &group_.size);
-  group_.sum_all = [](long long v) {
-    long long total = 0;
-    MPI_Allreduce(&v, &total, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
-    return total;
-  };
-#else
-  throw std::runtime_error(
-      "this chladni was built without MPI, so `mpirun -np N chladni sweep` would compute every "
-      "point N times; run it without mpirun, or rebuild with MPI (libopenmpi-dev)");
-#endif
+  mpi_ = open_mpi_module();
+  if (!mpi_)
+    throw std::runtime_error(
+        "this chladni has no MPI module (" CHLADNI_MPI_MODULE_FILE
+        " in its modules folder or on CHLADNI_MODULE_PATH), so `mpirun -np N chladni sweep` "
+        "would compute every point N times; run it without mpirun, or rebuild with MPI "
+        "(libopenmpi-dev)");
+  if (const char* problem = mpi_->start(&group_.rank, &group_.size)) {
+    mpi_->finish();
+    throw std::runtime_error(problem);
+  }
+  group_.sum_all = mpi_->sum_all;
 }
 
 SweepProcesses::~SweepProcesses() {
-#ifdef CHLADNI_WITH_MPI
-  int finalized = 0;
-  if (mpi_ && (MPI_Finalized(&finalized), !finalized)) MPI_Finalize();
-#endif
+  if (mpi_) mpi_->finish();
 }
 
 void SweepProcesses::abort(int code) {
-#ifdef CHLADNI_WITH_MPI
-  if (mpi_) MPI_Abort(MPI_COMM_WORLD, code);
-#endif
+  if (mpi_) mpi_->abort(code);
   std::exit(code);
 }
 
