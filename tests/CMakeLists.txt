@@ -55,6 +55,23 @@ if(CHLADNI_WITH_MPI AND Python3_Interpreter_FOUND AND MPIEXEC_EXECUTABLE)
   set_tests_properties(sweep_mpirun_np2 PROPERTIES TIMEOUT 300)
 endif()
 
+# The chladni program links no PETSc, SLEPc, MPI, HDF5 or ScaLAPACK, and loads none of them in a
+# run, a sweep or a check on the eigen backend; `chladni list` and `--backend slepc` do load the
+# slepc module (when it is built), which shows that the check sees what is loaded.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  if(CHLADNI_WITH_SLEPC)
+    set(slepc_module_built 1)
+  else()
+    set(slepc_module_built 0)
+  endif()
+  add_test(NAME no_heavy_libraries
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_libraries.py
+      $<TARGET_FILE:chladni> ${PROJECT_SOURCE_DIR}/scenarios/seed/membrane_fixed_50.yaml
+      ${CMAKE_CURRENT_BINARY_DIR}/no_heavy_libraries ${slepc_module_built})
+  set_tests_properties(no_heavy_libraries PROPERTIES TIMEOUT 300)
+endif()
+
 # Fixture plugins for test_plugins.cpp, built with chladni_add_plugin like any user's plugin: one
 # that works and one for each way loading can fail.
 set(CHLADNI_FIXTURE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins)
