@@ -20,8 +20,14 @@ target_link_libraries(chladni_tests PRIVATE chladni::studies chladni::builtin
   nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::PNG GIF::GIF)
 target_compile_definitions(chladni_tests PRIVATE
   CHLADNI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  CHLADNI_BINARY="$<TARGET_FILE:chladni>")
+  CHLADNI_BINARY="$<TARGET_FILE:chladni>"
+  CHLADNI_MODULE_DIR="${CHLADNI_MODULE_DIR}")
 add_dependencies(chladni_tests chladni)
+# The slepc backend is a run-time module (plugins/backend_slepc); its tests open it from the
+# build's modules folder (support.hpp, module_registry()), so this binary links no PETSc either.
+if(CHLADNI_WITH_SLEPC)
+  target_compile_definitions(chladni_tests PRIVATE CHLADNI_HAVE_SLEPC)
+endif()
 catch_discover_tests(chladni_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The slepc backend under mpirun: 2 processes must give the eigenvalues of 1 (to 1e-10).
@@ -48,6 +54,23 @@ if(CHLADNI_WITH_MPI AND Python3_Interpreter_FOUND AND MPIEXEC_EXECUTABLE)
       ${PROJECT_SOURCE_DIR}/scenarios/seed/membrane_fixed_50.yaml
       ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpirun 2)
   set_tests_properties(sweep_mpirun_np2 PROPERTIES TIMEOUT 300)
+endif()
+
+# The chladni program links no PETSc, SLEPc, MPI, HDF5 or ScaLAPACK, and loads none of them in a
+# run, a sweep or a check on the eigen backend; `chladni list` and `--backend slepc` do load the
+# slepc module (when it is built), which shows that the check sees what is loaded.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  if(CHLADNI_WITH_SLEPC)
+    set(slepc_module_built 1)
+  else()
+    set(slepc_module_built 0)
+  endif()
+  add_test(NAME no_heavy_libraries
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_libraries.py
+      $<TARGET_FILE:chladni> ${PROJECT_SOURCE_DIR}/scenarios/seed/membrane_fixed_50.yaml
+      ${CMAKE_CURRENT_BINARY_DIR}/no_heavy_libraries ${slepc_module_built})
+  set_tests_properties(no_heavy_libraries PROPERTIES TIMEOUT 300)
 endif()
 
 # Fixture plugins for test_plugins.cpp, built with chladni_add_plugin like any user's plugin: one

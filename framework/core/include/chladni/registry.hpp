@@ -49,6 +49,13 @@ struct BackendEntry {
   std::vector<std::string> aliases;
 };
 
+/// A backend of a run-time module (plugin_loader.hpp) that is known by name, from the module's
+/// file name, before the module is opened.
+struct ModuleBackend {
+  std::string name;  ///< the backend's name
+  std::string file;  ///< the module that provides it
+};
+
 /// Thrown for an unknown or duplicate name; the message lists the valid names.
 class RegistryError : public std::runtime_error {
  public:
@@ -87,9 +94,11 @@ class Registry {
   const std::vector<WriterEntry>& writers() const { return writers_; }
   const std::vector<NodeSourceEntry>& node_sources() const { return node_sources_; }
   std::vector<std::string> component_names() const;  ///< in the order added
-  std::vector<std::string> backend_names() const;    ///< in the order added
+  /// In the order added, then the backends of run-time modules not opened yet.
+  std::vector<std::string> backend_names() const;
   /// Every name solver.backend accepts: each backend's name followed by its aliases, in the
-  /// order added (what an unknown backend's message lists and suggests from).
+  /// order added, then the backends of run-time modules not opened yet (what an unknown
+  /// backend's message lists and suggests from).
   std::vector<std::string> backend_names_and_aliases() const;
   /// The name a scenario without solver.backend is loaded with: the default backend's
   /// (BackendEntry::is_default) first alias if it has one, else its name; empty when there is
@@ -98,12 +107,24 @@ class Registry {
   std::vector<std::string> writer_names() const;     ///< in the order added
   std::vector<std::string> node_source_names() const;  ///< in the order added
 
+  /// Makes `name` known as a backend of the run-time module `file` without opening the module:
+  /// backend_names() lists it (so an unknown name's did-you-mean offers it), and module_backend()
+  /// says which file to open (PluginLoader::open_backend_module). A name that is registered or
+  /// offered by another module already is left as it is.
+  void add_module_backend(std::string name, std::string file);
+  /// The module that offers backend `name`, if no backend of that name is registered yet;
+  /// nullptr otherwise.
+  const ModuleBackend* module_backend(std::string_view name) const;
+  /// The backends of modules not opened yet, in the order added.
+  std::vector<ModuleBackend> unopened_module_backends() const;
+
  private:
   std::vector<ComponentEntry> components_;
   std::vector<BackendEntry> backends_;
   std::vector<WriterEntry> writers_;
   std::vector<NodeSourceEntry> node_sources_;
   std::string origin_;  ///< empty: entries keep their own origin
+  std::vector<ModuleBackend> module_backends_;
 };
 
 }  // namespace chladni
