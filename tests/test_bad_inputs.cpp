@@ -31,7 +31,7 @@ struct Case {
   std::string name;
   std::string arguments; // after the binary
   int expected_code = 2;
-  std::string requires_backend; // the message lists the backends, so it depends
+  std::string requires_backend{}; // the message lists the backends, so it depends
                                 // on the build
 };
 

@@ -57,7 +57,7 @@ Eigen::MatrixXd free_edged_sheet(int nx, int ny, int corner_ties, double c) {
     for (int i = 0; i < nx; ++i) {
       const bool corner = (i == 0 || i == nx - 1) && (j == 0 || j == ny - 1);
       if (corner) K(at(i, j), at(i, j)) += corner_ties;
-      for (const auto [di, dj] : {std::pair{1, 0}, std::pair{0, 1}}) {
+      for (const auto& [di, dj] : {std::pair{1, 0}, std::pair{0, 1}}) {
         if (i + di >= nx || j + dj >= ny) continue;
         const int a = at(i, j), b = at(i + di, j + dj);
         K(a, a) += 1;

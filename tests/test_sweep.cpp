@@ -72,8 +72,6 @@ SweepRun run_plan(const SweepPlan& plan, const fs::path& out, int jobs = 2) {
   return r;
 }
 
-LoadOptions no_figures() { return {}; }
-
 void no_output_figures(Scenario& sc) { sc.output.figures = "none"; }
 
 // Two uncoupled fixed-fixed strings of n masses: `a` with Fs = 1, `b` with Fs = T. Their

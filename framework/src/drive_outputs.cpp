@@ -24,11 +24,6 @@ std::string index_name(std::size_t k) { return fmt::format("{:03d}", k + 1); }
 
 double phase_degrees(std::complex<double> z) { return std::arg(z) * 180 / std::numbers::pi; }
 
-std::string mode_list(const std::vector<int>& modes) {
-  return modes.size() == 1 ? fmt::format("mode {}", modes[0])
-                           : fmt::format("modes {}", fmt::join(modes, "+"));
-}
-
 class DriveWriter {
  public:
   DriveWriter(const DriveRun& run, std::string dir)

@@ -64,10 +64,11 @@ void read_where(YamlReader& r, const YAML::Node& n, DriveSpec& d) {
 
 void read_frequency_range(YamlReader& r, const YAML::Node& v, DriveSpec& d) {
   if (!r.check_keys(v, "drive.frequency_range", {"from", "to", "count"})) return;
-  FrequencyRange fr;
-  auto from = v["from"] ? r.real(v["from"], "drive.frequency_range.from") : std::nullopt;
-  auto to = v["to"] ? r.real(v["to"], "drive.frequency_range.to") : std::nullopt;
-  auto count = v["count"] ? r.integer(v["count"], "drive.frequency_range.count") : std::nullopt;
+  std::optional<double> from, to;
+  std::optional<long long> count;
+  if (v["from"]) from = r.real(v["from"], "drive.frequency_range.from");
+  if (v["to"]) to = r.real(v["to"], "drive.frequency_range.to");
+  if (v["count"]) count = r.integer(v["count"], "drive.frequency_range.count");
   if (!from || !to || !count) {
     r.error(v, "drive.frequency_range", "needs 'from', 'to' (Hz) and 'count'");
     return;

@@ -62,15 +62,6 @@ std::vector<std::string> choose_basis(const GeneralizedProblem& problem, SolverR
   return signatures;
 }
 
-// |x|ᵀ|K||x|, summed over K's entries rather than with a copy of |K| (60 MB at 1000²).
-double engaged_stiffness(const SparseMatrix& K, const Eigen::Ref<const Eigen::VectorXd>& x) {
-  double sum = 0;
-  for (Eigen::Index j = 0; j < K.outerSize(); ++j)
-    for (SparseMatrix::InnerIterator it(K, j); it; ++it)
-      sum += std::fabs(it.value() * x[it.row()] * x[j]);
-  return sum;
-}
-
 double residual(const GeneralizedProblem& p, const Eigen::VectorXd& x, double lambda, double knorm) {
   const Eigen::VectorXd r = p.K * x - lambda * (p.M * x);
   const double denom = knorm * x.norm();

@@ -30,12 +30,12 @@ void write_file_atomically(const std::string& path, const std::string& content) 
 
 void write_sweep_csv(const SweepPlan& plan, const SweepTracks& tracks, const std::string& dir) {
   std::string csv = "point";
-  for (const auto& a : plan.spec.axes) csv += "," + a.name;
+  for (const auto& a : plan.spec.axes) csv.append(",").append(a.name);
   csv += fmt::format(",{},{}\n", kSweepModeColumns, kSweepExtraColumns);
   for (const SweepModeRow& r : tracks.rows) {
     const SweepPlanPoint& p = plan.points[r.point - 1];
     csv += fmt::format("{}", r.point);
-    for (double v : p.point.values) csv += "," + exact_text(v);
+    for (double v : p.point.values) csv.append(",").append(exact_text(v));
     const int parent_point = p.point.parent >= 0 ? p.point.parent + 1 : 0;
     csv += fmt::format(",{},{:.17g},{:.17g},{},{},{},{},{},{},{}\n", r.mode, r.eigenvalue,
                        r.frequency_hz, r.cluster, r.multiplicity, r.track,

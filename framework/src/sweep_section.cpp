@@ -14,8 +14,9 @@ const std::vector<std::string> kRangeKeys = {"from", "to", "step", "count", "spa
 std::vector<double> read_range(YamlReader& r, const YAML::Node& n, const std::string& path,
                                bool& log_spaced) {
   if (!r.check_keys(n, path, kRangeKeys, "range key")) return {};
-  auto from = n["from"] ? r.real(n["from"], path + ".from") : std::nullopt;
-  auto to = n["to"] ? r.real(n["to"], path + ".to") : std::nullopt;
+  std::optional<double> from, to;
+  if (n["from"]) from = r.real(n["from"], path + ".from");
+  if (n["to"]) to = r.real(n["to"], path + ".to");
   if (!n["from"] || !n["to"] || (n["step"] && n["count"]) || (!n["step"] && !n["count"])) {
     r.error(n, path, "a range needs 'from', 'to' and one of 'step' and 'count'");
     return {};

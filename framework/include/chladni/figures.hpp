@@ -87,10 +87,10 @@ struct LineFigure {
   std::string xlabel;
   std::string ylabel;
   std::vector<LineSeries> series;
-  std::vector<double> marked_x;  ///< abscissae of spring nodes, marked on the zero line
+  std::vector<double> marked_x{};  ///< abscissae of spring nodes, marked on the zero line
   /// Logarithmic y axis (ticks at powers of ten); values <= 0 are left out of the curve.
   bool log_y = false;
-  std::vector<PointLabel> labels;  ///< drawn as a dot with the text above it
+  std::vector<PointLabel> labels{};  ///< drawn as a dot with the text above it
   /// Logarithmic x axis (ticks at powers of ten); points with x <= 0 are left out of the curve.
   bool log_x = false;
   /// A filled dot at every data point, so that curves of one or a few points (sweeps) show up.
