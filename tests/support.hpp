@@ -2,6 +2,9 @@
 // Shared helpers for the tests: load and solve a scenario through the real pipeline, closed
 // forms, and eigenspace comparison by principal angles.
 #include <Eigen/Dense>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,6 +18,14 @@ namespace chladni::test {
 
 inline std::string source_path(const std::string& rel) {
   return std::string(CHLADNI_SOURCE_DIR) + "/" + rel;
+}
+
+/// The whole of a file, byte for byte.
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 inline const Registry& builtin_registry() {

@@ -14,6 +14,8 @@
 namespace {
 
 using namespace chladni;
+using chladni::test::min_principal_cosine;
+using chladni::test::unit_mass;
 using chladni::test::worst_relative_error;
 using chladni::test::worst_residual;
 using Triplets = std::vector<Eigen::Triplet<double>>;
@@ -68,11 +70,6 @@ GeneralizedProblem pencil(SparseMatrix K, SparseMatrix M) {
   return p;
 }
 
-GeneralizedProblem unit_mass(SparseMatrix K) {
-  const Eigen::Index n = K.rows();
-  return pencil(std::move(K), diagonal(Eigen::VectorXd::Ones(n)));
-}
-
 /// What the scenario loader does: every schema parameter gets its default.
 ParamSet default_options(const BackendEntry& entry) {
   ParamSet opts(entry.name, {}, "solver.options");
@@ -117,13 +114,6 @@ Eigen::VectorXd membrane_eigenvalues(int nx, int ny, int count) {
       l.push_back(4 - 2 * std::cos(i * kPi / (nx + 1)) - 2 * std::cos(j * kPi / (ny + 1)));
   std::sort(l.begin(), l.end());
   return Eigen::Map<Eigen::VectorXd>(l.data(), count);
-}
-
-/// Smallest cosine of the principal angles between the spans of two M-orthonormal bases.
-double min_principal_cosine(const Eigen::MatrixXd& Q1, const Eigen::MatrixXd& Q2,
-                            const SparseMatrix& M) {
-  const Eigen::MatrixXd C = Q1.transpose() * (M * Q2);
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(C).singularValues().minCoeff();
 }
 
 /// [first, last) ranges of eigenvalues equal to relative 1e-8: the repeated clusters.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -15,11 +16,11 @@
 namespace {
 
 using namespace chladni;
+using chladni::test::min_principal_cosine;
+using chladni::test::unit_mass;
 using chladni::test::worst_relative_error;
 using chladni::test::worst_residual;
 using Triplets = std::vector<Eigen::Triplet<double>>;
-
-const double kPi = std::acos(-1.0);
 
 /// 5-point Laplacian on an nx-by-ny grid: fixed edges give diagonal 4; free edges give the
 /// graph Laplacian (diagonal = number of neighbours), which is singular (constant mode).
@@ -42,23 +43,18 @@ SparseMatrix grid_laplacian(int nx, int ny, bool free_edges) {
   return A;
 }
 
-SparseMatrix diagonal(const Eigen::VectorXd& d) {
+SparseMatrix diagonal_matrix(const Eigen::VectorXd& d) {
   SparseMatrix A(d.size(), d.size());
   A.setIdentity();
   A.diagonal() = d;
   return A;
 }
 
-GeneralizedProblem pencil(SparseMatrix K, const Eigen::VectorXd& masses) {
+GeneralizedProblem pencil_with_masses(SparseMatrix K, const Eigen::VectorXd& masses) {
   GeneralizedProblem p;
   p.K = std::move(K);
-  p.M = diagonal(masses);
+  p.M = diagonal_matrix(masses);
   return p;
-}
-
-GeneralizedProblem unit_mass(SparseMatrix K) {
-  const Eigen::Index n = K.rows();
-  return pencil(std::move(K), Eigen::VectorXd::Ones(n));
 }
 
 Eigen::VectorXd random_masses(Eigen::Index n, std::uint64_t seed) {
@@ -102,7 +98,8 @@ Eigen::VectorXd grid_eigenvalues(int nx, int ny, bool free_edges, int count) {
   const int px = free_edges ? nx : nx + 1, py = free_edges ? ny : ny + 1;
   for (int i = first; i <= last_x; ++i)
     for (int j = first; j <= last_y; ++j)
-      l.push_back(4 - 2 * std::cos(i * kPi / px) - 2 * std::cos(j * kPi / py));
+      l.push_back(4 - 2 * std::cos(i * std::numbers::pi / px) -
+                  2 * std::cos(j * std::numbers::pi / py));
   std::sort(l.begin(), l.end());
   return Eigen::Map<Eigen::VectorXd>(l.data(), count);
 }
@@ -116,12 +113,6 @@ void check_converged(const GeneralizedProblem& p, const SolverResult& r, Eigen::
   const Eigen::MatrixXd gram = r.vectors.transpose() * (p.M * r.vectors);
   CHECK((gram - Eigen::MatrixXd::Identity(modes, modes)).cwiseAbs().maxCoeff() <= 1e-9);
   for (Eigen::Index k = 1; k < modes; ++k) CHECK(r.eigenvalues[k - 1] <= r.eigenvalues[k]);
-}
-
-double min_principal_cosine(const Eigen::MatrixXd& Q1, const Eigen::MatrixXd& Q2,
-                            const SparseMatrix& M) {
-  const Eigen::MatrixXd C = Q1.transpose() * (M * Q2);
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(C).singularValues().minCoeff();
 }
 
 /// Compares the eigenspaces of every complete cluster of equal eigenvalues (relative 1e-8)
@@ -180,7 +171,7 @@ TEST_CASE("block Lanczos: a free sheet (singular K) has its zero mode", "[backen
 }
 
 TEST_CASE("block Lanczos: random diagonal mass agrees with the dense backend", "[backends]") {
-  const auto p = pencil(grid_laplacian(30, 20, false), random_masses(600, 42));
+  const auto p = pencil_with_masses(grid_laplacian(30, 20, false), random_masses(600, 42));
   const auto reference = dense(p, 24);
   const auto r = block(p, 20);
   check_converged(p, r, 20);
@@ -189,7 +180,8 @@ TEST_CASE("block Lanczos: random diagonal mass agrees with the dense backend", "
 }
 
 TEST_CASE("block Lanczos: the same request twice is bit-identical", "[backends]") {
-  const auto p = pencil(grid_laplacian(30, 20, false), Eigen::VectorXd::LinSpaced(600, 1, 3));
+  const auto p =
+      pencil_with_masses(grid_laplacian(30, 20, false), Eigen::VectorXd::LinSpaced(600, 1, 3));
   const auto a = block(p, 20);
   const auto b = block(p, 20);
   REQUIRE(a.eigenvalues.size() == 20);
@@ -199,7 +191,7 @@ TEST_CASE("block Lanczos: the same request twice is bit-identical", "[backends]"
 }
 
 TEST_CASE("block Lanczos: method block and method lanczos agree", "[backends]") {
-  const auto p = pencil(grid_laplacian(25, 25, false), random_masses(625, 3));
+  const auto p = pencil_with_masses(grid_laplacian(25, 25, false), random_masses(625, 3));
   const auto lanczos = solve(p, request_for("lanczos", 16));
   const auto blocked = solve(p, request_for("block", 16));
   const auto automatic = solve(p, request_for("auto", 16));  // small: Spectra's path

@@ -26,12 +26,7 @@ Ran run(const std::string& args) {
   return {WEXITSTATUS(status), text.str()};
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using chladni::test::read_text;
 
 }  // namespace
 
@@ -42,7 +37,7 @@ TEST_CASE("chladni run writes the result directory", "[cli]") {
                     " --out " + out.string() + " --modes 6 -q");
   INFO(r.output);
   REQUIRE(r.code == 0);
-  const std::string csv = read(out / "eigenvalues.csv");
+  const std::string csv = read_text(out / "eigenvalues.csv");
   CHECK(csv.rfind("mode,eigenvalue,omega,frequency_hz,cluster,multiplicity,residual\n", 0) == 0);
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 7);
   CHECK(fs::exists(out / "summary.json"));
@@ -50,7 +45,7 @@ TEST_CASE("chladni run writes the result directory", "[cli]") {
   CHECK(fs::exists(out / "modes" / "mode_006_sheet.csv"));
   CHECK(fs::exists(out / "index.html"));
   CHECK(fs::exists(out / "figures" / "mode_001_sheet_gray.png"));
-  CHECK(read(out / "summary.json").find("\"unknowns\": 2500") != std::string::npos);
+  CHECK(read_text(out / "summary.json").find("\"unknowns\": 2500") != std::string::npos);
   fs::remove_all(out);
 }
 

@@ -26,12 +26,7 @@ fs::path run_gallery(const std::string& scenario, const std::string& name,
   return out;
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using chladni::test::read_text;
 
 std::vector<std::string> references(const std::string& html) {
   std::vector<std::string> refs;
@@ -47,7 +42,7 @@ std::vector<std::string> references(const std::string& html) {
 TEST_CASE("a run's gallery references only files that exist", "[gallery]") {
   const fs::path out = run_gallery("scenarios/seed/membrane_fixed_corners_50.yaml",
                                    "chladni_gallery", "--modes 5 --figures all --animate 2,3");
-  const std::string html = read(out / "index.html");
+  const std::string html = read_text(out / "index.html");
   const auto refs = references(html);
   REQUIRE(refs.size() >= 5 * 4);
   std::set<std::string> kinds;

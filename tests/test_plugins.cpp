@@ -44,7 +44,7 @@ std::string load_error(const std::string& file) {
 }
 
 // Per process, so that test runs of several build trees at once do not share files.
-fs::path scratch_dir(const std::string& name) {
+fs::path fresh_dir(const std::string& name) {
   const fs::path dir =
       fs::temp_directory_path() / ("chladni_plugin_test_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
@@ -64,13 +64,13 @@ components:
 solver: {backend: fixture_dense, modes: 6}
 )";
 
-struct Ran {
+struct CliRun {
   int code;
   std::string output;
 };
 
-Ran run_cli(const std::string& env, const std::string& args) {
-  const std::string log = (scratch_dir("cli_log") / "chladni.log").string();
+CliRun run_cli(const std::string& env, const std::string& args) {
+  const std::string log = (fresh_dir("cli_log") / "chladni.log").string();
   const std::string cmd = env + " " + CHLADNI_BINARY + " " + args + " > " + log + " 2>&1";
   const int status = std::system(cmd.c_str());
   std::stringstream text;
@@ -110,7 +110,7 @@ TEST_CASE("a plugin's component and backend are registered with the plugin's fil
 }
 
 TEST_CASE("every way a plugin can fail to load is a clear error naming the file", "[plugins]") {
-  const fs::path dir = scratch_dir("failures");
+  const fs::path dir = fresh_dir("failures");
   SECTION("a missing file") {
     const std::string f = (dir / "libmissing.so").string();
     CHECK(load_error(f) == "plugin '" + f + "' not found");
@@ -162,7 +162,7 @@ TEST_CASE("every way a plugin can fail to load is a clear error naming the file"
 }
 
 TEST_CASE("two plugins with the same component name: the second names both files", "[plugins]") {
-  const fs::path dir = scratch_dir("copy");
+  const fs::path dir = fresh_dir("copy");
   const std::string copy = (dir / "libcopy.so").string();
   fs::copy_file(fixture("good"), copy);
   Registry r = builtins();
@@ -176,7 +176,7 @@ TEST_CASE("two plugins with the same component name: the second names both files
 }
 
 TEST_CASE("CHLADNI_PLUGIN_PATH lists directories and files", "[plugins]") {
-  const fs::path dir = scratch_dir("search_path");
+  const fs::path dir = fresh_dir("search_path");
   fs::copy_file(fixture("good"), dir / "libgood.so");
   write(dir / "README.txt", "not a plugin, and not *.so: ignored\n");
   CHECK(expand_plugin_path(dir.string() + "::" + fixture("throws")) ==
@@ -190,7 +190,7 @@ TEST_CASE("CHLADNI_PLUGIN_PATH lists directories and files", "[plugins]") {
 }
 
 TEST_CASE("scenario plugins are loaded before the components are checked", "[plugins]") {
-  const fs::path dir = scratch_dir("scenario");
+  const fs::path dir = fresh_dir("scenario");
   fs::create_directories(dir / "lib");
   fs::copy_file(fixture("good"), dir / "lib" / "libgood.so");
   const fs::path file = dir / "springs.yaml";
@@ -208,7 +208,7 @@ TEST_CASE("scenario plugins are loaded before the components are checked", "[plu
 }
 
 TEST_CASE("a scenario plugin's error names the entry's file:line:column", "[plugins]") {
-  const fs::path dir = scratch_dir("scenario_errors");
+  const fs::path dir = fresh_dir("scenario_errors");
   const fs::path file = dir / "bad.yaml";
   write(file, "plugins:\n  - libmissing.so\n  - " + fixture("wrong_api") + "\n" + kSpringScenario);
   Registry r = builtins();
@@ -240,25 +240,25 @@ TEST_CASE("the plugins key must be a list of file names", "[plugins]") {
 
 TEST_CASE("chladni list and run with plugins from the environment and the scenario",
           "[plugins][cli]") {
-  const fs::path dir = scratch_dir("cli");
+  const fs::path dir = fresh_dir("cli");
   fs::copy_file(fixture("good"), dir / "libgood.so");
   const std::string env = "CHLADNI_PLUGIN_PATH=" + dir.string();
-  const Ran list = run_cli(env, "list");
+  const CliRun list = run_cli(env, "list");
   CHECK(list.code == 0);
   CHECK_THAT(list.output,
              Catch::Contains("fixture_ground_springs [" + (dir / "libgood.so").string() + "]"));
   CHECK_THAT(list.output, Catch::Contains("fixture_dense [" + (dir / "libgood.so").string() + "]"));
   CHECK_THAT(list.output, Catch::Contains("fixture_good 1.2.3"));
 
-  const Ran bad = run_cli("CHLADNI_PLUGIN_PATH=" + fixture("throws"), "list");
+  const CliRun bad = run_cli("CHLADNI_PLUGIN_PATH=" + fixture("throws"), "list");
   CHECK(bad.code == 2);
   CHECK(bad.output == "chladni: plugin '" + fixture("throws") +
                           "' failed while registering: the fixture's configuration file is "
                           "missing (from CHLADNI_PLUGIN_PATH)\n");
 
   write(dir / "springs.yaml", std::string("plugins: [libgood.so]\n") + kSpringScenario);
-  const Ran ran = run_cli("", "run " + (dir / "springs.yaml").string() + " --figures none --out " +
-                                  (dir / "out").string());
+  const CliRun ran = run_cli("", "run " + (dir / "springs.yaml").string() +
+                                     " --figures none --out " + (dir / "out").string());
   CHECK(ran.code == 0);
   CHECK_THAT(ran.output, Catch::Contains("2.25"));
   CHECK(fs::exists(dir / "out" / "eigenvalues.csv"));
@@ -272,7 +272,7 @@ TEST_CASE("a plugin's output writer runs in the result directory; summary.json n
   REQUIRE(r.find_writer("fixture_eigenvalue_list"));
   CHECK(r.find_writer("fixture_eigenvalue_list")->origin == fixture("good"));
   CHECK(loader.loaded()[0].writers == 1);
-  const fs::path dir = scratch_dir("writer");
+  const fs::path dir = fresh_dir("writer");
   const Scenario sc =
       load_scenario_text(std::string(kSpringScenario) +
                              "output:\n  figures: none\n  writers:\n    - fixture_eigenvalue_list\n"

@@ -23,20 +23,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using chladni::test::read_text;
 
-struct Ran {
+struct ChladniExit {
   int code;
   std::string err;
 };
 
 // `env` is a shell prefix such as "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1".
-Ran run_chladni(const std::string& args, const std::string& env = "") {
+ChladniExit run_chladni(const std::string& args, const std::string& env = "") {
   const fs::path err = fs::temp_directory_path() / "chladni_robust.err";
   const std::string cmd = env + " " + CHLADNI_BINARY + " " + args + " >/dev/null 2>" + err.string();
   const int status = std::system(cmd.c_str());
@@ -75,7 +70,7 @@ TEST_CASE("a solve that does not converge says so and exits 3", "[robust]") {
           "{modes: 12, max_iterations: 1, tolerance: 1e-15, options: {method: lanczos, ncv: 14}}"));
   const fs::path out = fs::temp_directory_path() / "chladni_noconv_out";
   fs::remove_all(out);
-  const Ran r = run_chladni("run " + sc.string() + " --out " + out.string() + " -q");
+  const ChladniExit r = run_chladni("run " + sc.string() + " --out " + out.string() + " -q");
   INFO(r.err);
   CHECK(r.code == 3);
   CHECK(r.err.find("did not converge") != std::string::npos);
@@ -120,8 +115,9 @@ TEST_CASE("the same input gives the same eigenvalues, run after run and thread c
   fs::remove_all(base);
   auto run_with = [&](int threads, const std::string& tag) {
     const std::string n = std::to_string(threads);
-    const Ran r = run_chladni("run " + sc.string() + " --out " + (base / tag).string() + " -q",
-                              "OMP_NUM_THREADS=" + n + " OPENBLAS_NUM_THREADS=" + n);
+    const ChladniExit r =
+        run_chladni("run " + sc.string() + " --out " + (base / tag).string() + " -q",
+                    "OMP_NUM_THREADS=" + n + " OPENBLAS_NUM_THREADS=" + n);
     REQUIRE(r.code == 0);
     return base / tag / "eigenvalues.csv";
   };
@@ -136,7 +132,7 @@ TEST_CASE("the same input gives the same eigenvalues, run after run and thread c
 
 TEST_CASE("a problem too large for the memory is refused before assembly", "[robust]") {
   const fs::path sc = write_scenario("chladni_too_large", sheet(1000, "{modes: 20}"));
-  const Ran r = run_chladni("check " + sc.string(), "CHLADNI_MEMORY_AVAILABLE=500M");
+  const ChladniExit r = run_chladni("check " + sc.string(), "CHLADNI_MEMORY_AVAILABLE=500M");
   INFO(r.err);
   CHECK(r.code == 2);
   CHECK(r.err.find("too large for this machine: about 1e+06 unknowns") != std::string::npos);
@@ -171,7 +167,7 @@ TEST_CASE("non-finite eigenvalues or vectors fail the solve", "[robust]") {
 TEST_CASE("summary.json records what is needed to reproduce the run", "[robust]") {
   const fs::path out = fs::temp_directory_path() / "chladni_summary";
   fs::remove_all(out);
-  const Ran r =
+  const ChladniExit r =
       run_chladni("run " + chladni::test::source_path("scenarios/seed/membrane_fixed_50.yaml") +
                   " --set Fs=2 --modes 4 --figures none --out " + out.string() + " -q");
   REQUIRE(r.code == 0);
