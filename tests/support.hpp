@@ -3,6 +3,8 @@
 // forms, and eigenspace comparison by principal angles.
 #include <Eigen/Dense>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,6 +22,14 @@ namespace chladni::test {
 
 inline std::string source_path(const std::string& rel) {
   return std::string(CHLADNI_SOURCE_DIR) + "/" + rel;
+}
+
+/// The whole of a file, byte for byte.
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 /// The build's run-time modules folder (cmake/chladniModule.cmake); it exists only when some

@@ -14,12 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_text(const fs::path &p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using chladni::test::read_text;
 
 std::string trimmed(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
@@ -31,7 +26,7 @@ struct Case {
   std::string name;
   std::string arguments; // after the binary
   int expected_code = 2;
-  std::string requires_backend; // the message lists the backends, so it depends
+  std::string requires_backend{}; // the message lists the backends, so it depends
                                 // on the build
 };
 
