@@ -2,12 +2,13 @@
 // its folder to plugins/CMakeLists.txt and one line here; nothing registers itself behind your
 // back. A backend that pulls in heavy libraries (slepc: PETSc, MPI) is a run-time module instead,
 // opened only when it is chosen (plugins/CMakeLists.txt).
+#include "register_builtin.hpp"
+
 #include "anchor_spring/anchor_spring.hpp"
 #include "backend_cholmod_lanczos/cholmod_lanczos_backend.hpp"
 #include "backend_dense/dense_backend.hpp"
 #include "beam_segment/beam_segment.hpp"
 #include "chladni/registry.hpp"
-#include "register_builtin.hpp"
 #include "closed_wire/closed_wire.hpp"
 #include "membrane_patch/membrane_patch.hpp"
 #include "node_sources/node_sources.hpp"

@@ -51,7 +51,9 @@ inline Built build_text(const std::string& text) {
   return b;
 }
 
-inline ModalResult solve(const Built& b) { return solve_system(b.model, b.system, b.scenario, b.registry); }
+inline ModalResult solve(const Built& b) {
+  return solve_system(b.model, b.system, b.scenario, b.registry);
+}
 
 inline std::vector<double> eigenvalues(const ModalResult& r) {
   std::vector<double> out;

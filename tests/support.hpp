@@ -87,8 +87,8 @@ inline Solved solve_file(const std::string& rel, const LoadOptions& opts = {},
 
 inline Solved solve_text(const std::string& text, const LoadOptions& opts = {},
                          const Registry& registry = builtin_registry()) {
-  return solve_scenario(
-      load_scenario_text(text, "test.yaml", registry, with_study_sections(opts)), registry);
+  return solve_scenario(load_scenario_text(text, "test.yaml", registry, with_study_sections(opts)),
+                        registry);
 }
 
 /// Cosines of the principal angles between span(A) and span(B), both M-orthonormal.

@@ -1,13 +1,11 @@
 #include "commands.hpp"
 
-#include "process_group.hpp"
-
 #include <fmt/format.h>
 
 #include <cmath>
 #include <iostream>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "chladni/assembler.hpp"
 #include "chladni/figure_outputs.hpp"
@@ -16,6 +14,7 @@
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_loader.hpp"
 #include "chladni/study_sections.hpp"
+#include "process_group.hpp"
 
 namespace chladni::cli {
 void print_errors(const InputError& e) {
@@ -62,10 +61,11 @@ void print_completeness(const ModalResult& modal) {
   const CompletenessReport& c = modal.completeness;
   const double hz = std::sqrt(std::max(c.shift, 0.0)) / (2 * std::numbers::pi);
   if (c.status == "verified")
-    fmt::print("completeness: verified: {} eigenvalues below {:.6g} Hz (σ = {:.6g}) by the inertia "
-               "of K − σM, every one found ({}, {:.3f} s){}\n",
-               c.count_below_shift, hz, c.shift, c.counter, c.seconds,
-               c.note.empty() ? "" : "; " + c.note);
+    fmt::print(
+        "completeness: verified: {} eigenvalues below {:.6g} Hz (σ = {:.6g}) by the inertia "
+        "of K − σM, every one found ({}, {:.3f} s){}\n",
+        c.count_below_shift, hz, c.shift, c.counter, c.seconds,
+        c.note.empty() ? "" : "; " + c.note);
   else if (c.status == "failed")
     fmt::print("completeness: FAILED: {} eigenvalues below {:.6g} Hz by inertia, {} found\n",
                c.count_below_shift, hz, c.reported_below_shift);
@@ -235,10 +235,11 @@ void print_plugins(const PluginLoader& plugins) {
   if (plugins.loaded().empty()) return;
   fmt::print("\nPlugins:\n");
   for (const auto& p : plugins.loaded())
-    fmt::print("  {} {} [{}]: {} component(s), {} node source(s), {} backend(s), {} output "
-               "writer(s)\n",
-               p.name, p.version, origin_label(p.file, plugins), p.components, p.node_sources,
-               p.backends, p.writers);
+    fmt::print(
+        "  {} {} [{}]: {} component(s), {} node source(s), {} backend(s), {} output "
+        "writer(s)\n",
+        p.name, p.version, origin_label(p.file, plugins), p.components, p.node_sources, p.backends,
+        p.writers);
 }
 
 }  // namespace

@@ -7,10 +7,10 @@
 #include "backend_arguments.hpp"
 #include "chladni/plugin_loader.hpp"
 #include "chladni/registry.hpp"
-#include "register_builtin.hpp"
 #include "commands.hpp"
 #include "drive_command.hpp"
 #include "module_path.hpp"
+#include "register_builtin.hpp"
 #include "sweep_command.hpp"
 
 namespace {

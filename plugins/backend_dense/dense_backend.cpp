@@ -1,7 +1,5 @@
 #include "backend_dense/dense_backend.hpp"
 
-#include "chladni/dense_solve.hpp"
-
 #include <fmt/format.h>
 
 #include <Eigen/Cholesky>
@@ -10,6 +8,8 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+
+#include "chladni/dense_solve.hpp"
 
 namespace chladni {
 namespace {

@@ -12,16 +12,17 @@ NodeSourceEntry lattice_source_entry() {
   s.integer("ny", "lattice rows").at_least(1);
   s.real("spacing", "distance between neighbouring nodes [m]").positive().otherwise(1.0);
   s.point("origin", "position of node (1, 1) [m]").otherwise(Point2{});
-  return {"lattice", "nx × ny nodes on a square grid; sets all, interior, boundary, bottom, top, "
-                     "left, right, corners",
+  return {"lattice",
+          "nx × ny nodes on a square grid; sets all, interior, boundary, bottom, top, "
+          "left, right, corners",
           s,
           [](const ParamSet& p) {
             return static_cast<double>(p.integer("nx")) * static_cast<double>(p.integer("ny"));
           },
           [](NodeModel& nodes, const std::string& name, const ParamSet& p) {
             const Point2 o = p.point("origin");
-            return nodes.add_lattice(name, p.integer("nx"), p.integer("ny"), p.real("spacing"),
-                                     o.x, o.y);
+            return nodes.add_lattice(name, p.integer("nx"), p.integer("ny"), p.real("spacing"), o.x,
+                                     o.y);
           }};
 }
 

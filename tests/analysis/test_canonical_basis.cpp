@@ -120,7 +120,8 @@ solver: {modes: 16}
 
 TEST_CASE("without mirror symmetries the fixed functional decides", "[canonical]") {
   // A free ring has sin/cos pairs but no lattice, so no mirror applies.
-  Scenario s1 = load_scenario(source_path("scenarios/seed/wire_free.yaml"), builtin_registry(), with_study_sections());
+  Scenario s1 = load_scenario(source_path("scenarios/seed/wire_free.yaml"), builtin_registry(),
+                              with_study_sections());
   Scenario s2 = s1;
   s2.solver.request.seed = 12345;
   const Solved a = solve_scenario(s1), b = solve_scenario(s2);

@@ -8,9 +8,9 @@
 #include <limits>
 
 #include "chladni/completeness.hpp"
+#include "chladni/study_sections.hpp"
 #include "dense_reference.hpp"
 #include "support.hpp"
-#include "chladni/study_sections.hpp"
 
 using namespace chladni;
 using namespace chladni::test;
@@ -150,7 +150,8 @@ TEST_CASE("a symmetric start vector misses modes; the check finds and recovers t
 }
 
 TEST_CASE("a lost mode is recovered, and one that stays lost fails the run", "[completeness]") {
-  const Scenario sc = load_scenario_text(corner_sheet(1.0), "t.yaml", builtin_registry(), with_study_sections());
+  const Scenario sc =
+      load_scenario_text(corner_sheet(1.0), "t.yaml", builtin_registry(), with_study_sections());
   Model model = build_model(sc, builtin_registry());
   const AssembledSystem sys = assemble(model);
   SECTION("recovered") {

@@ -5,8 +5,8 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 
-#include "support.hpp"
 #include "chladni/study_sections.hpp"
+#include "support.hpp"
 
 using namespace chladni;
 using namespace chladni::test;
@@ -19,7 +19,8 @@ TEST_CASE("every file in scenarios/ runs", "[scenarios]") {
   REQUIRE(files.size() >= 14);
   for (const auto& f : files) {
     INFO(f.string());
-    const Solved s = solve_scenario(load_scenario(f.string(), builtin_registry(), with_study_sections()));
+    const Solved s =
+        solve_scenario(load_scenario(f.string(), builtin_registry(), with_study_sections()));
     CHECK(s.modal.solver.status == SolveStatus::Converged);
     CHECK(static_cast<int>(s.modal.modes.size()) == s.scenario.solver.request.modes);
     CHECK(s.modal.completeness.status == "verified");

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "support.hpp"
 #include "chladni/study_sections.hpp"
+#include "support.hpp"
 
 using namespace chladni;
 using namespace chladni::test;

@@ -96,8 +96,7 @@ TEST_CASE("a module's backend is known by name and opened only when it is chosen
   CHECK_FALSE(r.find_component("fixture_ground_springs"));
   REQUIRE(r.module_backend("fixture_dense"));
   CHECK(r.module_backend("fixture_dense")->file == file);
-  CHECK(r.backend_names() ==
-        std::vector<std::string>{"eigen", "dense", "broken", "fixture_dense"});
+  CHECK(r.backend_names() == std::vector<std::string>{"eigen", "dense", "broken", "fixture_dense"});
 
   // An unknown name's did-you-mean offers the modules' backends.
   LoadOptions typo;
@@ -125,8 +124,7 @@ TEST_CASE("a module's backend is known by name and opened only when it is chosen
   CHECK(loader.loaded()[0].module);
   CHECK(loader.loaded()[0].file == file);
   CHECK_FALSE(loader.open_backend_module("fixture_dense", r));  // once
-  CHECK(r.backend_names() ==
-        std::vector<std::string>{"eigen", "dense", "fixture_dense", "broken"});
+  CHECK(r.backend_names() == std::vector<std::string>{"eigen", "dense", "fixture_dense", "broken"});
   const Scenario sc = load_scenario_text(kSheet, "s.yaml", r, with_study_sections(chosen));
   CHECK(sc.solver.backend == "fixture_dense");
 }
@@ -145,7 +143,8 @@ TEST_CASE("a module that fails is one clear error, and the others still open", "
   CHECK_FALSE(r.find_backend("fixture_dense"));  // all or nothing
   const auto failures = loader.open_all_modules(r);
   REQUIRE(failures.size() == 2);
-  CHECK_THAT(failures[0], Catch::Contains("libchladni_backend_broken.so' failed while registering"));
+  CHECK_THAT(failures[0],
+             Catch::Contains("libchladni_backend_broken.so' failed while registering"));
   CHECK_THAT(failures[1], Catch::Contains("registers no such backend"));
   CHECK(r.find_backend("fixture_dense"));
   CHECK_THROWS_WITH(loader.add_modules("/nonexistent/modules", r),
@@ -185,24 +184,22 @@ TEST_CASE("chladni opens the module of the chosen backend, and lists every modul
   const Ran fixture_dense = run_cli(env, "run " + (work / "dense.yaml").string() + out + "_dense");
   CHECK(fixture_dense.code == 0);
   CHECK_THAT(fixture_dense.output, Catch::Contains("results:"));
-  const Ran by_option = run_cli(env, "check " + (work / "eigen.yaml").string() +
-                                         " --backend fixture_dense");
+  const Ran by_option =
+      run_cli(env, "check " + (work / "eigen.yaml").string() + " --backend fixture_dense");
   CHECK(by_option.code == 0);
   CHECK_THAT(by_option.output, Catch::Contains("with backend 'fixture_dense'"));
 
   // A module that fails is an input error where the backend was chosen.
   const Ran broken = run_cli(env, "check " + (work / "broken.yaml").string());
   CHECK(broken.code == 2);
-  CHECK_THAT(broken.output,
-             Catch::StartsWith((work / "broken.yaml").string() +
-                               ":6:29: error: solver.backend: plugin '" +
-                               (dir / "libchladni_backend_broken.so").string() +
-                               "' failed while registering"));
+  CHECK_THAT(broken.output, Catch::StartsWith((work / "broken.yaml").string() +
+                                              ":6:29: error: solver.backend: plugin '" +
+                                              (dir / "libchladni_backend_broken.so").string() +
+                                              "' failed while registering"));
   const Ran broken_option =
       run_cli(env, "check " + (work / "eigen.yaml").string() + " --backend broken");
   CHECK(broken_option.code == 2);
-  CHECK_THAT(broken_option.output,
-             Catch::StartsWith("<command line>: error: --backend: plugin '"));
+  CHECK_THAT(broken_option.output, Catch::StartsWith("<command line>: error: --backend: plugin '"));
   const Ran typo = run_cli(env, "check " + (work / "eigen.yaml").string() + " --backend brokn");
   CHECK(typo.code == 2);
   CHECK_THAT(typo.output, Catch::Contains("did you mean 'broken'? (valid: eigen, dense, "));
@@ -213,7 +210,8 @@ TEST_CASE("chladni opens the module of the chosen backend, and lists every modul
   const std::string module = (dir / "libchladni_backend_fixture_dense.so").string();
   CHECK_THAT(list.output, Catch::Contains("fixture_dense [module " + module + "]"));
   CHECK_THAT(list.output, Catch::Contains("fixture_good 1.2.3 [module " + module + "]"));
-  CHECK_THAT(list.output, Catch::Contains("libchladni_backend_broken.so' failed while registering"));
+  CHECK_THAT(list.output,
+             Catch::Contains("libchladni_backend_broken.so' failed while registering"));
   CHECK_THAT(list.output, Catch::Contains("its backend is not listed"));
   const Ran json = run_cli(env + " CHLADNI_MODULE_PATH=" + module, "list --json");
   CHECK(json.code == 0);

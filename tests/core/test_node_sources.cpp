@@ -118,8 +118,8 @@ solver: {modes: 2, backend: dense}
   CHECK(model.nodes.find_group("sheet")->nodes.size() == 12);
   CHECK(model.nodes.find_group("line")->kind == GroupKind::Chain);
   CHECK(model.nodes.find_group("loop")->kind == GroupKind::Ring);
-  CHECK(model.nodes.resolve(
-                NodeSelection{{NodeSelectionTerm{NodeSelectionTerm::Kind::Set, "line.last"}}})
+  CHECK(model.nodes
+            .resolve(NodeSelection{{NodeSelectionTerm{NodeSelectionTerm::Kind::Set, "line.last"}}})
             .size() == 1);
 }
 

@@ -9,9 +9,9 @@
 
 #include "chladni/plugin_api.hpp"
 #include "chladni/plugin_loader.hpp"
+#include "chladni/study_sections.hpp"
 #include "register_builtin.hpp"
 #include "support.hpp"
-#include "chladni/study_sections.hpp"
 
 namespace fs = std::filesystem;
 using namespace chladni;

@@ -31,7 +31,8 @@ inline const Registry& fuzz_registry() {
 inline void fuzz_one_input(const std::string& text) {
   const Registry& registry = fuzz_registry();
   try {
-    const Scenario scenario = load_scenario_text(text, "fuzz.yaml", registry, with_study_sections());
+    const Scenario scenario =
+        load_scenario_text(text, "fuzz.yaml", registry, with_study_sections());
     if (scenario_size(scenario, registry).nodes > static_cast<double>(kMaxFuzzNodes)) return;
     const Model model = build_model(scenario, registry, kMaxFuzzNodes);
     assemble_scenario(scenario, model);

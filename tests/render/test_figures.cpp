@@ -269,7 +269,8 @@ TEST_CASE("gallery: every src and href resolves relative to the HTML file", "[fi
   for (auto it = std::sregex_iterator(text.begin(), text.end(), ref); it != std::sregex_iterator();
        ++it) {
     std::string target = (*it)[2].str();
-    for (std::size_t p; (p = target.find("&amp;")) != std::string::npos;) target.replace(p, 5, 1, '&');
+    for (std::size_t p; (p = target.find("&amp;")) != std::string::npos;)
+      target.replace(p, 5, 1, '&');
     INFO("reference: " << target);
     CHECK(fs::exists(dir / target));
     ++count;

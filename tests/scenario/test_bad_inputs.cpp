@@ -17,20 +17,19 @@ namespace {
 using chladni::test::read_text;
 
 std::string trimmed(std::string s) {
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
-    s.pop_back();
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   return s;
 }
 
 struct Case {
   std::string name;
-  std::string arguments; // after the binary
+  std::string arguments;  // after the binary
   int expected_code = 2;
-  std::string requires_backend{}; // the message lists the backends, so it depends
-                                // on the build
+  std::string requires_backend{};  // the message lists the backends, so it depends
+                                   // on the build
 };
 
-Case read_case(const fs::path &yaml) {
+Case read_case(const fs::path& yaml) {
   Case c{yaml.stem().string(), "check " + yaml.filename().string(), 2};
   const fs::path dir = yaml.parent_path();
   if (fs::exists(dir / (c.name + ".args"))) {
@@ -55,46 +54,40 @@ struct Outcome {
 };
 
 // Run from the corpus directory so that messages name files relative to it.
-Outcome run_case(const fs::path &dir, const Case &c) {
-  const fs::path err =
-      fs::temp_directory_path() / ("chladni_bad_" + c.name + ".err");
-  const std::string cmd = "cd '" + dir.string() +
-                          "' && CHLADNI_MEMORY_AVAILABLE=16G " +
-                          std::string(CHLADNI_BINARY) + " " + c.arguments +
-                          " >/dev/null 2>'" + err.string() + "'";
+Outcome run_case(const fs::path& dir, const Case& c) {
+  const fs::path err = fs::temp_directory_path() / ("chladni_bad_" + c.name + ".err");
+  const std::string cmd = "cd '" + dir.string() + "' && CHLADNI_MEMORY_AVAILABLE=16G " +
+                          std::string(CHLADNI_BINARY) + " " + c.arguments + " >/dev/null 2>'" +
+                          err.string() + "'";
   const int status = std::system(cmd.c_str());
-  Outcome o{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status),
-            read_text(err)};
+  Outcome o{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), read_text(err)};
   fs::remove(err);
   return o;
 }
 
-std::vector<fs::path> corpus(const fs::path &dir) {
+std::vector<fs::path> corpus(const fs::path& dir) {
   std::vector<fs::path> files;
-  for (const auto &e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".yaml")
-      files.push_back(e.path());
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   return files;
 }
 
-} // namespace
+}  // namespace
 
-TEST_CASE("every bad input gives its pinned message and a nonzero exit",
-          "[bad_inputs]") {
+TEST_CASE("every bad input gives its pinned message and a nonzero exit", "[bad_inputs]") {
   const fs::path dir = chladni::test::source_path("tests/bad_inputs");
   const bool update = std::getenv("CHLADNI_UPDATE_BAD_INPUTS") != nullptr;
   const auto files = corpus(dir);
   CHECK(files.size() >= 50);
-  for (const auto &yaml : files) {
+  for (const auto& yaml : files) {
     const Case c = read_case(yaml);
-    const chladni::Registry &known = chladni::test::builtin_registry();
+    const chladni::Registry& known = chladni::test::builtin_registry();
     if (!c.requires_backend.empty() && !known.find_backend(c.requires_backend) &&
         !known.module_backend(c.requires_backend))
-      continue; // e.g. the ASan build, which leaves the slepc backend out
+      continue;  // e.g. the ASan build, which leaves the slepc backend out
     const Outcome o = run_case(dir, c);
-    if (update)
-      std::ofstream(dir / (c.name + ".expected"), std::ios::binary) << o.err;
+    if (update) std::ofstream(dir / (c.name + ".expected"), std::ios::binary) << o.err;
     INFO(c.name << ": chladni " << c.arguments);
     CHECK(o.code == c.expected_code);
     CHECK(o.err == read_text(dir / (c.name + ".expected")));

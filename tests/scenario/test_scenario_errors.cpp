@@ -2,8 +2,8 @@
 // every error of a file is reported at once.
 #include <catch2/catch.hpp>
 
-#include "support.hpp"
 #include "chladni/study_sections.hpp"
+#include "support.hpp"
 
 using namespace chladni;
 using namespace chladni::test;
@@ -43,7 +43,8 @@ TEST_CASE("a mistyped key is named with a did-you-mean", "[errors]") {
         "start_vector, start_scale, cluster_tolerance, zero_tolerance, basis, verify, options)\n");
   CHECK(errors_of(kGood + "solvr: {modes: 3}\n") ==
         "bad.yaml:8:1: error: solvr: unknown section 'solvr'; did you mean 'solver'? (valid: "
-        "name, description, parameters, nodes, components, fixed, solver, output, plugins, drive, sweep)\n");
+        "name, description, parameters, nodes, components, fixed, solver, output, plugins, drive, "
+        "sweep)\n");
 }
 
 TEST_CASE("a wrong type is named", "[errors]") {
@@ -63,10 +64,11 @@ TEST_CASE("a negative mass is out of range", "[errors]") {
 }
 
 TEST_CASE("an unknown component gets a did-you-mean", "[errors]") {
-  CHECK_THAT(errors_of("nodes: {s: {nx: 3, ny: 3}}\ncomponents:\n  - type: membrane_pach\n    on: s\n"),
-             Catch::StartsWith("bad.yaml:3:11: error: components[0].type: unknown component "
-                               "'membrane_pach'; did you mean 'membrane_patch'? (valid: "
-                               "membrane_patch, anchor_spring"));
+  CHECK_THAT(
+      errors_of("nodes: {s: {nx: 3, ny: 3}}\ncomponents:\n  - type: membrane_pach\n    on: s\n"),
+      Catch::StartsWith("bad.yaml:3:11: error: components[0].type: unknown component "
+                        "'membrane_pach'; did you mean 'membrane_patch'? (valid: "
+                        "membrane_patch, anchor_spring"));
 }
 
 TEST_CASE("a missing file is named", "[errors]") {
@@ -84,11 +86,13 @@ TEST_CASE("unparseable YAML is reported with its position", "[errors]") {
   CHECK(errors_of("") == "bad.yaml:1:1: error: the scenario is empty\n");
   CHECK(errors_of("just a string") ==
         "bad.yaml:1:1: error: a scenario must be a map of sections (name, description, "
-        "parameters, nodes, components, fixed, solver, output, plugins, drive, sweep), got 'just a string'\n");
+        "parameters, nodes, components, fixed, solver, output, plugins, drive, sweep), got 'just a "
+        "string'\n");
 }
 
 TEST_CASE("every error of a file is reported at once, in file order", "[errors]") {
-  const std::string text = kGood + "    Fss: 2\n    m: -1\nsolver:\n  modes: many\n  tolerence: 1\n";
+  const std::string text =
+      kGood + "    Fss: 2\n    m: -1\nsolver:\n  modes: many\n  tolerence: 1\n";
   CHECK(errors_of(text) ==
         "bad.yaml:8:5: error: components[0].Fss: unknown parameter 'Fss'; did you mean 'Fs'? "
         "(valid: type, name, on, Fs, m, d, left, right, bottom, top, corner_ties, boundary_nodes, "
@@ -113,13 +117,15 @@ TEST_CASE("named parameters and --set are checked", "[errors]") {
     // A broken --set value is reported once, not again by everything that uses it.
     CHECK(e.diagnostics().format() ==
           "<command line>: error: --set Fs: expected a number, got 'abc'\n"
-          "<command line>: error: --set Fz: unknown parameter 'Fz'; did you mean 'Fs'? (valid: Fs)\n");
+          "<command line>: error: --set Fz: unknown parameter 'Fz'; did you mean 'Fs'? (valid: "
+          "Fs)\n");
   }
 }
 
 TEST_CASE("node selections are resolved against the node model", "[errors]") {
   const std::string text = kGood + "  - type: anchor_spring\n    at: sheet.corner\n    k: 1\n";
-  const Scenario sc = load_scenario_text(text, "bad.yaml", builtin_registry(), with_study_sections());
+  const Scenario sc =
+      load_scenario_text(text, "bad.yaml", builtin_registry(), with_study_sections());
   try {
     build_model(sc, builtin_registry());
     FAIL("no error");
@@ -128,8 +134,10 @@ TEST_CASE("node selections are resolved against the node model", "[errors]") {
                Catch::StartsWith("bad.yaml:9:9: error: components[1].at: unknown node set "
                                  "'sheet.corner'; did you mean 'sheet.corners'?"));
   }
-  const std::string too_many = kGood + "  - type: anchor_spring\n    at: {set: sheet, per_edge: 9}\n    k: 1\n";
-  const Scenario sc2 = load_scenario_text(too_many, "bad.yaml", builtin_registry(), with_study_sections());
+  const std::string too_many =
+      kGood + "  - type: anchor_spring\n    at: {set: sheet, per_edge: 9}\n    k: 1\n";
+  const Scenario sc2 =
+      load_scenario_text(too_many, "bad.yaml", builtin_registry(), with_study_sections());
   CHECK_THROWS_WITH(build_model(sc2, builtin_registry()),
                     Catch::Contains("per_edge must be between 0 and 8"));
 }
@@ -137,7 +145,8 @@ TEST_CASE("node selections are resolved against the node model", "[errors]") {
 TEST_CASE("an unknown backend gets a did-you-mean", "[errors]") {
   LoadOptions o;
   o.backend = "eigne";
-  CHECK_THROWS_WITH(load_scenario_text(kGood, "bad.yaml", builtin_registry(), with_study_sections(o)),
-                    Catch::StartsWith("<command line>: error: --backend: unknown backend 'eigne'; "
-                                      "did you mean 'eigen'?"));
+  CHECK_THROWS_WITH(
+      load_scenario_text(kGood, "bad.yaml", builtin_registry(), with_study_sections(o)),
+      Catch::StartsWith("<command line>: error: --backend: unknown backend 'eigne'; "
+                        "did you mean 'eigen'?"));
 }

@@ -12,8 +12,8 @@
 
 #include "chladni/drive_load.hpp"
 #include "chladni/drive_run.hpp"
-#include "support.hpp"
 #include "chladni/study_sections.hpp"
+#include "support.hpp"
 
 using namespace chladni;
 using namespace chladni::test;

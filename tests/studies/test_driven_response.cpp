@@ -189,12 +189,12 @@ components: [{type: membrane_patch, on: sheet}]
   REQUIRE(drive_section(ok));
   CHECK(drive_section(ok)->mode == 3);
   CHECK(drive_section(ok)->damping.zeta == 0.02);
-  CHECK_THROWS_AS(
-      load_scenario_text(base + "drive: {at: [0.3, 0.7], moed: 3}\n", "t.yaml", builtin_registry(), with_study_sections()),
-      InputError);
-  CHECK_THROWS_AS(
-      load_scenario_text(base + "drive: {at: [1.3, 0.7]}\n", "t.yaml", builtin_registry(), with_study_sections()),
-      InputError);
+  CHECK_THROWS_AS(load_scenario_text(base + "drive: {at: [0.3, 0.7], moed: 3}\n", "t.yaml",
+                                     builtin_registry(), with_study_sections()),
+                  InputError);
+  CHECK_THROWS_AS(load_scenario_text(base + "drive: {at: [1.3, 0.7]}\n", "t.yaml",
+                                     builtin_registry(), with_study_sections()),
+                  InputError);
   const Scenario bow = load_scenario_text(
       base + "drive: {over: sheet.bottom, frequency_range: {from: 0, to: 0.1, count: 5}}\n",
       "t.yaml", builtin_registry(), with_study_sections());

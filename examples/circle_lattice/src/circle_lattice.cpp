@@ -39,8 +39,9 @@ int build(NodeModel& nodes, const std::string& name, const ParamSet& p) {
   const double d = p.real("spacing");
   // Node (R + 1, R + 1), the centre, sits at the origin.
   const double origin = -static_cast<double>(r) * d;
-  const int group = nodes.add_grid_subset(name, grid_side(r), grid_side(r), d, origin, origin,
-                                          [r](long long i, long long j) { return inside(i, j, r); });
+  const int group =
+      nodes.add_grid_subset(name, grid_side(r), grid_side(r), d, origin, origin,
+                            [r](long long i, long long j) { return inside(i, j, r); });
   // `rim`: the nodes with a neighbour outside the circle (the subset's boundary set);
   // `interior`: the others (add_grid_subset names them already).
   nodes.add_set(group, "rim", nodes.groups()[static_cast<std::size_t>(group)].sets.at("boundary"));

@@ -118,9 +118,9 @@ void check_convergence() {
   expect(order > 0.7 && order < 2.5,
          "observed order over R = 15..120 is " + std::to_string(order) + " (first order expected)");
   for (std::size_t k = 1; k < errors.size(); ++k)
-    expect(errors[k] < errors[k - 1], "the error shrinks from R = " +
-                                           std::to_string(15 << (k - 1)) + " to R = " +
-                                           std::to_string(15 << k));
+    expect(errors[k] < errors[k - 1],
+           "the error shrinks from R = " + std::to_string(15 << (k - 1)) +
+               " to R = " + std::to_string(15 << k));
 }
 
 // The gallery of a non-rectangular sheet: figures for every mode, and grid points outside the
@@ -146,9 +146,12 @@ void check_figures() {
 
 int main(int argc, char** argv) {
   const std::string what = argc > 1 ? argv[1] : "";
-  if (what == "bessel") check_bessel();
-  else if (what == "convergence") check_convergence();
-  else if (what == "figures") check_figures();
+  if (what == "bessel")
+    check_bessel();
+  else if (what == "convergence")
+    check_convergence();
+  else if (what == "figures")
+    check_figures();
   else {
     std::cerr << "usage: drum_checks bessel|convergence|figures\n";
     return 2;

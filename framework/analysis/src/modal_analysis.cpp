@@ -62,7 +62,8 @@ std::vector<std::string> choose_basis(const GeneralizedProblem& problem, SolverR
   return signatures;
 }
 
-double residual(const GeneralizedProblem& p, const Eigen::VectorXd& x, double lambda, double knorm) {
+double residual(const GeneralizedProblem& p, const Eigen::VectorXd& x, double lambda,
+                double knorm) {
   const Eigen::VectorXd r = p.K * x - lambda * (p.M * x);
   const double denom = knorm * x.norm();
   return denom > 0 ? r.norm() / denom : r.norm();

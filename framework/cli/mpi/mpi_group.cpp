@@ -36,7 +36,8 @@ void abort_all(int code) { MPI_Abort(MPI_COMM_WORLD, code); }
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) const chladni_mpi_group* chladni_mpi_group_entry() {
+extern "C" __attribute__((visibility("default"))) const chladni_mpi_group*
+chladni_mpi_group_entry() {
   static const chladni_mpi_group group{CHLADNI_MPI_GROUP_API_VERSION, start, sum_all, finish,
                                        abort_all};
   return &group;

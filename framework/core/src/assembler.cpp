@@ -211,7 +211,8 @@ double relative_asymmetry(const SparseMatrix& K) {
   const SparseMatrix diff = SparseMatrix(K.transpose()) - K;
   double max_k = 0, max_d = 0;
   for (int c = 0; c < K.outerSize(); ++c)
-    for (SparseMatrix::InnerIterator it(K, c); it; ++it) max_k = std::max(max_k, std::fabs(it.value()));
+    for (SparseMatrix::InnerIterator it(K, c); it; ++it)
+      max_k = std::max(max_k, std::fabs(it.value()));
   for (int c = 0; c < diff.outerSize(); ++c)
     for (SparseMatrix::InnerIterator it(diff, c); it; ++it)
       max_d = std::max(max_d, std::fabs(it.value()));
@@ -226,16 +227,17 @@ void check_mass(const AssembledSystem& sys, const NodeModel& nodes) {
     if (!(m[i] > 0)) massless.push_back(nodes.describe(sys.problem.dof_node[i]));
   if (massless.empty()) return;
   const std::size_t shown = std::min<std::size_t>(massless.size(), 5);
-  throw InputError(SourceMark{}, "",
-                   fmt::format("{} free node(s) have no positive mass (e.g. {}); every node that "
-                               "is not fixed needs mass from some component",
-                               massless.size(),
-                               fmt::join(massless.begin(), massless.begin() + shown, ", ")));
+  throw InputError(
+      SourceMark{}, "",
+      fmt::format("{} free node(s) have no positive mass (e.g. {}); every node that "
+                  "is not fixed needs mass from some component",
+                  massless.size(), fmt::join(massless.begin(), massless.begin() + shown, ", ")));
 }
 
 // The symmetry a process can check: that of its diagonal block, since the mirror of an entry in
 // another process's columns was assembled there.
-double owned_asymmetry(const SparseMatrix& A, const std::optional<std::pair<long long, long long>>& rows) {
+double owned_asymmetry(const SparseMatrix& A,
+                       const std::optional<std::pair<long long, long long>>& rows) {
   if (!rows) return relative_asymmetry(A);
   const auto len = static_cast<Eigen::Index>(rows->second - rows->first);
   const auto at = static_cast<Eigen::Index>(rows->first);
@@ -272,7 +274,8 @@ AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows) {
   const auto n = static_cast<Eigen::Index>(p.dof_node.size());
   sys.fixed_nodes = static_cast<long long>(model.nodes.size()) - n;
   if (n == 0)
-    throw InputError(SourceMark{}, "fixed", "every node is fixed; there are no unknowns to solve for");
+    throw InputError(SourceMark{}, "fixed",
+                     "every node is fixed; there are no unknowns to solve for");
   if (owned_rows) sys.owned_rows = owned_rows(n);
 
   TripletSink sink(p.node_dof, sys.owned_rows);
@@ -286,7 +289,8 @@ AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows) {
   p.mass_is_diagonal = p.M.nonZeros() <= n;
   sys.entries = static_cast<long long>(sink.k_.size() + sink.m_.size());
   sys.marks = std::move(sink.marks_);
-  sys.asymmetry = std::max(owned_asymmetry(p.K, sys.owned_rows), owned_asymmetry(p.M, sys.owned_rows));
+  sys.asymmetry =
+      std::max(owned_asymmetry(p.K, sys.owned_rows), owned_asymmetry(p.M, sys.owned_rows));
   if (sys.asymmetry > 1e-12)
     throw std::logic_error(fmt::format(
         "the assembled matrices are not symmetric (relative asymmetry {:.3g}); a component "

@@ -37,7 +37,8 @@ void build_node_source(const NodeSourceSpec& source, const Registry& registry, M
                 fmt::format("node group '{}' is defined twice", source.name));
     return;
   }
-  if (const std::string full = model.nodes.refuse_nodes(entry.count(source.params)); !full.empty()) {
+  if (const std::string full = model.nodes.refuse_nodes(entry.count(source.params));
+      !full.empty()) {
     diags.error(source.mark, source.key_path, full);
     return;
   }
@@ -57,7 +58,8 @@ Model build_model(const ModelSpec& scenario, const Registry& registry, std::size
   Model model;
   model.nodes.set_node_limit(max_nodes);
   DiagnosticList diags;
-  for (const auto& source : scenario.node_sources) build_node_source(source, registry, model, diags);
+  for (const auto& source : scenario.node_sources)
+    build_node_source(source, registry, model, diags);
   for (const auto& spec : scenario.components) {
     const ComponentEntry& entry = registry.component(spec.type);
     guarded(diags, spec, [&] {

@@ -33,9 +33,10 @@ std::vector<long long> edge_positions(long long n, long long v, const std::strin
 std::string NodeModel::refuse_nodes(double count) const {
   const double total = static_cast<double>(nodes_.size()) + count;
   if (total <= static_cast<double>(node_limit_)) return {};
-  return fmt::format("{:.4g} nodes would take the model to {:.4g}, more than the {} nodes that "
-                     "fit in the memory available",
-                     count, total, node_limit_);
+  return fmt::format(
+      "{:.4g} nodes would take the model to {:.4g}, more than the {} nodes that "
+      "fit in the memory available",
+      count, total, node_limit_);
 }
 
 void NodeModel::admit(double count) const {
@@ -81,8 +82,8 @@ int NodeModel::add_lattice(const std::string& name, long long nx, long long ny, 
   return add_group(std::move(g));
 }
 
-int NodeModel::add_grid_subset(const std::string& name, long long nx, long long ny,
-                               double spacing, double x0, double y0,
+int NodeModel::add_grid_subset(const std::string& name, long long nx, long long ny, double spacing,
+                               double x0, double y0,
                                const std::function<bool(long long, long long)>& keep) {
   admit(static_cast<double>(nx) * static_cast<double>(ny));
   NodeGroup g{name, GroupKind::Lattice, nx, ny, spacing, {}, {}, {}};

@@ -143,9 +143,13 @@ void PluginLoader::load_file(const std::string& file, Registry& registry,
     fail(file, fmt::format("is the module of backend '{}' by its name, but registers no such "
                            "backend",
                            *module_backend));
-  LoadedPlugin record{file, text_or(info.name, "(unnamed)"), text_or(info.version, ""),
-                      scratch.components().size(), scratch.backends().size(),
-                      scratch.writers().size(), scratch.node_sources().size(),
+  LoadedPlugin record{file,
+                      text_or(info.name, "(unnamed)"),
+                      text_or(info.version, ""),
+                      scratch.components().size(),
+                      scratch.backends().size(),
+                      scratch.writers().size(),
+                      scratch.node_sources().size(),
                       module_backend != nullptr};
   try {
     registry.merge(std::move(scratch));

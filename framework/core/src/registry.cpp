@@ -103,9 +103,7 @@ const NodeSourceEntry& Registry::node_source(std::string_view name) const {
   if (const auto* e = find_node_source(name)) return *e;
   throw RegistryError(unknown_name_message("node source", name, node_source_names()));
 }
-std::vector<std::string> Registry::node_source_names() const {
-  return entry_names(node_sources_);
-}
+std::vector<std::string> Registry::node_source_names() const { return entry_names(node_sources_); }
 
 const ComponentEntry* Registry::find_component(std::string_view name) const {
   return find_entry(components_, name);

@@ -122,8 +122,8 @@ void check_resources(const ProblemSize& size, const BackendInUse& solver, const 
       solve ? fmt::format(" and the '{}' backend about {} ({})", solver.name,
                           bytes_text(solve->bytes), solve->what)
             : "";
-  const std::string advice = solve && !solve->advice.empty() ? solve->advice
-                                                             : "use a coarser lattice";
+  const std::string advice =
+      solve && !solve->advice.empty() ? solve->advice : "use a coarser lattice";
   throw InputError(
       where ? where->mark : SourceMark{spec.file, 0, 0}, where ? where->key_path : "",
       fmt::format("the problem is too large for this machine: about {:.3g} unknowns and {:.3g} "

@@ -22,8 +22,7 @@ Eigen::VectorXd make_start_vector(Eigen::Index n, const SolverRequest& request) 
     Eigen::VectorXd lean = Eigen::VectorXd::Zero(n);
     for (Eigen::Index k = 0; k < basis.cols(); ++k)
       if (const double norm = basis.col(k).norm(); norm > 0) lean += basis.col(k) / norm;
-    if (const double norm = lean.norm(); norm > 0 && v.norm() > 0)
-      v = lean / norm + v / v.norm();
+    if (const double norm = lean.norm(); norm > 0 && v.norm() > 0) v = lean / norm + v / v.norm();
   }
   return v * request.start_scale;
 }

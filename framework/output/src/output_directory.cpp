@@ -6,7 +6,6 @@
 
 #include <cerrno>
 #include <cstdlib>
-
 #include <stdexcept>
 #include <system_error>
 
@@ -67,10 +66,13 @@ void OutputDirectory::commit() {
   const fs::path old = staging_.string() + ".old";
   if (fs::exists(target_)) {
     fs::rename(target_, old, ec);
-    if (ec) throw std::runtime_error(fmt::format("cannot replace '{}': {}", target_.string(), ec.message()));
+    if (ec)
+      throw std::runtime_error(
+          fmt::format("cannot replace '{}': {}", target_.string(), ec.message()));
   }
   fs::rename(staging_, target_, ec);
-  if (ec) throw std::runtime_error(fmt::format("cannot create '{}': {}", target_.string(), ec.message()));
+  if (ec)
+    throw std::runtime_error(fmt::format("cannot create '{}': {}", target_.string(), ec.message()));
   committed_ = true;
   fs::remove_all(old, ec);
 }

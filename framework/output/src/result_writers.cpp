@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/os.h>
 
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <stdexcept>
 
@@ -56,7 +56,8 @@ Cells make_cells(const NodeModel& nodes) {
       // A quad wherever all four corners exist (every grid cell of a full lattice).
       for (long long j = 1; j < g.ny; ++j)
         for (long long i = 1; i < g.nx; ++i) {
-          const NodeId a = g.at(i, j), b = g.at(i + 1, j), c = g.at(i + 1, j + 1), d = g.at(i, j + 1);
+          const NodeId a = g.at(i, j), b = g.at(i + 1, j), c = g.at(i + 1, j + 1),
+                       d = g.at(i, j + 1);
           if (a >= 0 && b >= 0 && c >= 0 && d >= 0) cells.add({a, b, c, d}, kQuad);
         }
       continue;
@@ -102,8 +103,8 @@ void write_fields_vtu(const NodeModel& nodes, const std::vector<NamedField>& fie
   for (const auto& [name, values] : fields) {
     const auto offset = blocks.add(values);
     point_data += fmt::format(
-        "      <DataArray type=\"Float64\" Name=\"{}\" format=\"appended\" offset=\"{}\"/>\n",
-        name, offset);
+        "      <DataArray type=\"Float64\" Name=\"{}\" format=\"appended\" offset=\"{}\"/>\n", name,
+        offset);
   }
   std::vector<double> xyz;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -125,12 +126,21 @@ void write_fields_vtu(const NodeModel& nodes, const std::vector<NamedField>& fie
     << (fields.empty() ? std::string("    <PointData>\n")
                        : fmt::format("    <PointData Scalars=\"{}\">\n", fields.front().first))
     << point_data << "    </PointData>\n"
-    << fmt::format("    <Points>\n      <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
-                   "format=\"appended\" offset=\"{}\"/>\n    </Points>\n", o_pts)
+    << fmt::format(
+           "    <Points>\n      <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+           "format=\"appended\" offset=\"{}\"/>\n    </Points>\n",
+           o_pts)
     << "    <Cells>\n"
-    << fmt::format("      <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"{}\"/>\n", o_con)
-    << fmt::format("      <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n", o_off)
-    << fmt::format("      <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"{}\"/>\n", o_typ)
+    << fmt::format(
+           "      <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" "
+           "offset=\"{}\"/>\n",
+           o_con)
+    << fmt::format(
+           "      <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n",
+           o_off)
+    << fmt::format(
+           "      <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"{}\"/>\n",
+           o_typ)
     << "    </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
   f.write(blocks.bytes().data(), static_cast<std::streamsize>(blocks.bytes().size()));
   f << "\n  </AppendedData>\n</VTKFile>\n";

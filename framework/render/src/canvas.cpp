@@ -43,9 +43,7 @@ void Canvas::clear(Rgb colour) const {
   cairo_restore(cr_);
 }
 
-void Canvas::write_png(const std::string& path) const {
-  write_surface_png(surface_, path);
-}
+void Canvas::write_png(const std::string& path) const { write_surface_png(surface_, path); }
 
 double layout_scale(int width, int height) { return std::min(width, height) / 640.0; }
 

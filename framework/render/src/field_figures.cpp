@@ -163,7 +163,8 @@ void render_seed_gray(const LatticeField& field, const FigureOptions& options,
   const double s = detail::layout_scale(options.width, options.height);
   const PlotArea a = field_plot_area(FieldStyle::seed_gray, options, field.nx, field.ny);
   canvas.clear({1.0, 1.0, 1.0});
-  paint_field(cr, field, a, [](double amp) { return gray_reversed(amp); }, Rgb{1, 1, 1});
+  paint_field(
+      cr, field, a, [](double amp) { return gray_reversed(amp); }, Rgb{1, 1, 1});
   draw_frame(cr, a, kInk);
   draw_markers(cr, field, a, s);
   // The title follows the plot down when a wide lattice leaves room above it.
@@ -190,10 +191,13 @@ void render_sand(const LatticeField& field, const FigureOptions& options,
   const PlotArea a = field_plot_area(FieldStyle::sand, options, field.nx, field.ny);
   canvas.clear(kSandBackground);
   // The plate darkens slightly where it moves most, which hints at the antinodes' relief.
-  paint_field(cr, field, a, [](double amp) {
-    const double k = 1.0 - 0.4 * amp;
-    return Rgb{kSandPlate.r * k, kSandPlate.g * k, kSandPlate.b * k};
-  }, kSandBackground);
+  paint_field(
+      cr, field, a,
+      [](double amp) {
+        const double k = 1.0 - 0.4 * amp;
+        return Rgb{kSandPlate.r * k, kSandPlate.g * k, kSandPlate.b * k};
+      },
+      kSandBackground);
   stroke_nodal_lines(cr, field, a, s);
   draw_frame(cr, a, {0.42, 0.43, 0.46});
   draw_markers(cr, field, a, s);

@@ -46,17 +46,23 @@ class Parser {
   double sum() {
     double v = product();
     for (;;) {
-      if (accept('+')) v += product();
-      else if (accept('-')) v -= product();
-      else return v;
+      if (accept('+'))
+        v += product();
+      else if (accept('-'))
+        v -= product();
+      else
+        return v;
     }
   }
   double product() {
     double v = unary();
     for (;;) {
-      if (accept('*')) v *= unary();
-      else if (accept('/')) v /= unary();
-      else return v;
+      if (accept('*'))
+        v *= unary();
+      else if (accept('/'))
+        v /= unary();
+      else
+        return v;
     }
   }
   // Bounds the recursion of `((((...` and `----...`, so a hostile scenario cannot overflow the

@@ -4,13 +4,13 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <set>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "chladni/content_hash.hpp"
-#include "chladni/suggest.hpp"
 #include "chladni/scenario_sections.hpp"
+#include "chladni/suggest.hpp"
 #include "chladni/yaml_values.hpp"
 #include "scenario_keys.hpp"
 #include "scenario_plugins.hpp"
@@ -18,18 +18,18 @@
 namespace chladni {
 
 const std::vector<std::string>& reader_section_keys() {
-  static const std::vector<std::string> keys = {"name",   "description", "parameters", "nodes",
-                                                "components", "fixed",   "solver",     "output",
-                                                "plugins"};
+  static const std::vector<std::string> keys = {"name",   "description", "parameters",
+                                                "nodes",  "components",  "fixed",
+                                                "solver", "output",      "plugins"};
   return keys;
 }
 
 namespace {
 
 const std::vector<std::string> kSolverKeys = {
-    "backend",     "modes",         "tolerance",         "max_iterations", "shift",
-    "seed",        "start_vector",  "start_scale",       "cluster_tolerance",
-    "zero_tolerance", "basis", "verify", "options"};
+    "backend", "modes",        "tolerance",   "max_iterations",    "shift",
+    "seed",    "start_vector", "start_scale", "cluster_tolerance", "zero_tolerance",
+    "basis",   "verify",       "options"};
 const std::vector<std::string> kOutputKeys = {"figures", "figure_size", "vtk", "mode_csv",
                                               "writers"};
 
@@ -42,7 +42,8 @@ class Loader {
   Loader(const std::string& file, const Registry& registry, const LoadOptions& options)
       : reader_(file, diagnostics_), registry_(registry), options_(options) {
     reader_.set_lookup([this](std::string_view name) { return parameter_value(name); });
-    reader_.set_broken([this](std::string_view name) { return broken_.count(std::string(name)) > 0; });
+    reader_.set_broken(
+        [this](std::string_view name) { return broken_.count(std::string(name)) > 0; });
   }
 
   Scenario load(const std::string& text) {
@@ -71,9 +72,10 @@ class Loader {
       if (root.IsNull())
         diagnostics_.error({reader_.file(), 1, 1}, "", "the scenario is empty");
       else if (!root.IsMap())
-        diagnostics_.error(reader_.mark(root), "",
-                           fmt::format("a scenario must be a map of sections ({}), got {}",
-                                       fmt::join(top_level_keys(), ", "), describe_node_kind(root)));
+        diagnostics_.error(
+            reader_.mark(root), "",
+            fmt::format("a scenario must be a map of sections ({}), got {}",
+                        fmt::join(top_level_keys(), ", "), describe_node_kind(root)));
       return root;
     } catch (const YAML::Exception& e) {
       // yaml-cpp's message for a tab in indentation is cryptic and points past the tab.
@@ -198,8 +200,10 @@ class Loader {
       } else {
         v = reader_.real(kv.second, path);
       }
-      if (v) p.value = *v;
-      else broken_.insert(name);
+      if (v)
+        p.value = *v;
+      else
+        broken_.insert(name);
       scenario_.parameters.push_back(p);
     }
   }
@@ -251,7 +255,8 @@ class Loader {
 
   void read_components(const YAML::Node& node) {
     if (!node) {
-      diagnostics_.error({reader_.file(), 1, 1}, "components", "a scenario needs a 'components' list");
+      diagnostics_.error({reader_.file(), 1, 1}, "components",
+                         "a scenario needs a 'components' list");
       return;
     }
     if (!node.IsSequence()) {
@@ -266,8 +271,9 @@ class Loader {
     const std::string path = fmt::format("components[{}]", k);
     if (!reader_.expect_map(n, path)) return;
     if (!n["type"]) {
-      reader_.error(n, path, fmt::format("missing 'type' (one of: {})",
-                                         fmt::join(registry_.component_names(), ", ")));
+      reader_.error(
+          n, path,
+          fmt::format("missing 'type' (one of: {})", fmt::join(registry_.component_names(), ", ")));
       return;
     }
     auto type = reader_.string(n["type"], path + ".type");
@@ -284,7 +290,8 @@ class Loader {
       if (c.name == name) {
         reader_.error(n["name"] ? n["name"] : n, path + ".name",
                       fmt::format("component name '{}' is used twice; give each a distinct "
-                                  "'name'", name));
+                                  "'name'",
+                                  name));
         return;
       }
     ParamSet params = reader_.bind(n, entry->schema, name, path, {"type", "name"});
@@ -309,14 +316,15 @@ class Loader {
     std::optional<YAML::Node> options;
     if (node && reader_.check_keys(node, "solver", kSolverKeys)) {
       read_solver_numbers(node);
-      if (auto b = node["backend"]) s.backend = reader_.string(b, "solver.backend").value_or(s.backend);
+      if (auto b = node["backend"])
+        s.backend = reader_.string(b, "solver.backend").value_or(s.backend);
       if (auto o = node["options"]) options.emplace(o);
     }
     if (options_.backend) s.backend = *options_.backend;
     if (s.backend.empty()) s.backend = registry_.default_backend_name();
     const BackendEntry* backend = registry_.find_backend(s.backend);
     if (!backend) {
-      const SourceMark where = options_.backend ? kCommandLine
+      const SourceMark where = options_.backend          ? kCommandLine
                                : node && node["backend"] ? reader_.mark(node["backend"])
                                                          : SourceMark{reader_.file(), 0, 0};
       // A module's backend is opened before loading (PluginLoader::open_backend_module); one that
@@ -339,15 +347,19 @@ class Loader {
     auto positive_int = [&](const char* key, int& out) {
       if (auto v = node[key]) {
         auto x = reader_.integer(v, std::string("solver.") + key);
-        if (x && *x < 1) reader_.error(v, std::string("solver.") + key, fmt::format("must be >= 1 (got {})", *x));
-        else if (x) out = static_cast<int>(std::min<long long>(*x, 1 << 30));
+        if (x && *x < 1)
+          reader_.error(v, std::string("solver.") + key, fmt::format("must be >= 1 (got {})", *x));
+        else if (x)
+          out = static_cast<int>(std::min<long long>(*x, 1 << 30));
       }
     };
     auto positive_real = [&](const char* key, double& out) {
       if (auto v = node[key]) {
         auto x = reader_.real(v, std::string("solver.") + key);
-        if (x && *x <= 0) reader_.error(v, std::string("solver.") + key, fmt::format("must be > 0 (got {})", *x));
-        else if (x) out = *x;
+        if (x && *x <= 0)
+          reader_.error(v, std::string("solver.") + key, fmt::format("must be > 0 (got {})", *x));
+        else if (x)
+          out = *x;
       }
     };
     positive_int("modes", r.modes);
@@ -362,27 +374,34 @@ class Loader {
     }
     if (auto v = node["seed"]) {
       auto x = reader_.integer(v, "solver.seed");
-      if (x && *x < 0) reader_.error(v, "solver.seed", fmt::format("must be >= 0 (got {})", *x));
-      else if (x) r.seed = static_cast<std::uint64_t>(*x);
+      if (x && *x < 0)
+        reader_.error(v, "solver.seed", fmt::format("must be >= 0 (got {})", *x));
+      else if (x)
+        r.seed = static_cast<std::uint64_t>(*x);
     }
     if (auto v = node["start_vector"]) {
       auto x = reader_.string(v, "solver.start_vector");
       if (x && *x != "random" && *x != "ones")
-        reader_.error(v, "solver.start_vector", fmt::format("must be one of random|ones (got '{}')", *x));
-      else if (x) r.start_vector = *x;
+        reader_.error(v, "solver.start_vector",
+                      fmt::format("must be one of random|ones (got '{}')", *x));
+      else if (x)
+        r.start_vector = *x;
     }
     if (auto v = node["basis"]) {
       auto x = reader_.string(v, "solver.basis");
       if (x && *x != "canonical" && *x != "solver")
-        reader_.error(v, "solver.basis", fmt::format("must be one of canonical|solver (got '{}')", *x));
-      else if (x) scenario_.solver.basis = *x;
+        reader_.error(v, "solver.basis",
+                      fmt::format("must be one of canonical|solver (got '{}')", *x));
+      else if (x)
+        scenario_.solver.basis = *x;
     }
     if (auto v = node["verify"]) {
       auto x = reader_.string(v, "solver.verify");
       if (x && *x != "auto" && *x != "inertia" && *x != "none")
         reader_.error(v, "solver.verify",
                       fmt::format("must be one of auto|inertia|none (got '{}')", *x));
-      else if (x) scenario_.solver.verify = *x;
+      else if (x)
+        scenario_.solver.verify = *x;
     }
   }
 
@@ -392,17 +411,21 @@ class Loader {
     if (auto v = node["figures"]) {
       auto x = reader_.string(v, "output.figures");
       if (x && *x != "none" && *x != "chladni" && *x != "all")
-        reader_.error(v, "output.figures", fmt::format("must be one of none|chladni|all (got '{}')", *x));
-      else if (x) o.figures = *x;
+        reader_.error(v, "output.figures",
+                      fmt::format("must be one of none|chladni|all (got '{}')", *x));
+      else if (x)
+        o.figures = *x;
     }
     if (auto v = node["figure_size"]) {
       auto x = reader_.integer(v, "output.figure_size");
       if (x && (*x < 64 || *x > 4096))
         reader_.error(v, "output.figure_size", fmt::format("must be [64, 4096] (got {})", *x));
-      else if (x) o.figure_size = static_cast<int>(*x);
+      else if (x)
+        o.figure_size = static_cast<int>(*x);
     }
     if (auto v = node["vtk"]) o.vtk = reader_.boolean(v, "output.vtk").value_or(o.vtk);
-    if (auto v = node["mode_csv"]) o.mode_csv = reader_.boolean(v, "output.mode_csv").value_or(o.mode_csv);
+    if (auto v = node["mode_csv"])
+      o.mode_csv = reader_.boolean(v, "output.mode_csv").value_or(o.mode_csv);
     if (auto v = node["writers"]) read_writers(v);
   }
 
@@ -417,20 +440,22 @@ class Loader {
       const YAML::Node& n = node[k];
       const YAML::Node type = n.IsMap() ? n["type"] : n;
       if (!type) {
-        reader_.error(n, path, fmt::format("missing 'type' (one of: {})",
-                                           fmt::join(registry_.writer_names(), ", ")));
+        reader_.error(
+            n, path,
+            fmt::format("missing 'type' (one of: {})", fmt::join(registry_.writer_names(), ", ")));
         continue;
       }
       const auto name = reader_.string(type, path + (n.IsMap() ? ".type" : ""));
       if (!name) continue;
       const WriterEntry* entry = registry_.find_writer(*name);
       if (!entry) {
-        reader_.error(type, path, unknown_name_message("output writer", *name, registry_.writer_names()));
+        reader_.error(type, path,
+                      unknown_name_message("output writer", *name, registry_.writer_names()));
         continue;
       }
-      ParamSet params = n.IsMap() ? reader_.bind(n, entry->schema, *name, path, {"type"})
-                                  : reader_.bind(YAML::Node(YAML::NodeType::Map), entry->schema,
-                                                 *name, path);
+      ParamSet params =
+          n.IsMap() ? reader_.bind(n, entry->schema, *name, path, {"type"})
+                    : reader_.bind(YAML::Node(YAML::NodeType::Map), entry->schema, *name, path);
       scenario_.output.writers.push_back({*name, std::move(params), reader_.mark(n), path});
     }
   }
@@ -442,14 +467,18 @@ class Loader {
                            unknown_name_message("parameter", name, parameter_names()));
     if (options_.basis) {
       if (*options_.basis != "canonical" && *options_.basis != "solver")
-        diagnostics_.error(kCommandLine, "--basis",
-                           fmt::format("must be one of canonical|solver (got '{}')", *options_.basis));
-      else scenario_.solver.basis = *options_.basis;
+        diagnostics_.error(
+            kCommandLine, "--basis",
+            fmt::format("must be one of canonical|solver (got '{}')", *options_.basis));
+      else
+        scenario_.solver.basis = *options_.basis;
     }
     if (options_.modes) {
       if (*options_.modes < 1)
-        diagnostics_.error(kCommandLine, "--modes", fmt::format("must be >= 1 (got {})", *options_.modes));
-      else scenario_.solver.request.modes = *options_.modes;
+        diagnostics_.error(kCommandLine, "--modes",
+                           fmt::format("must be >= 1 (got {})", *options_.modes));
+      else
+        scenario_.solver.request.modes = *options_.modes;
     }
   }
 
@@ -496,8 +525,7 @@ Scenario load_scenario(const std::string& path, const Registry& registry,
 std::pair<std::string, std::string> parse_set_option(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError(kCommandLine, "--set",
-                     fmt::format("expected NAME=VALUE, got '{}'", text));
+    throw InputError(kCommandLine, "--set", fmt::format("expected NAME=VALUE, got '{}'", text));
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 

@@ -14,7 +14,8 @@ void ScenarioSections::add(std::string key, SectionReader read) {
   const bool taken = std::find(own.begin(), own.end(), key) != own.end() ||
                      std::any_of(entries_.begin(), entries_.end(),
                                  [&](const SectionEntry& e) { return e.key == key; });
-  if (taken) throw std::invalid_argument(fmt::format("scenario section '{}' is already taken", key));
+  if (taken)
+    throw std::invalid_argument(fmt::format("scenario section '{}' is already taken", key));
   entries_.push_back({std::move(key), std::move(read)});
 }
 

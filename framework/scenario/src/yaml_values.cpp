@@ -12,11 +12,16 @@ namespace chladni {
 
 std::string describe_node_kind(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return fmt::format("'{}'", node.Scalar());
-    default: return "an undefined value";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return fmt::format("'{}'", node.Scalar());
+    default:
+      return "an undefined value";
   }
 }
 
@@ -92,8 +97,11 @@ std::optional<double> YamlReader::number_text(const YAML::Node& node, const std:
           if (broken_(name)) return std::nullopt;  // the definition's error is already reported
       const double v = evaluate_expression(text.substr(1), lookup_);
       if (!std::isfinite(v)) {
-        error(node, path, fmt::format("'{}' evaluates to {}; a number must be finite", text,
-                                      std::isnan(v) ? "NaN" : v > 0 ? "infinity" : "-infinity"));
+        error(node, path,
+              fmt::format("'{}' evaluates to {}; a number must be finite", text,
+                          std::isnan(v) ? "NaN"
+                          : v > 0       ? "infinity"
+                                        : "-infinity"));
         return std::nullopt;
       }
       return v;
@@ -131,9 +139,9 @@ std::optional<long long> YamlReader::integer(const YAML::Node& node, const std::
   if (std::floor(*v) != *v || std::fabs(*v) > 9e15) {
     const std::string& text = node.Scalar();
     // "$edge_springs" alone does not tell the user which value it had (e.g. a sweep point's).
-    error(node, path, text.starts_with('$')
-                          ? fmt::format("expected an integer, got {} = {}", text, *v)
-                          : fmt::format("expected an integer, got {}", text));
+    error(node, path,
+          text.starts_with('$') ? fmt::format("expected an integer, got {} = {}", text, *v)
+                                : fmt::format("expected an integer, got {}", text));
     return std::nullopt;
   }
   return static_cast<long long>(*v);
@@ -179,8 +187,8 @@ std::optional<NodeSelectionTerm> YamlReader::selection_term(const YAML::Node& no
   if (const auto idx = node["indices"]) {
     term.kind = NodeSelectionTerm::Kind::Indices;
     if (!idx.IsSequence()) {
-      error(idx, path + ".indices", fmt::format("expected a list of node positions, got {}",
-                                                describe_node_kind(idx)));
+      error(idx, path + ".indices",
+            fmt::format("expected a list of node positions, got {}", describe_node_kind(idx)));
       return std::nullopt;
     }
     for (std::size_t k = 0; k < idx.size(); ++k)
@@ -209,8 +217,7 @@ std::optional<NodeSelection> YamlReader::node_selection(const YAML::Node& node,
   sel.key_path = path;
   if (node.IsSequence()) {
     for (std::size_t k = 0; k < node.size(); ++k)
-      if (auto t = selection_term(node[k], fmt::format("{}[{}]", path, k)))
-        sel.terms.push_back(*t);
+      if (auto t = selection_term(node[k], fmt::format("{}[{}]", path, k))) sel.terms.push_back(*t);
     return sel;
   }
   auto t = selection_term(node, path);
@@ -234,13 +241,25 @@ std::optional<ParamValue> YamlReader::value(const YAML::Node& node, const ParamS
                                             const std::string& path) {
   std::optional<ParamValue> v;
   switch (spec.type) {
-    case ParamType::Real: if (auto x = real(node, path)) v = *x; break;
-    case ParamType::Integer: if (auto x = integer(node, path)) v = *x; break;
-    case ParamType::Bool: if (auto x = boolean(node, path)) v = *x; break;
+    case ParamType::Real:
+      if (auto x = real(node, path)) v = *x;
+      break;
+    case ParamType::Integer:
+      if (auto x = integer(node, path)) v = *x;
+      break;
+    case ParamType::Bool:
+      if (auto x = boolean(node, path)) v = *x;
+      break;
     case ParamType::Choice:
-    case ParamType::String: if (auto x = string(node, path)) v = *x; break;
-    case ParamType::NodeSet: if (auto x = node_selection(node, path)) v = *x; break;
-    case ParamType::Point: if (auto x = point(node, path)) v = *x; break;
+    case ParamType::String:
+      if (auto x = string(node, path)) v = *x;
+      break;
+    case ParamType::NodeSet:
+      if (auto x = node_selection(node, path)) v = *x;
+      break;
+    case ParamType::Point:
+      if (auto x = point(node, path)) v = *x;
+      break;
   }
   if (!v) return std::nullopt;
   if (const std::string problem = spec.check(*v); !problem.empty()) {
@@ -264,7 +283,8 @@ ParamSet YamlReader::bind(const YAML::Node& map, const ParamSchema& schema,
   for (const auto& spec : schema.specs()) {
     const auto node = map[spec.name];
     if (!node) {
-      if (spec.default_value) params.set(spec.name, *spec.default_value, mark(map), false);
+      if (spec.default_value)
+        params.set(spec.name, *spec.default_value, mark(map), false);
       else if (spec.required)
         error(map, path, fmt::format("missing required parameter '{}' ({})", spec.name, spec.doc));
       continue;

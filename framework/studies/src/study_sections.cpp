@@ -6,19 +6,22 @@
 namespace chladni {
 
 void register_study_sections(ScenarioSections& sections) {
-  sections.add("drive", [](YamlReader& reader, const YAML::Node& node, const SectionContext&)
-                            -> std::optional<std::any> {
-    if (auto spec = read_drive_section(reader, node)) return std::any(std::move(*spec));
-    return std::nullopt;
-  });
-  sections.add("sweep", [](YamlReader& reader, const YAML::Node& node,
-                           const SectionContext& context) -> std::optional<std::any> {
-    auto spec = read_sweep_section(reader, node);
-    if (!spec) return std::nullopt;
-    // The axes must name declared parameters: checked here, where both are known.
-    check_sweep_parameters(*spec, context.parameter_names, context.diagnostics);
-    return std::any(std::move(*spec));
-  });
+  sections.add("drive",
+               [](YamlReader& reader, const YAML::Node& node,
+                  const SectionContext&) -> std::optional<std::any> {
+                 if (auto spec = read_drive_section(reader, node))
+                   return std::any(std::move(*spec));
+                 return std::nullopt;
+               });
+  sections.add("sweep",
+               [](YamlReader& reader, const YAML::Node& node,
+                  const SectionContext& context) -> std::optional<std::any> {
+                 auto spec = read_sweep_section(reader, node);
+                 if (!spec) return std::nullopt;
+                 // The axes must name declared parameters: checked here, where both are known.
+                 check_sweep_parameters(*spec, context.parameter_names, context.diagnostics);
+                 return std::any(std::move(*spec));
+               });
 }
 
 const ScenarioSections& study_sections() {

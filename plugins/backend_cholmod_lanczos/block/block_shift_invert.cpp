@@ -109,12 +109,12 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
   s.block = choose_block(options.block_size, n, s.wanted);
   s.max_basis = choose_max_basis(options.basis_size, n, s.wanted, s.block);
   if (s.max_basis < minimum_basis(s.wanted, s.block))
-    return failed(fmt::format("solver.options.ncv = {} is too small for the block method: {} "
-                              "modes (the wanted ones and two to check the last cluster) at "
-                              "block width {} need a basis of at least {} vectors",
-                              options.basis_size, s.wanted, s.block,
-                              minimum_basis(s.wanted, s.block)),
-                  sigma);
+    return failed(
+        fmt::format("solver.options.ncv = {} is too small for the block method: {} "
+                    "modes (the wanted ones and two to check the last cluster) at "
+                    "block width {} need a basis of at least {} vectors",
+                    options.basis_size, s.wanted, s.block, minimum_basis(s.wanted, s.block)),
+        sigma);
   s.tolerance = request.tolerance;
   s.max_restarts = request.max_iterations;
   s.seed = request.seed;
@@ -138,8 +138,8 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
   r.factorization_seconds = factor_seconds;
   r.iteration_seconds = seconds_since(iteration_start);
   if (op.reused_analysis()) r.reused = "symbolic factorization";
-  r.method = fmt::format("block Lanczos, block {}, basis {}; {}", s.block, s.max_basis,
-                         op.description());
+  r.method =
+      fmt::format("block Lanczos, block {}, basis {}; {}", s.block, s.max_basis, op.description());
   collect(out, sigma, r);
   r.status = out.converged ? SolveStatus::Converged : SolveStatus::NotConverged;
   if (!out.converged)

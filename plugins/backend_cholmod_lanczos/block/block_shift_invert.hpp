@@ -7,9 +7,9 @@
 namespace chladni::cholmod_lanczos {
 
 struct BlockSolveOptions {
-  FactorSettings factor;           ///< solver.options.factorization, ordering and solve
-  long long block_size = 0;        ///< 0 = automatic
-  long long basis_size = 0;        ///< Krylov basis vectors kept (solver.options.ncv); 0 = automatic
+  FactorSettings factor;     ///< solver.options.factorization, ordering and solve
+  long long block_size = 0;  ///< 0 = automatic
+  long long basis_size = 0;  ///< Krylov basis vectors kept (solver.options.ncv); 0 = automatic
   SymbolicCache* cache = nullptr;  ///< the backend's, reused between solves; optional
 };
 

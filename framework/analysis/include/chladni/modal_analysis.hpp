@@ -20,9 +20,9 @@ struct ModalResult {
   SolverResult solver;      ///< status, iterations, timings (vectors moved out)
   double k_norm = 0;        ///< ‖K‖₁
   int zero_modes = 0;
-  bool cluster_cut = false;  ///< the last reported cluster may continue past the computed modes
-  std::string basis = "solver";         ///< "canonical" or "solver": the basis within clusters
-  std::string basis_note;               ///< why the canonical basis was not applied, if asked
+  bool cluster_cut = false;      ///< the last reported cluster may continue past the computed modes
+  std::string basis = "solver";  ///< "canonical" or "solver": the basis within clusters
+  std::string basis_note;        ///< why the canonical basis was not applied, if asked
   std::vector<std::string> symmetries;  ///< mirrors of the pencil the canonical basis used
   CompletenessReport completeness;      ///< the proof that no mode is missing (or why none)
   ZeroModes zero_decision;              ///< how the zero modes were decided

@@ -16,8 +16,8 @@ namespace chladni {
 struct AssembledSystem {
   GeneralizedProblem problem;
   std::map<std::string, std::vector<NodeId>> marks;  ///< tag -> nodes (e.g. "spring")
-  double asymmetry = 0;           ///< max |K - Kᵀ| / max |K|
-  long long entries = 0;          ///< entries emitted by components
+  double asymmetry = 0;                              ///< max |K - Kᵀ| / max |K|
+  long long entries = 0;                             ///< entries emitted by components
   long long fixed_nodes = 0;
   /// Rows [first, last) that were assembled when assembly was restricted to some rows; the other
   /// rows of K and M are empty. nullopt: the whole pencil.
@@ -32,8 +32,8 @@ using RowOwnership = std::function<std::optional<std::pair<long long, long long>
 /// are kept (a distributed solve), and the checks cover the owned rows.
 AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows = {});
 
-/// assemble(), with the scenario's file (ModelSpec::file) named in input errors found on the way (they come from
-/// the assembled matrices, not from one place in the file).
+/// assemble(), with the scenario's file (ModelSpec::file) named in input errors found on the way
+/// (they come from the assembled matrices, not from one place in the file).
 AssembledSystem assemble_scenario(const ModelSpec& scenario, const Model& model,
                                   const RowOwnership& owned_rows = {});
 

@@ -13,7 +13,7 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 struct GeneralizedProblem {
   SparseMatrix K;  ///< symmetric positive semi-definite stiffness, both triangles stored
   SparseMatrix M;  ///< symmetric positive definite mass (lumped: diagonal)
-  std::vector<NodeId> dof_node;   ///< node of each unknown
+  std::vector<NodeId> dof_node;     ///< node of each unknown
   std::vector<long long> node_dof;  ///< unknown of each node, -1 where the node is fixed
   bool mass_is_diagonal = true;
 

@@ -12,7 +12,7 @@ struct ModeInfo {
   double frequency_hz = 0;  ///< ω / 2π
   int cluster = 0;
   int multiplicity = 1;
-  double residual = 0;      ///< ‖Kx − λMx‖₂ / (‖K‖₁ ‖x‖₂)
+  double residual = 0;  ///< ‖Kx − λMx‖₂ / (‖K‖₁ ‖x‖₂)
   /// With ρ = ‖Kx − λMx‖_{M⁻¹} / ‖x‖_M and the gap to the nearest computed eigenvalue of another
   /// cluster: |λ − λ_true| ≤ min(ρ, ρ²/gap) (Kato–Temple), and the sine of the angle between x
   /// and its cluster's eigenspace ≤ ρ/gap (Davis–Kahan). Negative: not computed (a distributed

@@ -30,10 +30,12 @@ struct Node {
 struct NodeGroup {
   std::string name;
   GroupKind kind = GroupKind::Lattice;
-  long long nx = 0, ny = 1;  ///< lattice columns and rows (of the bounding grid); chains and rings have ny = 1
+  long long
+      nx = 0,
+      ny = 1;  ///< lattice columns and rows (of the bounding grid); chains and rings have ny = 1
   double spacing = 1.0;
-  std::vector<NodeId> nodes;                          ///< in natural order
-  std::map<std::string, std::vector<NodeId>> sets;    ///< named, ordered node sets
+  std::vector<NodeId> nodes;                        ///< in natural order
+  std::map<std::string, std::vector<NodeId>> sets;  ///< named, ordered node sets
   /// A lattice that holds only some points of its nx × ny grid: the node at each grid point,
   /// (j-1)·nx + (i-1), or -1 where there is none. Empty when every grid point has a node.
   std::vector<NodeId> grid;

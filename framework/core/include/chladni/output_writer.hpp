@@ -4,12 +4,11 @@
 /// under the scenario's `output.writers`. A writer sees what the run produced (WriterRun: the
 /// scenario's name, the nodes, K and M, the modes) and writes into the result directory while it
 /// is staged, so its files appear with the rest or not at all.
+#include <Eigen/Dense>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "chladni/generalized_problem.hpp"
 #include "chladni/mode_info.hpp"
@@ -23,7 +22,7 @@ struct WriterRun {
   const std::string& scenario_name;
   const std::string& scenario_file;  ///< as given on the command line
   const NodeModel& nodes;
-  const GeneralizedProblem& problem;  ///< K, M and the unknown of each node
+  const GeneralizedProblem& problem;   ///< K, M and the unknown of each node
   const std::vector<ModeInfo>& modes;  ///< ascending
   const Eigen::MatrixXd& vectors;      ///< unknowns × modes, M-orthonormal
 };

@@ -17,10 +17,10 @@ namespace chladni {
 
 /// A component as the registry knows it: what `chladni list` shows and how to create one.
 struct ComponentEntry {
-  std::string name;         ///< the `type:` a scenario writes
-  std::string description;  ///< one line for `chladni list`
-  ParamSchema schema;       ///< the parameters the loader checks before the factory runs
-  ComponentFactory factory;  ///< creates one instance from validated parameters
+  std::string name;                 ///< the `type:` a scenario writes
+  std::string description;          ///< one line for `chladni list`
+  ParamSchema schema;               ///< the parameters the loader checks before the factory runs
+  ComponentFactory factory;         ///< creates one instance from validated parameters
   std::string origin = "built-in";  ///< "built-in" or the plugin file it came from
 };
 
@@ -29,10 +29,10 @@ using BackendFactory = std::function<std::unique_ptr<SolverBackend>()>;
 
 /// A solver backend as the registry knows it.
 struct BackendEntry {
-  std::string name;         ///< the `solver.backend` a scenario writes
-  std::string description;  ///< one line for `chladni list`
-  ParamSchema schema;       ///< the backend's options (solver.options)
-  BackendFactory factory;   ///< creates one backend per run
+  std::string name;                 ///< the `solver.backend` a scenario writes
+  std::string description;          ///< one line for `chladni list`
+  ParamSchema schema;               ///< the backend's options (solver.options)
+  BackendFactory factory;           ///< creates one backend per run
   std::string origin = "built-in";  ///< "built-in" or the plugin file it came from
   /// Whether several instances may solve at once in threads of one process (a sweep's workers);
   /// false for a library with global state (PETSc), which then runs one point at a time.
@@ -62,7 +62,8 @@ class RegistryError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Components, node sources, backends and output writers by name. One object, filled by register_builtin() and by plugins.
+/// Components, node sources, backends and output writers by name. One object, filled by
+/// register_builtin() and by plugins.
 class Registry {
  public:
   void add_component(ComponentEntry entry);  ///< throws RegistryError on a duplicate name
@@ -79,8 +80,8 @@ class Registry {
 
   const ComponentEntry* find_component(std::string_view name) const;  ///< nullptr if unknown
   /// A backend by its name or one of its aliases (BackendEntry::aliases).
-  const BackendEntry* find_backend(std::string_view name) const;        ///< nullptr if unknown
-  const WriterEntry* find_writer(std::string_view name) const;          ///< nullptr if unknown
+  const BackendEntry* find_backend(std::string_view name) const;         ///< nullptr if unknown
+  const WriterEntry* find_writer(std::string_view name) const;           ///< nullptr if unknown
   const NodeSourceEntry* find_node_source(std::string_view name) const;  ///< nullptr if unknown
   /// Throw RegistryError with the valid names and a did-you-mean.
   const ComponentEntry& component(std::string_view name) const;
@@ -104,7 +105,7 @@ class Registry {
   /// (BackendEntry::is_default) first alias if it has one, else its name; empty when there is
   /// no backend.
   std::string default_backend_name() const;
-  std::vector<std::string> writer_names() const;     ///< in the order added
+  std::vector<std::string> writer_names() const;       ///< in the order added
   std::vector<std::string> node_source_names() const;  ///< in the order added
 
   /// Makes `name` known as a backend of the run-time module `file` without opening the module:

@@ -15,17 +15,17 @@ namespace chladni {
 
 /// What a run asks of a backend.
 struct SolverRequest {
-  int modes = 20;                ///< number of lowest modes wanted
-  std::optional<double> shift;   ///< σ for shift-invert; nullopt = chosen below the spectrum
-  double tolerance = 1e-10;      ///< relative tolerance on the Ritz values
-  int max_iterations = 1000;     ///< restarts (Krylov) or sweeps
-  std::uint64_t seed = 1;        ///< seed of the start vector
+  int modes = 20;               ///< number of lowest modes wanted
+  std::optional<double> shift;  ///< σ for shift-invert; nullopt = chosen below the spectrum
+  double tolerance = 1e-10;     ///< relative tolerance on the Ritz values
+  int max_iterations = 1000;    ///< restarts (Krylov) or sweeps
+  std::uint64_t seed = 1;       ///< seed of the start vector
   std::string start_vector = "random";  ///< "random" (seeded) or "ones" (MATLAB's default)
-  double start_scale = 1.0;      ///< multiplies the start vector (the seed's Figure 16 experiment)
+  double start_scale = 1.0;  ///< multiplies the start vector (the seed's Figure 16 experiment)
   /// Modes of a nearby problem (the previous point of a sweep), unknowns × k; empty: none. The
   /// start vector then leans towards them (make_start_vector), which saves Lanczos restarts.
   Eigen::MatrixXd start_basis;
-  ParamSet options;              ///< backend-specific options, validated against its schema
+  ParamSet options;  ///< backend-specific options, validated against its schema
   /// Backend options from the command line, as tokens (e.g. "-eps_tol", "1e-12"); applied after
   /// `options`, so the command line wins. Backends without such options ignore them.
   std::vector<std::string> backend_arguments;
@@ -48,10 +48,10 @@ struct SolverResult {
   Eigen::MatrixXd vectors;      ///< one column per mode, M-normalised
   int converged = 0;
   SolveStatus status = SolveStatus::Failed;
-  std::string message;          ///< what happened, for the user, when not converged or failed
-  int iterations = 0;           ///< restarts or sweeps
-  long long operations = 0;     ///< operator applications (solves), when known
-  double shift = 0;             ///< the shift actually used
+  std::string message;       ///< what happened, for the user, when not converged or failed
+  int iterations = 0;        ///< restarts or sweeps
+  long long operations = 0;  ///< operator applications (solves), when known
+  double shift = 0;          ///< the shift actually used
   double factorization_seconds = 0;
   double iteration_seconds = 0;
   /// What the backend reused from its previous solve (e.g. "symbolic factorization"); empty:
@@ -64,10 +64,10 @@ struct SolverResult {
   // Set by a backend that solved a distributed problem (see SolverBackend::owned_rows), where
   // this process's K and M hold only its own rows and `vectors` is filled on the first process
   // only (zero rows elsewhere): what the framework cannot compute from a partial K.
-  std::vector<double> residuals;    ///< per mode, ‖Kx − λMx‖₂ / (‖K‖₁ ‖x‖₂); empty: computed
+  std::vector<double> residuals;  ///< per mode, ‖Kx − λMx‖₂ / (‖K‖₁ ‖x‖₂); empty: computed
   std::optional<double> k_one_norm;  ///< ‖K‖₁ of the whole K
   std::optional<double> m_one_norm;  ///< ‖M‖₁ of the whole M
-  bool write_outputs = true;        ///< false on every process but the one that writes results
+  bool write_outputs = true;         ///< false on every process but the one that writes results
 };
 
 /// The inertia of K − σM: by Sylvester's law (M positive definite) the number of eigenvalues of

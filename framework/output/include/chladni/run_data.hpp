@@ -20,8 +20,8 @@ struct RunData {
 
 /// What an output writer plugin sees of a run.
 inline WriterRun writer_view(const RunData& run) {
-  return {run.scenario.name, run.scenario.file,   run.model.nodes,
-          run.system.problem, run.modal.modes,    run.modal.vectors};
+  return {run.scenario.name,  run.scenario.file, run.model.nodes,
+          run.system.problem, run.modal.modes,   run.modal.vectors};
 }
 
 /// Draws figures (or writes other files) into a directory.

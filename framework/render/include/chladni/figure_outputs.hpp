@@ -1,10 +1,9 @@
 #pragma once
 // The figures of a run: Chladni figures (seed gray and sand) for lattices, line plots for
 // chains, ring views for rings, surfaces and animations with `figures: all`, and index.html.
+#include <set>
 #include <string>
 #include <vector>
-
-#include <set>
 
 #include "chladni/figures.hpp"
 #include "chladni/run_data.hpp"

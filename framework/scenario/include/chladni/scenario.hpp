@@ -51,9 +51,9 @@ struct OutputSpec {
 /// A scenario: the model (ModelSpec: node sources, components, fixed nodes, in core), how to
 /// solve it, what to write, and the sections that studies registered with the reader.
 struct Scenario : ModelSpec {
-  std::string name;          ///< `name:` or the file's stem
+  std::string name;  ///< `name:` or the file's stem
   std::string description;
-  std::string content_hash;  ///< FNV-1a 64 of the file's bytes, hex
+  std::string content_hash;              ///< FNV-1a 64 of the file's bytes, hex
   std::vector<PluginReference> plugins;  ///< `plugins:`, loaded before the rest was read
   std::vector<NamedParameter> parameters;
   SolverSpec solver;

@@ -2,10 +2,10 @@
 // One run: build the model, assemble, solve, analyse, write results into one directory.
 #include <functional>
 #include <map>
-#include <vector>
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "chladni/assembler.hpp"
 #include "chladni/modal_analysis.hpp"
@@ -21,10 +21,9 @@ struct PhaseTimes {
          total = 0;
 };
 
-
 struct RunOptions {
-  std::string out_dir;      ///< empty: solve only, write nothing
-  FigureMaker figures;      ///< optional; called when scenario.output.figures != "none"
+  std::string out_dir;  ///< empty: solve only, write nothing
+  FigureMaker figures;  ///< optional; called when scenario.output.figures != "none"
   /// Writes more files into the result directory before it is committed (a sweep's mode
   /// vectors); optional.
   FigureMaker extra_outputs;
@@ -64,6 +63,5 @@ ModalResult solve_system(const Model& model, const AssembledSystem& system,
 /// The same with a backend already created (asked for its rows before assembly).
 ModalResult solve_system(const Model& model, const AssembledSystem& system,
                          const Scenario& scenario, SolverBackend& backend);
-
 
 }  // namespace chladni

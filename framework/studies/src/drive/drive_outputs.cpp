@@ -1,5 +1,4 @@
 #include "chladni/drive_outputs.hpp"
-#include "chladni/figure_outputs.hpp"
 
 #include <fmt/format.h>
 
@@ -10,6 +9,7 @@
 #include <numbers>
 #include <set>
 
+#include "chladni/figure_outputs.hpp"
 #include "chladni/figures.hpp"
 #include "chladni/output_directory.hpp"
 #include "chladni/response_fields.hpp"

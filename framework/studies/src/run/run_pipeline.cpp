@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "chladni/completeness.hpp"
-#include "chladni/lattice_mirrors.hpp"
 #include "chladni/finite_check.hpp"
+#include "chladni/lattice_mirrors.hpp"
 #include "chladni/output_directory.hpp"
 #include "chladni/resource_guard.hpp"
 #include "chladni/result_writers.hpp"

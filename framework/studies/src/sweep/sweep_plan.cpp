@@ -1,12 +1,12 @@
 #include "chladni/sweep_plan.hpp"
 
-#include "chladni/content_hash.hpp"
-#include "chladni/study_sections.hpp"
-
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <map>
+
+#include "chladni/content_hash.hpp"
+#include "chladni/study_sections.hpp"
 
 namespace chladni {
 namespace {

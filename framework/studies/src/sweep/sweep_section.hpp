@@ -1,5 +1,6 @@
 #pragma once
-// Reading the scenario's `sweep:` section. Registered with the scenario reader by study_sections.cpp.
+// Reading the scenario's `sweep:` section. Registered with the scenario reader by
+// study_sections.cpp.
 #include <optional>
 
 #include "chladni/sweep_spec.hpp"
