@@ -1,4 +1,4 @@
-# The cholmod_lanczos backend (scenarios may still call it `eigen`): sparse shift-invert Lanczos
+# The cholmod_lanczos backend (alias `eigen`, its former name): sparse shift-invert Lanczos
 # on a CHOLMOD Cholesky factorization, one static target linked into chladni_builtin.
 #   factorization/  K − σM factored by CHOLMOD, the shift-invert operator, chladni's supernodal
 #                   block triangular solves and their worker team, the inertia count

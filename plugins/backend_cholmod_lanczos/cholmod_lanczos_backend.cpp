@@ -178,7 +178,10 @@ namespace chladni {
 
 BackendEntry cholmod_lanczos_backend_entry() {
   BackendEntry e;
-  e.name = "eigen";
+  e.name = "cholmod_lanczos";
+  // Its name until it was fenced off: every scenario that writes `backend: eigen` keeps working,
+  // and runs without solver.backend keep recording "eigen" (BackendEntry::aliases).
+  e.aliases = {"eigen"};
   e.is_default = true;
   e.description =
       "sparse shift-invert block Lanczos (or Spectra's) on a sparse Cholesky factorization "

@@ -1,7 +1,8 @@
 #pragma once
-// The "eigen" backend: the lowest modes by shift-invert Lanczos (chladni's block method, or
-// Spectra's on small problems) on a sparse Cholesky factorization of K - σM (CHOLMOD), σ below
-// the spectrum unless the scenario gives one. Its internals live in chladni::cholmod_lanczos.
+// The "cholmod_lanczos" backend (alias "eigen", its former name): the lowest modes by
+// shift-invert Lanczos (chladni's block method, or Spectra's on small problems) on a sparse
+// Cholesky factorization of K - σM (CHOLMOD), σ below the spectrum unless the scenario gives
+// one. Its internals live in chladni::cholmod_lanczos.
 #include "chladni/registry.hpp"
 
 namespace chladni {

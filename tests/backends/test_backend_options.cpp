@@ -63,6 +63,8 @@ TEST_CASE("eigen backend: every option changes what it says", "[backend_options]
   // The default is chladni's supernodal kernels, which say nothing more.
   CHECK_THAT(base.modal.solver.method, !Catch::Contains("CHOLMOD's own"));
   CHECK(sheet("solve: kernels").modal.solver.method == base.modal.solver.method);
+  // The backend's name and its alias `eigen` are one backend.
+  CHECK(sheet("", 60, "cholmod_lanczos").modal.solver.method == base.modal.solver.method);
   // Spectra is the automatic choice below 2500 unknowns.
   CHECK_THAT(sheet("", 20).modal.solver.method, Catch::StartsWith("Spectra Lanczos"));
 }

@@ -76,8 +76,8 @@ TEST_CASE("chladni check and run fail clearly on bad input", "[cli]") {
 TEST_CASE("chladni list shows components, backends and their parameters", "[cli]") {
   const Ran r = run("list");
   CHECK(r.code == 0);
-  for (const char* s :
-       {"membrane_patch", "anchor_spring", "eigen", "dense", "corner_ties", "default 1"})
+  for (const char* s : {"membrane_patch", "anchor_spring", "eigen", "dense", "corner_ties",
+                        "default 1", "cholmod_lanczos [built-in] (default; alias: eigen)"})
     CHECK(r.output.find(s) != std::string::npos);
   const Ran j = run("list --json");
   CHECK(j.code == 0);

@@ -22,6 +22,9 @@ TEST_CASE("the registry refuses duplicates and suggests names", "[registry]") {
   CHECK_THROWS_WITH(r.backend("dens"), Catch::Contains("did you mean 'dense'?"));
   CHECK(r.find_component("anchor_spring") != nullptr);
   CHECK(r.find_backend("eigen") != nullptr);
+  CHECK(r.find_backend("eigen") == r.find_backend("cholmod_lanczos"));
+  CHECK_THROWS_WITH(r.backend("cholmod_lanczoz"),
+                    Catch::Contains("did you mean 'cholmod_lanczos'?"));
 }
 
 TEST_CASE("a backend answers to its aliases, which no other entry may take", "[registry]") {
@@ -44,7 +47,8 @@ TEST_CASE("a backend answers to its aliases, which no other entry may take", "[r
   CHECK(r.backend_names_and_aliases() ==
         std::vector<std::string>{"plain", "descriptive_name", "old_name"});
   CHECK_THROWS_WITH(r.backend("old_nme"), Catch::Contains("did you mean 'old_name'?"));
-  CHECK_THROWS_WITH(r.backend("old_nme"), Catch::Contains("(valid: plain, descriptive_name, old_name)"));
+  CHECK_THROWS_WITH(r.backend("old_nme"),
+                    Catch::Contains("(valid: plain, descriptive_name, old_name)"));
   // An alias may not take a name or an alias, nor a name an alias, nor an entry a word twice.
   CHECK_THROWS_WITH(r.add_backend(backend("other", {"plain"}, false)),
                     Catch::Contains("duplicate backend name 'plain'"));
@@ -52,13 +56,13 @@ TEST_CASE("a backend answers to its aliases, which no other entry may take", "[r
                     Catch::Contains("as an alias of 'descriptive_name'"));
   CHECK_THROWS_WITH(r.add_backend(backend("other", {"other"}, false)),
                     Catch::Contains("names 'other' twice"));
-  CHECK_THROWS_WITH(r.add_backend(backend("other", {""}, false)),
-                    Catch::Contains("empty alias"));
+  CHECK_THROWS_WITH(r.add_backend(backend("other", {""}, false)), Catch::Contains("empty alias"));
   // merge() checks aliases too, and adds nothing when one is taken.
   Registry plugin;
   plugin.add_backend(backend("fresh", {}, false));
   plugin.add_backend(backend("another", {"old_name"}, false));
-  CHECK_THROWS_WITH(r.merge(std::move(plugin)), Catch::Contains("duplicate backend name 'old_name'"));
+  CHECK_THROWS_WITH(r.merge(std::move(plugin)),
+                    Catch::Contains("duplicate backend name 'old_name'"));
   CHECK(r.backends().size() == 2);
   CHECK(r.find_backend("fresh") == nullptr);
   // Without aliases the default is recorded by its name.

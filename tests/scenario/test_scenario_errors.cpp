@@ -132,6 +132,28 @@ TEST_CASE("node selections are resolved against the node model", "[errors]") {
                     Catch::Contains("per_edge must be between 0 and 8"));
 }
 
+TEST_CASE("a scenario keeps the backend name it wrote; eigen names cholmod_lanczos", "[errors]") {
+  const auto loaded = [](const std::string& solver, std::optional<std::string> flag = {}) {
+    LoadOptions o;
+    o.backend = std::move(flag);
+    return load_scenario_text(kGood + solver, "s.yaml", builtin_registry(), with_study_sections(o))
+        .solver.backend;
+  };
+  // Without solver.backend the default records its former name, as every run did before.
+  CHECK(loaded("") == "eigen");
+  CHECK(loaded("solver: {backend: eigen}\n") == "eigen");
+  CHECK(loaded("solver: {backend: cholmod_lanczos}\n") == "cholmod_lanczos");
+  CHECK(loaded("solver: {backend: eigen}\n", "cholmod_lanczos") == "cholmod_lanczos");
+  const Registry& r = builtin_registry();
+  CHECK(&r.backend("eigen") == &r.backend("cholmod_lanczos"));
+  CHECK(r.backend("eigen").name == "cholmod_lanczos");
+  CHECK(r.backend("eigen").is_default);
+  // The options are checked against the one schema whichever name is written.
+  CHECK(errors_of(kGood + "solver: {backend: eigen, options: {solve: cholmod}}\n") == "(no error)");
+  CHECK_THAT(errors_of(kGood + "solver: {backend: cholmod_lanczos, options: {solve: blas}}\n"),
+             Catch::Contains("solver.options.solve"));
+}
+
 TEST_CASE("an unknown backend gets a did-you-mean", "[errors]") {
   LoadOptions o;
   o.backend = "eigne";

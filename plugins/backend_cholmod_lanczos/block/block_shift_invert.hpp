@@ -1,5 +1,5 @@
 #pragma once
-// The eigen backend's block method: block Lanczos (block_lanczos.hpp) on the shift-invert
+// The cholmod_lanczos backend's block method: block Lanczos (block_lanczos.hpp) on the shift-invert
 // operator W = (K − σM)⁻¹M, whose block solves share one pass over the Cholesky factor.
 #include "backend_cholmod_lanczos/factorization/cholesky_shift_invert.hpp"
 #include "chladni/solver_backend.hpp"
