@@ -21,6 +21,9 @@ TEST_CASE("the registry refuses duplicates and suggests names", "[registry]") {
   CHECK_THROWS_WITH(r.backend("dens"), Catch::Contains("did you mean 'dense'?"));
   CHECK(r.find_component("anchor_spring") != nullptr);
   CHECK(r.find_backend("eigen") != nullptr);
+  CHECK(r.find_backend("eigen") == r.find_backend("cholmod_lanczos"));
+  CHECK_THROWS_WITH(r.backend("cholmod_lanczoz"),
+                    Catch::Contains("did you mean 'cholmod_lanczos'?"));
 }
 
 TEST_CASE("a backend answers to its aliases, which no other entry may take", "[registry]") {
