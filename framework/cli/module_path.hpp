@@ -1,7 +1,6 @@
 #pragma once
-// Where the chladni program finds its run-time modules (docs/architecture.md): the slepc
-// backend, the MPI process group of sweeps, and anything else that would otherwise load heavy
-// libraries into every run.
+// Where the chladni program finds its run-time modules (docs/architecture.md): backends and the
+// MPI process group of sweeps, whose libraries would otherwise be loaded into every run.
 #include <string>
 #include <string_view>
 
