@@ -96,15 +96,17 @@ TEST_CASE("a module's backend is known by name and opened only when it is chosen
   CHECK_FALSE(r.find_component("fixture_ground_springs"));
   REQUIRE(r.module_backend("fixture_dense"));
   CHECK(r.module_backend("fixture_dense")->file == file);
-  CHECK(r.backend_names() == std::vector<std::string>{"eigen", "dense", "broken", "fixture_dense"});
+  CHECK(r.backend_names() ==
+        std::vector<std::string>{"cholmod_lanczos", "dense", "broken", "fixture_dense"});
 
   // An unknown name's did-you-mean offers the modules' backends.
   LoadOptions typo;
   typo.backend = "fixture_dens";
-  CHECK_THROWS_WITH(load_scenario_text(kSheet, "s.yaml", r, with_study_sections(typo)),
-                    Catch::Contains("unknown backend 'fixture_dens'; did you mean "
-                                    "'fixture_dense'? (valid: eigen, dense, broken, "
-                                    "fixture_dense)"));
+  CHECK_THROWS_WITH(
+      load_scenario_text(kSheet, "s.yaml", r, with_study_sections(typo)),
+      Catch::Contains("unknown backend 'fixture_dens'; did you mean "
+                      "'fixture_dense'? (valid: cholmod_lanczos, eigen, dense, broken, "
+                      "fixture_dense)"));
   // Loading a scenario does not open a module: the caller does, first.
   LoadOptions chosen;
   chosen.backend = "fixture_dense";
@@ -124,7 +126,8 @@ TEST_CASE("a module's backend is known by name and opened only when it is chosen
   CHECK(loader.loaded()[0].module);
   CHECK(loader.loaded()[0].file == file);
   CHECK_FALSE(loader.open_backend_module("fixture_dense", r));  // once
-  CHECK(r.backend_names() == std::vector<std::string>{"eigen", "dense", "fixture_dense", "broken"});
+  CHECK(r.backend_names() ==
+        std::vector<std::string>{"cholmod_lanczos", "dense", "fixture_dense", "broken"});
   const Scenario sc = load_scenario_text(kSheet, "s.yaml", r, with_study_sections(chosen));
   CHECK(sc.solver.backend == "fixture_dense");
 }
@@ -202,7 +205,8 @@ TEST_CASE("chladni opens the module of the chosen backend, and lists every modul
   CHECK_THAT(broken_option.output, Catch::StartsWith("<command line>: error: --backend: plugin '"));
   const Ran typo = run_cli(env, "check " + (work / "eigen.yaml").string() + " --backend brokn");
   CHECK(typo.code == 2);
-  CHECK_THAT(typo.output, Catch::Contains("did you mean 'broken'? (valid: eigen, dense, "));
+  CHECK_THAT(typo.output,
+             Catch::Contains("did you mean 'broken'? (valid: cholmod_lanczos, eigen, dense, "));
 
   // list opens every module, shows where each backend comes from, and names the one that fails.
   const Ran list = run_cli(env, "list");
