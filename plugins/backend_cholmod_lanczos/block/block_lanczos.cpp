@@ -15,7 +15,6 @@ constexpr Eigen::Index kRotationRows = 16384;
 
 BlockLanczos::BlockLanczos(Operator op, const SparseMatrix& M, BlockLanczosSettings settings)
     : op_(std::move(op)),
-      M_(M),
       s_(settings),
       team_(std::max(1, settings.threads)),
       products_(team_),

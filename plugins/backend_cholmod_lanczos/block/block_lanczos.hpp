@@ -38,7 +38,7 @@ class BlockLanczos {
   /// Y = W·X for an n x b block X.
   using Operator = std::function<void(Block X, Eigen::MatrixXd& Y)>;
 
-  /// Keeps a reference to M, which must outlive the solver.
+  /// Keeps a reference to M (in its orthogonalizer), which must outlive the solver.
   BlockLanczos(Operator op, const SparseMatrix& M, BlockLanczosSettings settings);
 
   /// Iterates from the n x b start block (its columns need not be orthonormal).
@@ -55,7 +55,6 @@ class BlockLanczos {
   BlockLanczosResult finish(bool converged);
 
   Operator op_;
-  const SparseMatrix& M_;
   BlockLanczosSettings s_;
   WorkerTeam team_;
   TeamProducts products_;
