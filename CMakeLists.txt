@@ -25,14 +25,25 @@ if(CHLADNI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# Fuzzing (tests/fuzz/run.sh): every library gets libFuzzer's coverage instrumentation and the
-# sanitizers; only the fuzz target links libFuzzer's main.
+# Fuzzing (tests/fuzz/run.sh): everything gets the sanitizers, every library libFuzzer's
+# coverage instrumentation; only the fuzz target links libFuzzer's main. The executables (the
+# fuzz harness, the tests, the command line) need no coverage: libFuzzer explores the libraries'
+# code, and instrumenting the test suite, the bulk of the build, only made it slower to build
+# and run.
 option(CHLADNI_FUZZ "Build the libFuzzer target for the scenario loader (needs clang)" OFF)
 if(CHLADNI_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "CHLADNI_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+    "$<$<NOT:$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>>:-fsanitize=fuzzer-no-link>")
+  # Line tables are all a symbolized crash report needs. Add them only when the build type has
+  # no -g of its own: a -g here would come last and override the asan preset's
+  # -gline-tables-only (full debug information made that build about a fifth slower).
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" _chladni_build_type)
+  if(NOT " ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_chladni_build_type}} " MATCHES " -g")
+    add_compile_options(-gline-tables-only)
+  endif()
   add_link_options(-fsanitize=address,undefined)
   # clang links the sanitizer runtime into executables only, so a shared library linked with
   # --no-undefined (chladni_add_plugin) cannot resolve the runtime's symbols at link time. Relax
@@ -66,7 +77,11 @@ include(cmake/chladniModule.cmake)  # chladni_module(): the run-time modules' fo
 add_subdirectory(framework)
 add_subdirectory(plugins)
 add_subdirectory(framework/cli)
-add_subdirectory(bench)
+# The benchmark programs; the asan preset leaves them out (they run in the plain build only).
+option(CHLADNI_BUILD_BENCH "Build the benchmark programs (bench/)" ON)
+if(CHLADNI_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 include(cmake/ChladniInstall.cmake)
 
 if(CHLADNI_BUILD_TESTS)
