@@ -28,6 +28,16 @@ add_dependencies(chladni_tests chladni)
 if(CHLADNI_WITH_SLEPC)
   target_compile_definitions(chladni_tests PRIVATE CHLADNI_HAVE_SLEPC)
 endif()
+# The test files are compiled in batches of 8 (a unity build): each one includes Catch2, Eigen
+# and the framework's headers and instantiates the same Eigen kernels, and compiling those once
+# per batch rather than once per file halves the suite's build time in both CI trees. Helpers
+# local to a test file (anonymous namespace) therefore need names no other test file uses;
+# -DCHLADNI_UNITY_TESTS=OFF compiles the files one by one. test_main.cpp defines
+# CATCH_CONFIG_MAIN before it includes Catch2, so it stays on its own.
+option(CHLADNI_UNITY_TESTS "Compile the test files in batches (unity build)" ON)
+set_target_properties(chladni_tests PROPERTIES UNITY_BUILD ${CHLADNI_UNITY_TESTS}
+  UNITY_BUILD_BATCH_SIZE 8)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 catch_discover_tests(chladni_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The slepc backend under mpirun: 2 processes must give the eigenvalues of 1 (to 1e-10).
