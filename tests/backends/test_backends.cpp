@@ -43,7 +43,7 @@ SparseMatrix chain(int n, bool free_ends) {
 }
 
 /// 5-point Laplacian on an nx-by-ny grid with fixed edges (diagonal 4).
-SparseMatrix membrane(int nx, int ny) {
+SparseMatrix membrane_pencil(int nx, int ny) {
   Triplets t;
   auto id = [nx](int i, int j) { return j * nx + i; };
   for (int j = 0; j < ny; ++j)
@@ -78,8 +78,8 @@ ParamSet default_options(const BackendEntry& entry) {
   return opts;
 }
 
-SolverResult run(const BackendEntry& entry, const GeneralizedProblem& p, int modes,
-                 std::optional<double> shift = {}) {
+SolverResult run_backend(const BackendEntry& entry, const GeneralizedProblem& p, int modes,
+                         std::optional<double> shift = {}) {
   SolverRequest request;
   request.modes = modes;
   request.shift = shift;
@@ -155,15 +155,15 @@ TEST_CASE("fixed chain: both backends match 2 - 2cos(j pi/(n+1))", "[backends]")
   const auto p = unit_mass(chain(n, false));
   for (const auto& backend : all_backends()) {
     INFO("backend " << backend.name);
-    check_modes(p, run(backend, p, 20), fixed_chain_eigenvalues(n, 20));
+    check_modes(p, run_backend(backend, p, 20), fixed_chain_eigenvalues(n, 20));
   }
 }
 
 TEST_CASE("fixed 30x20 membrane: both backends match the closed form", "[backends]") {
-  const auto p = unit_mass(membrane(30, 20));
+  const auto p = unit_mass(membrane_pencil(30, 20));
   for (const auto& backend : all_backends()) {
     INFO("backend " << backend.name);
-    check_modes(p, run(backend, p, 20), membrane_eigenvalues(30, 20, 20));
+    check_modes(p, run_backend(backend, p, 20), membrane_eigenvalues(30, 20, 20));
   }
 }
 
@@ -172,9 +172,9 @@ TEST_CASE("random diagonal mass: sparse eigenvalues match the dense ones", "[bac
   std::mt19937_64 engine(42);
   Eigen::VectorXd m(nx * ny);
   for (auto& v : m) v = 0.2 + 2.0 * static_cast<double>(engine() >> 11) * 0x1.0p-53;
-  const auto p = pencil(membrane(nx, ny), diagonal(m));
-  const auto dense = run(dense_backend_entry(), p, 20);
-  const auto sparse = run(cholmod_lanczos_backend_entry(), p, 20);
+  const auto p = pencil(membrane_pencil(nx, ny), diagonal(m));
+  const auto dense = run_backend(dense_backend_entry(), p, 20);
+  const auto sparse = run_backend(cholmod_lanczos_backend_entry(), p, 20);
   check_modes(p, dense, dense.eigenvalues);
   check_modes(p, sparse, dense.eigenvalues);
   for (int k = 0; k < 20; ++k)
@@ -183,9 +183,9 @@ TEST_CASE("random diagonal mass: sparse eigenvalues match the dense ones", "[bac
 
 TEST_CASE("symmetric random mass: repeated eigenspaces agree by principal angles", "[backends]") {
   const int n = 16, modes = 24;
-  const auto p = pencil(membrane(n, n), diagonal(symmetric_masses(n, 7)));
-  const auto dense = run(dense_backend_entry(), p, n * n);
-  const auto sparse = run(cholmod_lanczos_backend_entry(), p, modes);
+  const auto p = pencil(membrane_pencil(n, n), diagonal(symmetric_masses(n, 7)));
+  const auto dense = run_backend(dense_backend_entry(), p, n * n);
+  const auto sparse = run_backend(cholmod_lanczos_backend_entry(), p, modes);
   check_modes(p, sparse, dense.eigenvalues.head(modes));
   int repeated = 0;
   for (const auto& [first, last] : clusters(dense.eigenvalues)) {
@@ -204,7 +204,7 @@ TEST_CASE("free chain: singular K gives a zero mode, the rest 2 - 2cos(j pi/n)",
   const auto p = unit_mass(chain(n, true));
   for (const auto& backend : all_backends()) {
     INFO("backend " << backend.name);
-    const auto r = run(backend, p, modes);
+    const auto r = run_backend(backend, p, modes);
     REQUIRE(r.status == SolveStatus::Converged);
     REQUIRE(r.converged == modes);
     CHECK(std::abs(r.eigenvalues[0]) < 1e-10);
@@ -216,8 +216,8 @@ TEST_CASE("free chain: singular K gives a zero mode, the rest 2 - 2cos(j pi/n)",
 }
 
 TEST_CASE("eigen backend: result bookkeeping is filled", "[backends]") {
-  const auto p = unit_mass(membrane(30, 20));
-  const auto r = run(cholmod_lanczos_backend_entry(), p, 20);
+  const auto p = unit_mass(membrane_pencil(30, 20));
+  const auto r = run_backend(cholmod_lanczos_backend_entry(), p, 20);
   REQUIRE(r.status == SolveStatus::Converged);
   CHECK(r.shift < 0);
   CHECK(r.shift == automatic_shift(p));
@@ -228,7 +228,7 @@ TEST_CASE("eigen backend: result bookkeeping is filled", "[backends]") {
 }
 
 TEST_CASE("every factorization and ordering option gives the same modes", "[backends]") {
-  const auto p = unit_mass(membrane(30, 20));
+  const auto p = unit_mass(membrane_pencil(30, 20));
   const auto entry = cholmod_lanczos_backend_entry();
   for (const char* method : {"cholmod", "simplicial"})
     for (const char* ordering : {"auto", "amd", "metis", "nesdis"})
@@ -250,17 +250,18 @@ TEST_CASE("a shift inside the spectrum returns the modes nearest it", "[backends
   const double sigma = 0.5 * (all[49] + all[50]) + 1e-4;  // K - σM indefinite: LDLᵀ fallback
   for (const auto& backend : all_backends()) {
     INFO("backend " << backend.name);
-    const auto r = run(backend, p, modes, sigma);
+    const auto r = run_backend(backend, p, modes, sigma);
     check_modes(p, r, all.segment(47, modes));
   }
 }
 
 TEST_CASE("same request twice gives bit-identical eigenvalues", "[backends]") {
-  const auto p = pencil(membrane(30, 20), diagonal(Eigen::VectorXd::LinSpaced(600, 1.0, 3.0)));
+  const auto p =
+      pencil(membrane_pencil(30, 20), diagonal(Eigen::VectorXd::LinSpaced(600, 1.0, 3.0)));
   for (const auto& backend : all_backends()) {
     INFO("backend " << backend.name);
-    const auto a = run(backend, p, 20);
-    const auto b = run(backend, p, 20);
+    const auto a = run_backend(backend, p, 20);
+    const auto b = run_backend(backend, p, 20);
     REQUIRE(a.eigenvalues.size() == 20);
     CHECK(a.eigenvalues == b.eigenvalues);
     CHECK(a.vectors == b.vectors);
@@ -269,7 +270,7 @@ TEST_CASE("same request twice gives bit-identical eigenvalues", "[backends]") {
 
 TEST_CASE("dense backend refuses a problem above max_unknowns", "[backends]") {
   const auto p = unit_mass(chain(6001, false));
-  const auto r = run(dense_backend_entry(), p, 5);
+  const auto r = run_backend(dense_backend_entry(), p, 5);
   CHECK(r.status == SolveStatus::Failed);
   CHECK(r.converged == 0);
   CHECK(r.message.find("eigen") != std::string::npos);
@@ -283,7 +284,7 @@ TEST_CASE("as many modes as unknowns, or more, do not crash", "[backends]") {
       const auto p = unit_mass(chain(n, false));
       for (const auto& backend : all_backends()) {
         INFO("backend " << backend.name << " n " << n << " modes " << modes);
-        const auto r = run(backend, p, modes);
+        const auto r = run_backend(backend, p, modes);
         check_modes(p, r, fixed_chain_eigenvalues(n, std::min(modes, n)));
         if (modes > n) CHECK(!r.message.empty());
       }
@@ -317,7 +318,8 @@ TEST_CASE("the eigen backend's methods agree on a pencil scaled far from 1", "[b
   // no eigenvalue, and the vectors keep xᵀMx = 1.
   const auto entry = cholmod_lanczos_backend_entry();
   for (const double scale : {1e-100, 1e35, 1e100}) {
-    const auto p = pencil(scale * membrane(10, 10), scale * diagonal(Eigen::VectorXd::Ones(100)));
+    const auto p =
+        pencil(scale * membrane_pencil(10, 10), scale * diagonal(Eigen::VectorXd::Ones(100)));
     const Eigen::VectorXd expected = membrane_eigenvalues(10, 10, 4);
     for (const char* method : {"lanczos", "block"}) {
       INFO("scale " << scale << ", method " << method);

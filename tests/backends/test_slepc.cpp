@@ -34,7 +34,7 @@ struct Run {
   ModalResult modal;
 };
 
-Run solve(const Scenario& sc) {
+Run slepc_solve(const Scenario& sc) {
   const Model model = build_model(sc, registry());
   AssembledSystem system = assemble(model);
   ModalResult modal = solve_system(model, system, sc, registry());
@@ -44,7 +44,7 @@ Run solve(const Scenario& sc) {
 Run solve_seed(const std::string& name, const std::string& backend) {
   LoadOptions opts;
   opts.backend = backend;
-  return solve(load_scenario(seed_path(name), registry(), with_study_sections(opts)));
+  return slepc_solve(load_scenario(seed_path(name), registry(), with_study_sections(opts)));
 }
 
 // The seed scenario with its `solver:` block replaced.
@@ -54,7 +54,7 @@ Run solve_with_solver(const std::string& name, const std::string& solver_block) 
   text << in.rdbuf();
   std::string yaml = text.str();
   yaml = yaml.substr(0, yaml.find("solver:")) + solver_block;
-  return solve(load_scenario_text(yaml, name + ".yaml", registry(), with_study_sections({})));
+  return slepc_solve(load_scenario_text(yaml, name + ".yaml", registry(), with_study_sections({})));
 }
 
 double relative(double got, double want) {

@@ -45,7 +45,8 @@ fs::path write_scenario(const std::string& name, const std::string& text) {
   return p;
 }
 
-std::string sheet(int n, const std::string& solver, const std::string& output = "{figures: none}") {
+std::string robust_sheet(int n, const std::string& solver,
+                         const std::string& output = "{figures: none}") {
   return "nodes:\n  sheet: {type: lattice, nx: " + std::to_string(n) +
          ", ny: " + std::to_string(n) +
          "}\ncomponents:\n  - type: membrane_patch\n    on: sheet\nsolver: " + solver +
@@ -66,7 +67,7 @@ std::vector<double> eigenvalues(const fs::path& csv) {
 TEST_CASE("a solve that does not converge says so and exits 3", "[robust]") {
   const fs::path sc = write_scenario(
       "chladni_noconv",
-      sheet(
+      robust_sheet(
           40,
           "{modes: 12, max_iterations: 1, tolerance: 1e-15, options: {method: lanczos, ncv: 14}}"));
   const fs::path out = fs::temp_directory_path() / "chladni_noconv_out";
@@ -84,7 +85,8 @@ TEST_CASE("a solve that does not converge says so and exits 3", "[robust]") {
 }
 
 TEST_CASE("a run killed while writing leaves no result that looks finished", "[robust]") {
-  const fs::path sc = write_scenario("chladni_kill", sheet(300, "{modes: 40}", "{figures: none}"));
+  const fs::path sc =
+      write_scenario("chladni_kill", robust_sheet(300, "{modes: 40}", "{figures: none}"));
   const fs::path parent = fs::temp_directory_path() / "chladni_kill";
   fs::remove_all(parent);
   fs::create_directories(parent);
@@ -103,7 +105,7 @@ TEST_CASE("a run killed while writing leaves no result that looks finished", "[r
   CHECK(WIFSIGNALED(status));
   CHECK_FALSE(fs::exists(out));  // only the staging directory, under its hidden name
   // The next run into the same place removes the dead run's staging directory.
-  const fs::path small = write_scenario("chladni_kill_small", sheet(10, "{modes: 3}"));
+  const fs::path small = write_scenario("chladni_kill_small", robust_sheet(10, "{modes: 3}"));
   CHECK(run_chladni("run " + small.string() + " --out " + dir + " -q").code == 0);
   CHECK(fs::exists(out / "summary.json"));
   CHECK_FALSE(fs::exists(staging));
@@ -111,7 +113,7 @@ TEST_CASE("a run killed while writing leaves no result that looks finished", "[r
 }
 
 TEST_CASE("the same input gives the same eigenvalues, run after run and thread count", "[robust]") {
-  const fs::path sc = write_scenario("chladni_determinism", sheet(120, "{modes: 12}"));
+  const fs::path sc = write_scenario("chladni_determinism", robust_sheet(120, "{modes: 12}"));
   const fs::path base = fs::temp_directory_path() / "chladni_determinism";
   fs::remove_all(base);
   auto run_with = [&](int threads, const std::string& tag) {
@@ -132,7 +134,7 @@ TEST_CASE("the same input gives the same eigenvalues, run after run and thread c
 }
 
 TEST_CASE("a problem too large for the memory is refused before assembly", "[robust]") {
-  const fs::path sc = write_scenario("chladni_too_large", sheet(1000, "{modes: 20}"));
+  const fs::path sc = write_scenario("chladni_too_large", robust_sheet(1000, "{modes: 20}"));
   const ChladniExit r = run_chladni("check " + sc.string(), "CHLADNI_MEMORY_AVAILABLE=500M");
   INFO(r.err);
   CHECK(r.code == 2);

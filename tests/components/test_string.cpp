@@ -20,8 +20,8 @@ void check_closed_form(const ModalResult& r, double (*exact)(int, int), int n) {
   }
 }
 
-double fixed_fixed(int j, int n) { return 2 - 2 * std::cos(j * std::numbers::pi / (n + 1)); }
-double fixed_free(int j, int n) {
+double string_fixed_fixed(int j, int n) { return 2 - 2 * std::cos(j * std::numbers::pi / (n + 1)); }
+double string_fixed_free(int j, int n) {
   return 2 - 2 * std::cos((2 * j - 1) * std::numbers::pi / (2 * n + 1));
 }
 
@@ -30,12 +30,12 @@ double fixed_free(int j, int n) {
 TEST_CASE("string fixed at both ends: lambda_j = 2 - 2cos(j pi/(n+1))", "[string]") {
   const Built b = build("string_fixed");
   REQUIRE(b.system.problem.unknowns() == 100);
-  check_closed_form(solve(b), fixed_fixed, 100);
+  check_closed_form(solve(b), string_fixed_fixed, 100);
 }
 
 TEST_CASE("string with a free end: lambda_j = 2 - 2cos((2j-1) pi/(2n+1))", "[string]") {
   const Built b = build("string_free_end");
-  check_closed_form(solve(b), fixed_free, 100);
+  check_closed_form(solve(b), string_fixed_free, 100);
 }
 
 TEST_CASE("string: -M^-1 K is the seed's matrix c*A of Appendix B", "[string]") {

@@ -30,7 +30,7 @@ Registry builtins() {
 }
 
 // Per process, so that test runs of several build trees at once do not share files.
-fs::path scratch_dir(const std::string& name) {
+fs::path module_scratch_dir(const std::string& name) {
   const fs::path dir =
       fs::temp_directory_path() / ("chladni_module_test_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
@@ -43,7 +43,7 @@ void write(const fs::path& p, const std::string& text) { std::ofstream(p) << tex
 // A modules folder: the "good" fixture as the module of fixture_dense, and the "throws" fixture
 // as the module of a backend `broken`.
 fs::path modules_dir(const std::string& name) {
-  const fs::path dir = scratch_dir(name);
+  const fs::path dir = module_scratch_dir(name);
   fs::copy_file(fixture("good"), dir / "libchladni_backend_fixture_dense.so");
   fs::copy_file(fixture("throws"), dir / "libchladni_backend_broken.so");
   write(dir / "README.txt", "not a module\n");
@@ -57,13 +57,13 @@ components:
     on: sheet
 )";
 
-struct Ran {
+struct ModuleRan {
   int code;
   std::string output;
 };
 
-Ran run_cli(const std::string& env, const std::string& args) {
-  const std::string log = (scratch_dir("cli_log") / "chladni.log").string();
+ModuleRan run_cli(const std::string& env, const std::string& args) {
+  const std::string log = (module_scratch_dir("cli_log") / "chladni.log").string();
   const std::string cmd = env + " " + CHLADNI_BINARY + " " + args + " > " + log + " 2>&1";
   const int status = std::system(cmd.c_str());
   std::stringstream text;
@@ -155,7 +155,7 @@ TEST_CASE("a module that fails is one clear error, and the others still open", "
 }
 
 TEST_CASE("solver.backend is read before the scenario is loaded", "[modules]") {
-  const fs::path dir = scratch_dir("scenario_backend");
+  const fs::path dir = module_scratch_dir("scenario_backend");
   write(dir / "a.yaml", std::string(kSheet) + "solver:\n  modes: 2\n  backend: slepc\n");
   write(dir / "b.yaml", kSheet);
   write(dir / "c.yaml", "solver: [not, a, map]\n");
@@ -175,41 +175,43 @@ TEST_CASE("chladni opens the module of the chosen backend, and lists every modul
           "[modules][cli]") {
   const fs::path dir = modules_dir("cli");
   const std::string env = "CHLADNI_MODULE_PATH=" + dir.string();
-  const fs::path work = scratch_dir("cli_work");
+  const fs::path work = module_scratch_dir("cli_work");
   write(work / "eigen.yaml", std::string(kSheet) + "solver: {modes: 4}\n");
   write(work / "dense.yaml", std::string(kSheet) + "solver: {modes: 4, backend: fixture_dense}\n");
   write(work / "broken.yaml", std::string(kSheet) + "solver: {modes: 4, backend: broken}\n");
 
   // The broken module is never opened on eigen, nor on another module's backend.
   const std::string out = " --figures none --out " + (work / "out").string();
-  const Ran eigen = run_cli(env, "run " + (work / "eigen.yaml").string() + out + "_eigen");
+  const ModuleRan eigen = run_cli(env, "run " + (work / "eigen.yaml").string() + out + "_eigen");
   CHECK(eigen.code == 0);
-  const Ran fixture_dense = run_cli(env, "run " + (work / "dense.yaml").string() + out + "_dense");
+  const ModuleRan fixture_dense =
+      run_cli(env, "run " + (work / "dense.yaml").string() + out + "_dense");
   CHECK(fixture_dense.code == 0);
   CHECK_THAT(fixture_dense.output, Catch::Contains("results:"));
-  const Ran by_option =
+  const ModuleRan by_option =
       run_cli(env, "check " + (work / "eigen.yaml").string() + " --backend fixture_dense");
   CHECK(by_option.code == 0);
   CHECK_THAT(by_option.output, Catch::Contains("with backend 'fixture_dense'"));
 
   // A module that fails is an input error where the backend was chosen.
-  const Ran broken = run_cli(env, "check " + (work / "broken.yaml").string());
+  const ModuleRan broken = run_cli(env, "check " + (work / "broken.yaml").string());
   CHECK(broken.code == 2);
   CHECK_THAT(broken.output, Catch::StartsWith((work / "broken.yaml").string() +
                                               ":6:29: error: solver.backend: plugin '" +
                                               (dir / "libchladni_backend_broken.so").string() +
                                               "' failed while registering"));
-  const Ran broken_option =
+  const ModuleRan broken_option =
       run_cli(env, "check " + (work / "eigen.yaml").string() + " --backend broken");
   CHECK(broken_option.code == 2);
   CHECK_THAT(broken_option.output, Catch::StartsWith("<command line>: error: --backend: plugin '"));
-  const Ran typo = run_cli(env, "check " + (work / "eigen.yaml").string() + " --backend brokn");
+  const ModuleRan typo =
+      run_cli(env, "check " + (work / "eigen.yaml").string() + " --backend brokn");
   CHECK(typo.code == 2);
   CHECK_THAT(typo.output,
              Catch::Contains("did you mean 'broken'? (valid: cholmod_lanczos, eigen, dense, "));
 
   // list opens every module, shows where each backend comes from, and names the one that fails.
-  const Ran list = run_cli(env, "list");
+  const ModuleRan list = run_cli(env, "list");
   CHECK(list.code == 0);
   const std::string module = (dir / "libchladni_backend_fixture_dense.so").string();
   CHECK_THAT(list.output, Catch::Contains("fixture_dense [module " + module + "]"));
@@ -217,11 +219,11 @@ TEST_CASE("chladni opens the module of the chosen backend, and lists every modul
   CHECK_THAT(list.output,
              Catch::Contains("libchladni_backend_broken.so' failed while registering"));
   CHECK_THAT(list.output, Catch::Contains("its backend is not listed"));
-  const Ran json = run_cli(env + " CHLADNI_MODULE_PATH=" + module, "list --json");
+  const ModuleRan json = run_cli(env + " CHLADNI_MODULE_PATH=" + module, "list --json");
   CHECK(json.code == 0);
   CHECK_THAT(json.output, Catch::Contains("\"origin\": \"" + module + "\""));
 
-  const Ran none = run_cli("CHLADNI_MODULE_PATH=/nonexistent", "list");
+  const ModuleRan none = run_cli("CHLADNI_MODULE_PATH=/nonexistent", "list");
   CHECK(none.code == 2);
   CHECK(none.output == "chladni: plugin '/nonexistent' not found (from CHLADNI_MODULE_PATH)\n");
 }

@@ -18,18 +18,18 @@ using namespace chladni;
 
 namespace {
 
-std::string fixture(const std::string& name) {
+std::string plugin_fixture(const std::string& name) {
   return std::string(CHLADNI_FIXTURE_PLUGIN_DIR) + "/libchladni_fixture_" + name + ".so";
 }
 
-Registry builtins() {
+Registry plugin_builtins() {
   Registry r;
   register_builtin(r);
   return r;
 }
 
 std::string load_error(const std::string& file) {
-  Registry r = builtins();
+  Registry r = plugin_builtins();
   const auto components = r.components().size(), backends = r.backends().size();
   PluginLoader loader;
   try {
@@ -54,7 +54,7 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+void write_plugin_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 const char* kSpringScenario = R"(nodes:
   sheet: {type: lattice, nx: 3, ny: 3}
@@ -66,12 +66,12 @@ components:
 solver: {backend: fixture_dense, modes: 6}
 )";
 
-struct CliRun {
+struct PluginCliRun {
   int code;
   std::string output;
 };
 
-CliRun run_cli(const std::string& env, const std::string& args) {
+PluginCliRun run_plugin_cli(const std::string& env, const std::string& args) {
   const std::string log = (fresh_dir("cli_log") / "chladni.log").string();
   const std::string cmd = env + " " + CHLADNI_BINARY + " " + args + " > " + log + " 2>&1";
   const int status = std::system(cmd.c_str());
@@ -84,13 +84,13 @@ CliRun run_cli(const std::string& env, const std::string& args) {
 
 TEST_CASE("a plugin's component and backend are registered with the plugin's file as origin",
           "[plugins]") {
-  Registry r = builtins();
+  Registry r = plugin_builtins();
   PluginLoader loader;
-  loader.load(fixture("good"), r);
+  loader.load(plugin_fixture("good"), r);
   REQUIRE(r.find_component("fixture_ground_springs"));
-  CHECK(r.find_component("fixture_ground_springs")->origin == fixture("good"));
+  CHECK(r.find_component("fixture_ground_springs")->origin == plugin_fixture("good"));
   REQUIRE(r.find_backend("fixture_dense"));
-  CHECK(r.find_backend("fixture_dense")->origin == fixture("good"));
+  CHECK(r.find_backend("fixture_dense")->origin == plugin_fixture("good"));
   CHECK(r.find_component("membrane_patch")->origin == "built-in");
   REQUIRE(loader.loaded().size() == 1);
   CHECK(loader.loaded()[0].name == "fixture_good");
@@ -99,7 +99,7 @@ TEST_CASE("a plugin's component and backend are registered with the plugin's fil
   CHECK(loader.loaded()[0].backends == 1);
 
   SECTION("loading the same file again is a no-op") {
-    loader.load(fixture("good"), r);
+    loader.load(plugin_fixture("good"), r);
     CHECK(loader.loaded().size() == 1);
   }
   SECTION("a tiny scenario runs with the plugin's component and backend: every λ = k/m") {
@@ -120,7 +120,7 @@ TEST_CASE("every way a plugin can fail to load is a clear error naming the file"
   }
   SECTION("a file that is not a shared library") {
     const std::string f = (dir / "libtext.so").string();
-    write(f, "this is not a shared library\n");
+    write_plugin_text(f, "this is not a shared library\n");
     CHECK(load_error(f) == "plugin '" + f + "' is not a shared library");
   }
   SECTION("a directory") {
@@ -129,37 +129,37 @@ TEST_CASE("every way a plugin can fail to load is a clear error naming the file"
   }
   SECTION("an ELF file that the dynamic loader refuses") {
     const std::string f = (dir / "libtruncated.so").string();
-    write(f, std::string("\x7f"
-                         "ELF",
-                         4));
+    write_plugin_text(f, std::string("\x7f"
+                                     "ELF",
+                                     4));
     CHECK_THAT(load_error(f), Catch::StartsWith("plugin '" + f + "' cannot be loaded: "));
   }
   SECTION("a missing entry point") {
-    CHECK(load_error(fixture("no_entry")) ==
-          "plugin '" + fixture("no_entry") +
+    CHECK(load_error(plugin_fixture("no_entry")) ==
+          "plugin '" + plugin_fixture("no_entry") +
               "' has no entry point 'chladni_plugin_entry' (define it with CHLADNI_PLUGIN_ENTRY "
               "from chladni/plugin_api.hpp)");
   }
   SECTION("a plugin built for another API version is refused before anything else is called") {
-    CHECK(load_error(fixture("wrong_api")) ==
-          "plugin '" + fixture("wrong_api") +
+    CHECK(load_error(plugin_fixture("wrong_api")) ==
+          "plugin '" + plugin_fixture("wrong_api") +
               "' was built for chladni plugin API 0; this chladni supports API " +
               std::to_string(CHLADNI_PLUGIN_API_VERSION));
   }
   SECTION("a plugin that registers nothing") {
-    CHECK(load_error(fixture("registers_nothing")) ==
-          "plugin '" + fixture("registers_nothing") +
+    CHECK(load_error(plugin_fixture("registers_nothing")) ==
+          "plugin '" + plugin_fixture("registers_nothing") +
               "' registered no component, backend or output writer");
   }
   SECTION("a duplicate component name names both origins; the plugin's other entry is not added") {
-    CHECK(load_error(fixture("duplicate")) ==
-          "plugin '" + fixture("duplicate") +
+    CHECK(load_error(plugin_fixture("duplicate")) ==
+          "plugin '" + plugin_fixture("duplicate") +
               "' cannot be registered: duplicate component name 'membrane_patch' (from " +
-              fixture("duplicate") + "; already registered by built-in)");
+              plugin_fixture("duplicate") + "; already registered by built-in)");
   }
   SECTION("a plugin that throws during registration") {
-    CHECK(load_error(fixture("throws")) ==
-          "plugin '" + fixture("throws") +
+    CHECK(load_error(plugin_fixture("throws")) ==
+          "plugin '" + plugin_fixture("throws") +
               "' failed while registering: the fixture's configuration file is missing");
   }
 }
@@ -167,26 +167,26 @@ TEST_CASE("every way a plugin can fail to load is a clear error naming the file"
 TEST_CASE("two plugins with the same component name: the second names both files", "[plugins]") {
   const fs::path dir = fresh_dir("copy");
   const std::string copy = (dir / "libcopy.so").string();
-  fs::copy_file(fixture("good"), copy);
-  Registry r = builtins();
+  fs::copy_file(plugin_fixture("good"), copy);
+  Registry r = plugin_builtins();
   PluginLoader loader;
-  loader.load(fixture("good"), r);
+  loader.load(plugin_fixture("good"), r);
   CHECK_THROWS_WITH(loader.load(copy, r), "plugin '" + copy +
                                               "' cannot be registered: duplicate component name "
                                               "'fixture_ground_springs' (from " +
-                                              copy + "; already registered by " + fixture("good") +
-                                              ")");
+                                              copy + "; already registered by " +
+                                              plugin_fixture("good") + ")");
 }
 
 TEST_CASE("CHLADNI_PLUGIN_PATH lists directories and files", "[plugins]") {
   const fs::path dir = fresh_dir("search_path");
-  fs::copy_file(fixture("good"), dir / "libgood.so");
-  write(dir / "README.txt", "not a plugin, and not *.so: ignored\n");
-  CHECK(expand_plugin_path(dir.string() + "::" + fixture("throws")) ==
-        std::vector<std::string>{(dir / "libgood.so").string(), fixture("throws")});
+  fs::copy_file(plugin_fixture("good"), dir / "libgood.so");
+  write_plugin_text(dir / "README.txt", "not a plugin, and not *.so: ignored\n");
+  CHECK(expand_plugin_path(dir.string() + "::" + plugin_fixture("throws")) ==
+        std::vector<std::string>{(dir / "libgood.so").string(), plugin_fixture("throws")});
   CHECK_THROWS_WITH(expand_plugin_path("/nonexistent/plugins"),
                     "plugin '/nonexistent/plugins' not found");
-  Registry r = builtins();
+  Registry r = plugin_builtins();
   PluginLoader loader;
   loader.load_search_path(dir.string(), r);
   CHECK(r.find_component("fixture_ground_springs"));
@@ -195,10 +195,10 @@ TEST_CASE("CHLADNI_PLUGIN_PATH lists directories and files", "[plugins]") {
 TEST_CASE("scenario plugins are loaded before the components are checked", "[plugins]") {
   const fs::path dir = fresh_dir("scenario");
   fs::create_directories(dir / "lib");
-  fs::copy_file(fixture("good"), dir / "lib" / "libgood.so");
+  fs::copy_file(plugin_fixture("good"), dir / "lib" / "libgood.so");
   const fs::path file = dir / "springs.yaml";
-  write(file, std::string("plugins: [lib/libgood.so]\n") + kSpringScenario);
-  Registry r = builtins();
+  write_plugin_text(file, std::string("plugins: [lib/libgood.so]\n") + kSpringScenario);
+  Registry r = plugin_builtins();
   PluginLoader loader;
   const auto refs = scenario_plugins(file.string());
   REQUIRE(refs.size() == 1);
@@ -213,8 +213,9 @@ TEST_CASE("scenario plugins are loaded before the components are checked", "[plu
 TEST_CASE("a scenario plugin's error names the entry's file:line:column", "[plugins]") {
   const fs::path dir = fresh_dir("scenario_errors");
   const fs::path file = dir / "bad.yaml";
-  write(file, "plugins:\n  - libmissing.so\n  - " + fixture("wrong_api") + "\n" + kSpringScenario);
-  Registry r = builtins();
+  write_plugin_text(file, "plugins:\n  - libmissing.so\n  - " + plugin_fixture("wrong_api") + "\n" +
+                              kSpringScenario);
+  Registry r = plugin_builtins();
   PluginLoader loader;
   try {
     loader.load_references(scenario_plugins(file.string()), r);
@@ -223,14 +224,15 @@ TEST_CASE("a scenario plugin's error names the entry's file:line:column", "[plug
     const std::string f = file.string();
     CHECK(e.diagnostics().format() ==
           f + ":2:5: error: plugins[0]: plugin '" + (dir / "libmissing.so").string() +
-              "' not found\n" + f + ":3:5: error: plugins[1]: plugin '" + fixture("wrong_api") +
+              "' not found\n" + f + ":3:5: error: plugins[1]: plugin '" +
+              plugin_fixture("wrong_api") +
               "' was built for chladni plugin API 0; this chladni supports API " +
               std::to_string(CHLADNI_PLUGIN_API_VERSION) + "\n");
   }
 }
 
 TEST_CASE("the plugins key must be a list of file names", "[plugins]") {
-  Registry r = builtins();
+  Registry r = plugin_builtins();
   try {
     load_scenario_text("plugins: lib.so\ncomponents: []\n", "p.yaml", r, with_study_sections());
     FAIL("no error");
@@ -244,24 +246,26 @@ TEST_CASE("the plugins key must be a list of file names", "[plugins]") {
 TEST_CASE("chladni list and run with plugins from the environment and the scenario",
           "[plugins][cli]") {
   const fs::path dir = fresh_dir("cli");
-  fs::copy_file(fixture("good"), dir / "libgood.so");
+  fs::copy_file(plugin_fixture("good"), dir / "libgood.so");
   const std::string env = "CHLADNI_PLUGIN_PATH=" + dir.string();
-  const CliRun list = run_cli(env, "list");
+  const PluginCliRun list = run_plugin_cli(env, "list");
   CHECK(list.code == 0);
   CHECK_THAT(list.output,
              Catch::Contains("fixture_ground_springs [" + (dir / "libgood.so").string() + "]"));
   CHECK_THAT(list.output, Catch::Contains("fixture_dense [" + (dir / "libgood.so").string() + "]"));
   CHECK_THAT(list.output, Catch::Contains("fixture_good 1.2.3"));
 
-  const CliRun bad = run_cli("CHLADNI_PLUGIN_PATH=" + fixture("throws"), "list");
+  const PluginCliRun bad =
+      run_plugin_cli("CHLADNI_PLUGIN_PATH=" + plugin_fixture("throws"), "list");
   CHECK(bad.code == 2);
-  CHECK(bad.output == "chladni: plugin '" + fixture("throws") +
+  CHECK(bad.output == "chladni: plugin '" + plugin_fixture("throws") +
                           "' failed while registering: the fixture's configuration file is "
                           "missing (from CHLADNI_PLUGIN_PATH)\n");
 
-  write(dir / "springs.yaml", std::string("plugins: [libgood.so]\n") + kSpringScenario);
-  const CliRun ran = run_cli("", "run " + (dir / "springs.yaml").string() +
-                                     " --figures none --out " + (dir / "out").string());
+  write_plugin_text(dir / "springs.yaml", std::string("plugins: [libgood.so]\n") + kSpringScenario);
+  const PluginCliRun ran =
+      run_plugin_cli("", "run " + (dir / "springs.yaml").string() + " --figures none --out " +
+                             (dir / "out").string());
   CHECK(ran.code == 0);
   CHECK_THAT(ran.output, Catch::Contains("2.25"));
   CHECK(fs::exists(dir / "out" / "eigenvalues.csv"));
@@ -269,11 +273,11 @@ TEST_CASE("chladni list and run with plugins from the environment and the scenar
 
 TEST_CASE("a plugin's output writer runs in the result directory; summary.json names origins",
           "[plugins]") {
-  Registry r = builtins();
+  Registry r = plugin_builtins();
   PluginLoader loader;
-  loader.load(fixture("good"), r);
+  loader.load(plugin_fixture("good"), r);
   REQUIRE(r.find_writer("fixture_eigenvalue_list"));
-  CHECK(r.find_writer("fixture_eigenvalue_list")->origin == fixture("good"));
+  CHECK(r.find_writer("fixture_eigenvalue_list")->origin == plugin_fixture("good"));
   CHECK(loader.loaded()[0].writers == 1);
   const fs::path dir = fresh_dir("writer");
   const Scenario sc =
@@ -295,8 +299,8 @@ TEST_CASE("a plugin's output writer runs in the result directory; summary.json n
   CHECK(lines == 2);
   std::stringstream summary;
   summary << std::ifstream(dir / "out" / "summary.json").rdbuf();
-  CHECK_THAT(summary.str(),
-             Catch::Contains("\"component fixture_ground_springs\": \"" + fixture("good") + "\""));
+  CHECK_THAT(summary.str(), Catch::Contains("\"component fixture_ground_springs\": \"" +
+                                            plugin_fixture("good") + "\""));
   CHECK_THAT(summary.str(), Catch::Contains("\"files\": [\n        \"two.txt\""));
 
   SECTION("an unknown writer is an input error with a did-you-mean") {

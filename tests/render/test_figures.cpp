@@ -21,7 +21,7 @@ namespace fig = chladni::figures;
 
 namespace {
 
-fs::path scratch_dir(const std::string& name) {
+fs::path figure_scratch_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / "chladni_test_figures" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -29,7 +29,7 @@ fs::path scratch_dir(const std::string& name) {
 }
 
 // Fixed-edge membrane mode (p, q) on the interior nodes of an (nx+1) x (ny+1) grid of cells.
-fig::LatticeField membrane(long long nx, long long ny, int p, int q) {
+fig::LatticeField figure_membrane(long long nx, long long ny, int p, int q) {
   fig::LatticeField f;
   f.nx = nx;
   f.ny = ny;
@@ -150,9 +150,9 @@ int count_colour(const Image& img, std::uint32_t colour) {
 }  // namespace
 
 TEST_CASE("seed gray: nodal lines of the square (2,2) mode are white at the middle", "[figures]") {
-  const auto dir = scratch_dir("gray22");
+  const auto dir = figure_scratch_dir("gray22");
   const fig::FigureOptions opt{640, 640};
-  const auto field = membrane(101, 101, 2, 2);
+  const auto field = figure_membrane(101, 101, 2, 2);
   fig::render_seed_gray(field, opt, (dir / "gray.png").string());
   const Image img = load_png(dir / "gray.png");
   REQUIRE(img.width == 640);
@@ -176,9 +176,9 @@ TEST_CASE("seed gray: nodal lines of the square (2,2) mode are white at the midd
 }
 
 TEST_CASE("sand: the bright lines of the (2,2) mode lie on the middle lines only", "[figures]") {
-  const auto dir = scratch_dir("sand22");
+  const auto dir = figure_scratch_dir("sand22");
   const fig::FigureOptions opt{640, 640};
-  fig::render_sand(membrane(101, 101, 2, 2), opt, (dir / "sand.png").string());
+  fig::render_sand(figure_membrane(101, 101, 2, 2), opt, (dir / "sand.png").string());
   const Image img = load_png(dir / "sand.png");
   const fig::PlotArea a = fig::field_plot_area(fig::FieldStyle::sand, opt, 101, 101);
   const Inner r = inner(a);
@@ -206,9 +206,9 @@ TEST_CASE("sand: the bright lines of the (2,2) mode lie on the middle lines only
 }
 
 TEST_CASE("rectangular (2,1) mode: one vertical nodal line, none horizontal", "[figures]") {
-  const auto dir = scratch_dir("rect21");
+  const auto dir = figure_scratch_dir("rect21");
   const fig::FigureOptions opt{640, 480};
-  const auto field = membrane(60, 30, 2, 1);
+  const auto field = figure_membrane(60, 30, 2, 1);
 
   SECTION("seed gray") {
     fig::render_seed_gray(field, opt, (dir / "gray.png").string());
@@ -241,10 +241,10 @@ TEST_CASE("rectangular (2,1) mode: one vertical nodal line, none horizontal", "[
 }
 
 TEST_CASE("gallery: every src and href resolves relative to the HTML file", "[figures]") {
-  const auto dir = scratch_dir("gallery");
+  const auto dir = figure_scratch_dir("gallery");
   fs::create_directories(dir / "img");
   const fig::FigureOptions small{64, 64};
-  const auto field = membrane(20, 20, 1, 2);
+  const auto field = figure_membrane(20, 20, 1, 2);
   fig::render_seed_gray(field, small, (dir / "img" / "mode1_gray.png").string());
   fig::render_sand(field, small, (dir / "img" / "mode1 sand&co.png").string());
   fig::render_surface(field, small, (dir / "mode2_surface.png").string());
@@ -279,9 +279,9 @@ TEST_CASE("gallery: every src and href resolves relative to the HTML file", "[fi
 }
 
 TEST_CASE("animation: looping GIF89a with the requested frames", "[figures]") {
-  const auto dir = scratch_dir("gif");
+  const auto dir = figure_scratch_dir("gif");
   const fs::path path = dir / "mode.gif";
-  fig::LatticeField field = membrane(30, 20, 2, 1);
+  fig::LatticeField field = figure_membrane(30, 20, 2, 1);
   field.marked = {{8, 10}};
   const fig::AnimationOptions opt{10, 7, 96, 64};
   fig::write_animation_gif(field, opt, path.string());
@@ -317,8 +317,8 @@ TEST_CASE("animation: looping GIF89a with the requested frames", "[figures]") {
 }
 
 TEST_CASE("rendering is deterministic", "[figures]") {
-  const auto dir = scratch_dir("determinism");
-  fig::LatticeField field = membrane(41, 31, 3, 2);
+  const auto dir = figure_scratch_dir("determinism");
+  fig::LatticeField field = figure_membrane(41, 31, 3, 2);
   field.title = "mode 3 · f = 0.0213 Hz · cluster 2 (×2)";
   field.marked = {{5, 5}, {20, 16}};
   fig::LineFigure line{"beam", "x", "w", {{"mode 1", {0, 1, 2, 3}, {0, 1, 0.5, 0}}}, {1.5}};
@@ -347,7 +347,7 @@ TEST_CASE("rendering is deterministic", "[figures]") {
 
 TEST_CASE("unwritable paths throw with the path in the message", "[figures]") {
   const std::string base = "/nonexistent_chladni_dir/sub/";
-  const auto field = membrane(10, 10, 1, 1);
+  const auto field = figure_membrane(10, 10, 1, 1);
   const fig::FigureOptions opt{64, 64};
   using Catch::Matchers::Contains;
   CHECK_THROWS_WITH(fig::render_seed_gray(field, opt, base + "g.png"), Contains(base + "g.png"));
@@ -367,7 +367,7 @@ TEST_CASE("malformed input is rejected", "[figures]") {
   bad.ny = 3;
   bad.values = {1, 2, 3};
   CHECK_THROWS_AS(fig::render_seed_gray(bad, {}, "/tmp/never.png"), std::invalid_argument);
-  CHECK_THROWS_AS(fig::render_seed_gray(membrane(4, 4, 1, 1), {0, 10}, "/tmp/never.png"),
+  CHECK_THROWS_AS(fig::render_seed_gray(figure_membrane(4, 4, 1, 1), {0, 10}, "/tmp/never.png"),
                   std::invalid_argument);
   CHECK_THROWS_AS(fig::render_ring({}, {}, "/tmp/never.png"), std::invalid_argument);
 }
@@ -387,11 +387,11 @@ TEST_CASE("colour maps hit their anchors", "[figures]") {
 }
 
 TEST_CASE("degenerate fields still render", "[figures]") {
-  const auto dir = scratch_dir("degenerate");
+  const auto dir = figure_scratch_dir("degenerate");
   const fig::FigureOptions opt{200, 160};
   fig::LatticeField one{1, 1, {0.0}, {{1, 1}}, "single node"};
   fig::LatticeField strip{5, 1, {1, -1, 1, -1, 1}, {{9, 9}}, "strip"};  // marker out of range
-  fig::LatticeField nan_field = membrane(8, 8, 1, 1);
+  fig::LatticeField nan_field = figure_membrane(8, 8, 1, 1);
   nan_field.values[10] = std::nan("");
   for (const auto* f : {&one, &strip, &nan_field}) {
     INFO(f->title);
@@ -405,7 +405,7 @@ TEST_CASE("degenerate fields still render", "[figures]") {
 }
 
 TEST_CASE("line plot: log x axis leaves out x <= 0 and markers show single points", "[figures]") {
-  const auto dir = scratch_dir("logx");
+  const auto dir = figure_scratch_dir("logx");
   const fig::FigureOptions opt{320, 280};
   fig::LineFigure with_gaps{"sweep", "h", "f", {{"mode 1", {-1, 0, 0.1, 1, 10}, {5, 6, 1, 2, 3}}}};
   with_gaps.log_x = true;
@@ -436,7 +436,7 @@ TEST_CASE("line plot: log x axis leaves out x <= 0 and markers show single point
 }
 
 TEST_CASE("heat map: identity MAC matrix is yellow on the diagonal, purple off it", "[figures]") {
-  const auto dir = scratch_dir("heat_identity");
+  const auto dir = figure_scratch_dir("heat_identity");
   const fig::FigureOptions opt{400, 360};
   fig::HeatMap map = identity_map(4);
   map.marked = {{1, 1}, {9, 9}};  // the second is out of range and skipped
@@ -470,7 +470,7 @@ TEST_CASE("heat map: identity MAC matrix is yellow on the diagonal, purple off i
 }
 
 TEST_CASE("heat map: deterministic, rejects malformed input, names unwritable paths", "[figures]") {
-  const auto dir = scratch_dir("heat_misc");
+  const auto dir = figure_scratch_dir("heat_misc");
   fig::HeatMap map = identity_map(30);  // more than 25 modes: thinned tick labels
   map.values[31] = 0.5;
   map.values[2] = std::nan("");

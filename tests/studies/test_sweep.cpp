@@ -48,7 +48,7 @@ SweepAxis axis(const std::string& name, std::vector<double> values) {
   return SweepAxis{name, std::move(values), false, {}, "sweep.over." + name};
 }
 
-std::string errors_of(const std::function<void()>& f) {
+std::string sweep_errors_of(const std::function<void()>& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -101,7 +101,7 @@ TEST_CASE("ranges: FROM:TO:STEP includes TO, lin and log ranges by count", "[swe
 }
 
 TEST_CASE("bad --over values are refused with the option named", "[sweep][errors]") {
-  auto msg = [](const std::string& s) { return errors_of([&] { parse_over_option(s); }); };
+  auto msg = [](const std::string& s) { return sweep_errors_of([&] { parse_over_option(s); }); };
   CHECK_THAT(msg("Fs"), Contains("--over Fs: expected NAME=VALUES"));
   CHECK_THAT(msg("Fs="), Contains("no values"));
   CHECK_THAT(msg("Fs=1:5:0"), Contains("step must be a non-zero"));
@@ -153,7 +153,7 @@ TEST_CASE("bad sweep specifications are refused before anything runs", "[sweep][
   const fs::path dir = scratch("bad");
   const std::string base = source_path("scenarios/seed/fabric_reinforced.yaml");
   auto plan = [&](std::vector<std::string> over) {
-    return errors_of([&] {
+    return sweep_errors_of([&] {
       std::vector<SweepAxis> axes;
       for (const auto& o : over) axes.push_back(parse_over_option(o));
       plan_sweep(base, builtin_registry(), {}, axes);
@@ -168,7 +168,7 @@ TEST_CASE("bad sweep specifications are refused before anything runs", "[sweep][
              Contains("components[0].Fs: at sweep point 2 (Fs=-1): must be > 0"));
   CHECK_THAT(plan({"Fs=1,2", "Fs=3"}), Contains("'Fs' is swept twice"));
   CHECK_THAT(plan({}), Contains("nothing to sweep"));
-  CHECK_THAT(errors_of([&] {
+  CHECK_THAT(sweep_errors_of([&] {
                LoadOptions set;
                set.set = {{"Fs", "3"}};
                plan_sweep(base, builtin_registry(), set, {parse_over_option("Fs=1,2")});
@@ -181,7 +181,7 @@ TEST_CASE("bad sweep specifications are refused before anything runs", "[sweep][
     Tx: {from: 1, to: 2, step: 0}
   combien: grid
 )");
-  const std::string all = errors_of([&] { plan_sweep(file, builtin_registry(), {}); });
+  const std::string all = sweep_errors_of([&] { plan_sweep(file, builtin_registry(), {}); });
   CHECK_THAT(all, Contains("s.yaml:10:8: error: sweep.over.T: the list of values is empty"));
   CHECK_THAT(all, Contains("sweep.over.Tx: the step must be a non-zero number"));
   CHECK_THAT(

@@ -16,19 +16,19 @@ struct NodeSelectionTerm {
     PerEdge   ///< v nodes on each lattice edge: {set: sheet, per_edge: 3, placement: seed}
   };
   Kind kind = Kind::Set;
-  std::string set;
-  std::vector<long long> indices;
+  std::string set = {};
+  std::vector<long long> indices = {};
   long long per_edge = 0;
   std::string placement = "seed";  ///< "seed" or "symmetric"
-  SourceMark mark;
-  std::string key_path;
+  SourceMark mark = {};
+  std::string key_path = {};
 };
 
 /// A node selection: what a component parameter or the `fixed:` list names.
 struct NodeSelection {
-  std::vector<NodeSelectionTerm> terms;
-  SourceMark mark;
-  std::string key_path;
+  std::vector<NodeSelectionTerm> terms = {};
+  SourceMark mark = {};
+  std::string key_path = {};
 };
 
 }  // namespace chladni

@@ -46,7 +46,7 @@ struct BackendEntry {
   /// was renamed. A scenario keeps the name it wrote (summary.json records it). The first alias
   /// is also the name a scenario without `solver.backend` records when this is the default, so
   /// that such runs record what they did before the rename (default_backend_name).
-  std::vector<std::string> aliases;
+  std::vector<std::string> aliases = {};
 };
 
 /// A backend of a run-time module (plugin_loader.hpp) that is known by name, from the module's
