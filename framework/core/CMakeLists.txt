@@ -14,6 +14,7 @@ add_library(chladni_core SHARED
   src/dense_solve.cpp
   src/model.cpp
   src/assembler.cpp
+  src/compressed_fill.cpp
   src/finite_check.cpp
   src/blas_threads.cpp
   src/resource_guard.cpp

@@ -6,77 +6,124 @@
 #include <cmath>
 
 #include "chladni/finite_check.hpp"
+#include "compressed_fill.hpp"
 
 namespace chladni {
 namespace {
 
-struct Entry {
-  NodeId row, col;
-  double value;
-};
+using RowRange = std::optional<std::pair<long long, long long>>;
 
-// Collects component entries with global node ids; the matrix is built once at the end. In a
-// distributed solve it drops entries of rows another process owns as they arrive, so no process
-// holds the whole pencil's entries.
-class TripletSink final : public AssemblySink {
+// Where the components' entries go, in two passes over the components: first each entry is
+// checked and its column counted (and nodes are tagged), then each is written into its slot of
+// the compressed matrices (compressed_fill.hpp). In a distributed solve, entries of rows another
+// process owns are dropped as they arrive, so no process holds the whole pencil.
+class PencilSink final : public AssemblySink {
  public:
-  TripletSink(const std::vector<long long>& node_dof,
-              std::optional<std::pair<long long, long long>> rows)
-      : node_dof_(node_dof), rows_(rows) {}
-  void add_stiffness(NodeId r, NodeId c, double v) override {
-    if (keep(r)) k_.push_back({r, c, v});
-  }
-  void add_mass(NodeId r, NodeId c, double v) override {
-    if (keep(r)) m_.push_back({r, c, v});
-  }
+  enum class Pass { Count, Fill };
+  PencilSink(const std::vector<long long>& node_dof, RowRange rows, Eigen::Index n,
+             const ProgressPhase& progress)
+      : k_(n), m_(n), node_dof_(node_dof), rows_(rows), progress_(progress) {}
+
+  void add_stiffness(NodeId r, NodeId c, double v) override { add(k_, 'K', r, c, v); }
+  void add_mass(NodeId r, NodeId c, double v) override { add(m_, 'M', r, c, v); }
   void mark_node(NodeId node, std::string_view tag) override {
-    marks_[std::string(tag)].push_back(node);
+    if (pass_ == Pass::Count) marks_[std::string(tag)].push_back(node);
   }
-  /// Entries that follow belong to the next component (scenario order).
-  void begin_component() {
-    k_begin_.push_back(k_.size());
-    m_begin_.push_back(m_.size());
+  /// Entries that follow belong to component `index` (scenario order).
+  void begin_component(std::size_t index) { component_ = index; }
+  void start_filling() {
+    pass_ = Pass::Fill;
+    k_.start_filling();
+    m_.start_filling();
+    total_ = k_.entries() + m_.entries();
   }
-  /// The component (index) whose entries hold position `at` of k_ ('K') or m_ ('M').
-  std::size_t component_of(char matrix, std::size_t at) const {
-    const auto& begin = matrix == 'K' ? k_begin_ : m_begin_;
-    const auto after = std::upper_bound(begin.begin(), begin.end(), at);
-    return static_cast<std::size_t>(after - begin.begin()) - 1;
-  }
-  std::vector<Entry> k_, m_;
+
+  /// The first entry that was not finite: its matrix, component and row node.
+  struct NonFinite {
+    char matrix;
+    std::size_t component;
+    NodeId row;
+    double value;
+  };
+  std::optional<NonFinite> non_finite;
   std::map<std::string, std::vector<NodeId>> marks_;
+  CompressedFill k_, m_;
 
  private:
-  // Invalid node ids are kept so that to_matrix reports them.
-  bool keep(NodeId row) const {
-    if (!rows_ || row < 0 || row >= static_cast<NodeId>(node_dof_.size())) return true;
-    const long long dof = node_dof_[row];
-    return dof >= rows_->first && dof < rows_->second;
+  void add(CompressedFill& to, char matrix, NodeId r, NodeId c, double v) {
+    if (pass_ == Pass::Count) check(matrix, r, c, v);
+    const long long row = node_dof_[static_cast<std::size_t>(r)];
+    const long long col = node_dof_[static_cast<std::size_t>(c)];
+    // A fixed node has zero displacement: its rows and columns drop out.
+    if (row < 0 || col < 0 || !owned(row)) return;
+    if (pass_ == Pass::Count) {
+      to.count(static_cast<int>(col));
+      return;
+    }
+    to.fill(static_cast<int>(row), static_cast<int>(col), v);
+    constexpr long long kReportEvery = 1 << 18;
+    if (++filled_ % kReportEvery == 0 && progress_) report();
   }
+  void report() const {
+    progress_.status(fmt::format("{:.0f} % of {:.3g} entries placed in K and M",
+                                 100.0 * static_cast<double>(filled_) / static_cast<double>(total_),
+                                 static_cast<double>(total_)));
+  }
+  void check(char matrix, NodeId r, NodeId c, double v) {
+    const auto nodes = static_cast<NodeId>(node_dof_.size());
+    if (r < 0 || c < 0 || r >= nodes || c >= nodes)
+      throw std::logic_error(
+          fmt::format("a component wrote {} at node ({}, {}), which does not exist",
+                      matrix == 'K' ? "stiffness" : "mass", r, c));
+    if (!std::isfinite(v) && !non_finite) non_finite = NonFinite{matrix, component_, r, v};
+  }
+  bool owned(long long dof) const { return !rows_ || (dof >= rows_->first && dof < rows_->second); }
+
   const std::vector<long long>& node_dof_;
-  std::optional<std::pair<long long, long long>> rows_;
-  // Entries are appended component by component; these are where each component's begin, so
-  // that a bad entry can be traced to its component without storing a tag per entry.
-  std::vector<std::size_t> k_begin_, m_begin_;
+  RowRange rows_;
+  const ProgressPhase& progress_;
+  Pass pass_ = Pass::Count;
+  std::size_t component_ = 0;
+  long long filled_ = 0, total_ = 0;
 };
 
-SparseMatrix to_matrix(const std::vector<Entry>& entries, const std::vector<long long>& node_dof,
-                       Eigen::Index n, const char* what) {
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(entries.size());
-  for (const auto& e : entries) {
-    if (e.row < 0 || e.col < 0 || e.row >= static_cast<NodeId>(node_dof.size()) ||
-        e.col >= static_cast<NodeId>(node_dof.size()))
-      throw std::logic_error(fmt::format(
-          "a component wrote {} at node ({}, {}), which does not exist", what, e.row, e.col));
-    const long long r = node_dof[e.row], c = node_dof[e.col];
-    // A fixed node has zero displacement: its rows and columns drop out.
-    if (r >= 0 && c >= 0) triplets.emplace_back(static_cast<int>(r), static_cast<int>(c), e.value);
+// Adds up, per component, the magnitudes it gives to one entry of K or M: on the error path
+// only, to say which component a bad entry comes from.
+class ShareSink final : public AssemblySink {
+ public:
+  ShareSink(const std::vector<long long>& node_dof, char matrix, Eigen::Index row, Eigen::Index col)
+      : node_dof_(node_dof), matrix_(matrix), row_(row), col_(col) {}
+  void add_stiffness(NodeId r, NodeId c, double v) override {
+    if (matrix_ == 'K') add(r, c, v);
   }
-  SparseMatrix A(n, n);
-  A.setFromTriplets(triplets.begin(), triplets.end());
-  A.makeCompressed();
-  return A;
+  void add_mass(NodeId r, NodeId c, double v) override {
+    if (matrix_ == 'M') add(r, c, v);
+  }
+  void mark_node(NodeId, std::string_view) override {}
+  void begin_component(std::size_t index) {
+    component_ = index;
+    if (share.size() <= index) share.resize(index + 1, 0.0);
+  }
+  std::vector<double> share;
+
+ private:
+  void add(NodeId r, NodeId c, double v) {
+    if (node_dof_[static_cast<std::size_t>(r)] == row_ &&
+        node_dof_[static_cast<std::size_t>(c)] == col_)
+      share[component_] += std::fabs(v);
+  }
+  const std::vector<long long>& node_dof_;
+  char matrix_;
+  Eigen::Index row_, col_;
+  std::size_t component_ = 0;
+};
+
+template <class Sink>
+void run_components(const Model& model, Sink& sink) {
+  for (std::size_t c = 0; c < model.components.size(); ++c) {
+    sink.begin_component(c);
+    model.components[c]->assemble(model.nodes, sink);
+  }
 }
 
 // ---- Tracing a bad entry back to the component and parameter behind it ----
@@ -131,33 +178,24 @@ InputError component_error(const Model& model, std::size_t c, const std::string&
 }
 
 // Throws when a component emitted a NaN or an infinity: its parameters overflowed on the way.
-void check_emitted_finite(const TripletSink& sink, const Model& model) {
-  for (const char matrix : {'K', 'M'}) {
-    const auto& entries = matrix == 'K' ? sink.k_ : sink.m_;
-    for (std::size_t at = 0; at < entries.size(); ++at) {
-      if (std::isfinite(entries[at].value)) continue;
-      throw component_error(
-          model, sink.component_of(matrix, at),
-          fmt::format("gives a {} entry at {} that is not finite ({}): its parameters overflow "
-                      "double precision",
-                      matrix_name(matrix), model.nodes.describe(entries[at].row),
-                      entries[at].value));
-    }
-  }
+void check_emitted_finite(const PencilSink& sink, const Model& model) {
+  if (!sink.non_finite) return;
+  const auto& bad = *sink.non_finite;
+  throw component_error(
+      model, bad.component,
+      fmt::format("gives a {} entry at {} that is not finite ({}): its parameters overflow "
+                  "double precision",
+                  matrix_name(bad.matrix), model.nodes.describe(bad.row), bad.value));
 }
 
-// The component whose entries add the most (in magnitude) to entry (row, col) of K or M.
-std::size_t main_contributor(const TripletSink& sink, const GeneralizedProblem& p,
+// The component whose entries add the most (in magnitude) to entry (row, col) of K or M, found
+// by running the components once more: this is the error path, and keeping a tag per entry
+// would cost every run.
+std::size_t main_contributor(const Model& model, const GeneralizedProblem& p,
                              const ScaleProblem& bad) {
-  const auto& entries = bad.matrix == 'K' ? sink.k_ : sink.m_;
-  std::vector<double> share;
-  for (std::size_t at = 0; at < entries.size(); ++at) {
-    const Entry& e = entries[at];
-    if (p.node_dof[e.row] != bad.row || p.node_dof[e.col] != bad.col) continue;
-    const std::size_t c = sink.component_of(bad.matrix, at);
-    if (share.size() <= c) share.resize(c + 1, 0.0);
-    share[c] += std::fabs(e.value);
-  }
+  ShareSink sink(p.node_dof, bad.matrix, bad.row, bad.col);
+  run_components(model, sink);
+  const auto& share = sink.share;
   return static_cast<std::size_t>(std::max_element(share.begin(), share.end()) - share.begin());
 }
 
@@ -200,23 +238,36 @@ std::string describe_scale_problem(const GeneralizedProblem& p, const NodeModel&
 
 // Throws when the assembled pencil holds entries or an eigenvalue scale that double precision
 // cannot carry through a solve (finite_check.hpp), naming the component behind it.
-void check_scale(const TripletSink& sink, const AssembledSystem& sys, const Model& model) {
+void check_scale(const AssembledSystem& sys, const Model& model) {
   const auto bad = first_ill_scaled(sys.problem, sys.owned_rows);
   if (!bad) return;
-  throw component_error(model, main_contributor(sink, sys.problem, *bad),
+  throw component_error(model, main_contributor(model, sys.problem, *bad),
                         describe_scale_problem(sys.problem, model.nodes, *bad));
 }
 
-double relative_asymmetry(const SparseMatrix& K) {
-  const SparseMatrix diff = SparseMatrix(K.transpose()) - K;
-  double max_k = 0, max_d = 0;
-  for (int c = 0; c < K.outerSize(); ++c)
-    for (SparseMatrix::InnerIterator it(K, c); it; ++it)
-      max_k = std::max(max_k, std::fabs(it.value()));
-  for (int c = 0; c < diff.outerSize(); ++c)
-    for (SparseMatrix::InnerIterator it(diff, c); it; ++it)
-      max_d = std::max(max_d, std::fabs(it.value()));
-  return max_k > 0 ? max_d / max_k : 0;
+// A(row, col) of a compressed matrix whose columns are sorted (as CompressedFill leaves them).
+double entry(const SparseMatrix& A, int row, int col) {
+  const int* begin = A.innerIndexPtr() + A.outerIndexPtr()[col];
+  const int* end = A.innerIndexPtr() + A.outerIndexPtr()[col + 1];
+  const int* at = std::lower_bound(begin, end, row);
+  return at != end && *at == row ? A.valuePtr()[at - A.innerIndexPtr()] : 0.0;
+}
+
+// max |A - Aᵀ| / max |A| over the block of rows and columns [first, last), looking each mirror
+// entry up in place rather than forming the transpose (which at 10⁶ unknowns cost a third of
+// assembly).
+double relative_asymmetry(const SparseMatrix& A, std::pair<long long, long long> block) {
+  double max_a = 0, max_d = 0;
+  const auto in_block = [&](long long i) { return i >= block.first && i < block.second; };
+  for (int c = 0; c < A.outerSize(); ++c) {
+    if (!in_block(c)) continue;
+    for (SparseMatrix::InnerIterator it(A, c); it; ++it) {
+      if (!in_block(it.row())) continue;
+      max_a = std::max(max_a, std::fabs(it.value()));
+      max_d = std::max(max_d, std::fabs(it.value() - entry(A, c, static_cast<int>(it.row()))));
+    }
+  }
+  return max_a > 0 ? max_d / max_a : 0;
 }
 
 void check_mass(const AssembledSystem& sys, const NodeModel& nodes) {
@@ -236,12 +287,8 @@ void check_mass(const AssembledSystem& sys, const NodeModel& nodes) {
 
 // The symmetry a process can check: that of its diagonal block, since the mirror of an entry in
 // another process's columns was assembled there.
-double owned_asymmetry(const SparseMatrix& A,
-                       const std::optional<std::pair<long long, long long>>& rows) {
-  if (!rows) return relative_asymmetry(A);
-  const auto len = static_cast<Eigen::Index>(rows->second - rows->first);
-  const auto at = static_cast<Eigen::Index>(rows->first);
-  return relative_asymmetry(SparseMatrix(A.block(at, at, len, len)));
+double owned_asymmetry(const SparseMatrix& A, const RowRange& rows) {
+  return relative_asymmetry(A, rows.value_or(std::pair<long long, long long>{0, A.rows()}));
 }
 
 // Unknowns are the nodes that are not fixed, numbered in node order.
@@ -259,15 +306,17 @@ void number_unknowns(const Model& model, GeneralizedProblem& p) {
 }  // namespace
 
 AssembledSystem assemble_scenario(const ModelSpec& scenario, const Model& model,
-                                  const RowOwnership& owned_rows) {
+                                  const RowOwnership& owned_rows, ProgressReporter* progress) {
   try {
-    return assemble(model, owned_rows);
+    return assemble(model, owned_rows, progress);
   } catch (const InputError& e) {
     throw e.in_file(scenario.file);
   }
 }
 
-AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows) {
+AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows,
+                         ProgressReporter* progress) {
+  const ProgressPhase phase(progress, "assembly");
   AssembledSystem sys;
   auto& p = sys.problem;
   number_unknowns(model, p);
@@ -278,16 +327,15 @@ AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows) {
                      "every node is fixed; there are no unknowns to solve for");
   if (owned_rows) sys.owned_rows = owned_rows(n);
 
-  TripletSink sink(p.node_dof, sys.owned_rows);
-  for (const auto& c : model.components) {
-    sink.begin_component();
-    c->assemble(model.nodes, sink);
-  }
+  PencilSink sink(p.node_dof, sys.owned_rows, n, phase);
+  run_components(model, sink);
   check_emitted_finite(sink, model);
-  p.K = to_matrix(sink.k_, p.node_dof, n, "stiffness");
-  p.M = to_matrix(sink.m_, p.node_dof, n, "mass");
+  sink.start_filling();
+  run_components(model, sink);
+  sys.entries = sink.k_.entries() + sink.m_.entries();
+  p.K = sink.k_.finish();
+  p.M = sink.m_.finish();
   p.mass_is_diagonal = p.M.nonZeros() <= n;
-  sys.entries = static_cast<long long>(sink.k_.size() + sink.m_.size());
   sys.marks = std::move(sink.marks_);
   sys.asymmetry =
       std::max(owned_asymmetry(p.K, sys.owned_rows), owned_asymmetry(p.M, sys.owned_rows));
@@ -297,7 +345,7 @@ AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows) {
         "emitted unbalanced entries",
         sys.asymmetry));
   check_mass(sys, model.nodes);
-  check_scale(sink, sys, model);
+  check_scale(sys, model);
   return sys;
 }
 

@@ -10,6 +10,7 @@
 
 #include "chladni/generalized_problem.hpp"
 #include "chladni/model.hpp"
+#include "chladni/progress.hpp"
 
 namespace chladni {
 
@@ -30,11 +31,14 @@ using RowOwnership = std::function<std::optional<std::pair<long long, long long>
 /// Throws InputError when the pencil is not valid (a free node without mass, no unknowns left,
 /// a non-symmetric K, a non-finite entry). With `owned_rows`, only entries whose row is owned
 /// are kept (a distributed solve), and the checks cover the owned rows.
-AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows = {});
+/// `progress` (optional) sees the phase "assembly" and how many entries are placed.
+AssembledSystem assemble(const Model& model, const RowOwnership& owned_rows = {},
+                         ProgressReporter* progress = nullptr);
 
 /// assemble(), with the scenario's file (ModelSpec::file) named in input errors found on the way
 /// (they come from the assembled matrices, not from one place in the file).
 AssembledSystem assemble_scenario(const ModelSpec& scenario, const Model& model,
-                                  const RowOwnership& owned_rows = {});
+                                  const RowOwnership& owned_rows = {},
+                                  ProgressReporter* progress = nullptr);
 
 }  // namespace chladni
