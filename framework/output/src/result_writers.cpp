@@ -8,6 +8,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "chladni/npy_matrix.hpp"
+
 namespace chladni {
 namespace {
 
@@ -86,6 +88,19 @@ void write_eigenvalues_csv(const ModalResult& result, const std::string& path) {
     f << fmt::format("{},{:.17g},{:.17g},{:.17g},{},{},{:.3e}\n", k + 1, m.eigenvalue, m.omega,
                      m.frequency_hz, m.cluster, m.multiplicity, m.residual);
   }
+}
+
+void write_mode_arrays(const NodeModel& nodes, const GeneralizedProblem& problem,
+                       const ModalResult& result, const std::string& dir) {
+  write_npy(result.vectors, dir + "/modes.npy");
+  const auto n = static_cast<Eigen::Index>(problem.dof_node.size());
+  Eigen::MatrixXd rows(n, 3);
+  for (Eigen::Index d = 0; d < n; ++d) {
+    const NodeId id = problem.dof_node[static_cast<std::size_t>(d)];
+    const Node& node = nodes.node(id);
+    rows.row(d) << static_cast<double>(id), node.x, node.y;
+  }
+  write_npy(rows, dir + "/unknowns.npy");
 }
 
 void write_modes_vtu(const NodeModel& nodes, const GeneralizedProblem& problem,

@@ -424,8 +424,7 @@ class Loader {
         o.figure_size = static_cast<int>(*x);
     }
     if (auto v = node["vtk"]) o.vtk = reader_.boolean(v, "output.vtk").value_or(o.vtk);
-    if (auto v = node["mode_csv"])
-      o.mode_csv = reader_.boolean(v, "output.mode_csv").value_or(o.mode_csv);
+    if (auto v = node["mode_csv"]) o.mode_csv = reader_.boolean(v, "output.mode_csv");
     if (auto v = node["writers"]) read_writers(v);
   }
 

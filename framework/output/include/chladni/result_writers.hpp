@@ -17,6 +17,12 @@ std::vector<double> node_field(const GeneralizedProblem& problem, const Eigen::V
 /// Columns: mode,eigenvalue,omega,frequency_hz,cluster,multiplicity,residual.
 void write_eigenvalues_csv(const ModalResult& result, const std::string& path);
 
+/// modes.npy (unknowns x modes, the mass-normalised shapes as solved, float64) and unknowns.npy
+/// (unknowns x 3: the node index of each row, as in modes.vtu's points, and its x, y): every
+/// mode at any size in one binary file numpy.load reads.
+void write_mode_arrays(const NodeModel& nodes, const GeneralizedProblem& problem,
+                       const ModalResult& result, const std::string& dir);
+
 /// One VTK XML unstructured grid holding every node, the lattice quads and chain/ring segments,
 /// and one point array per mode (mode_001, ...). Binary appended data, so it stays small.
 void write_modes_vtu(const NodeModel& nodes, const GeneralizedProblem& problem,

@@ -44,8 +44,16 @@ struct OutputSpec {
   std::string figures = "chladni";  ///< none | chladni | all
   int figure_size = 640;
   bool vtk = true;
-  bool mode_csv = true;
+  /// The per-mode CSV grids: unset means by size (written up to kModeCsvNodeLimit nodes; text
+  /// grids of 10⁶ nodes cost more than the solve and modes.npy holds the same numbers).
+  std::optional<bool> mode_csv;
   std::vector<WriterSpec> writers;  ///< `writers:`, registered output writers to run as well
+
+  /// Whether the per-mode (or per-response) CSV grids are written for a model of `nodes` nodes.
+  bool writes_mode_csv(std::size_t nodes) const {
+    return mode_csv.value_or(nodes <= kModeCsvNodeLimit);
+  }
+  static constexpr std::size_t kModeCsvNodeLimit = 100000;
 };
 
 /// A scenario: the model (ModelSpec: node sources, components, fixed nodes, in core), how to

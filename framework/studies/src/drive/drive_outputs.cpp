@@ -77,7 +77,8 @@ class DriveWriter {
   void write_fields(fig::GalleryPage& page) {
     const OutputSpec& output = run_.scenario.output;
     std::vector<NamedField> vtu;
-    if (output.mode_csv) std::filesystem::create_directories(dir_ + "/response");
+    const bool csv = output.writes_mode_csv(node_count());
+    if (csv) std::filesystem::create_directories(dir_ + "/response");
     for (std::size_t k = 0; k < run_.outcome.fields.size(); ++k) {
       const DriveField& f = run_.outcome.fields[k];
       const auto amplitude = on_nodes(response_amplitude(f.x));
@@ -93,7 +94,7 @@ class DriveWriter {
                              {"imag_" + n, im},
                              {"phase_" + n, phase}});
       for (const auto& g : run_.model.nodes.groups()) {
-        if (!output.mode_csv) break;
+        if (!csv) break;
         const std::string stem = fmt::format("{}/response/response_{}_{}", dir_, n, g.name);
         write_group_csv(run_.model.nodes, g, amplitude, stem + "_amplitude.csv");
         write_group_csv(run_.model.nodes, g, shape, stem + "_shape.csv");

@@ -24,8 +24,9 @@ std::string point_key(const Scenario& sc, const std::string& model_hash) {
                       exact_text(s.request.tolerance), s.request.max_iterations, s.request.seed,
                       s.basis, s.request.start_vector);
   for (const auto& [k, v] : s.request.options.as_strings()) text += fmt::format("{}={}\n", k, v);
+  const auto& csv = sc.output.mode_csv;
   text += fmt::format("{} {} {} {}\n", sc.output.figures, sc.output.figure_size, sc.output.vtk,
-                      sc.output.mode_csv);
+                      csv ? fmt::format("{}", *csv) : "by_size");
   return fnv1a_hex(text);
 }
 

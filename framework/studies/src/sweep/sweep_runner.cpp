@@ -55,7 +55,7 @@ void prepare_directory(const fs::path& out) {
 // committed, so a directory that exists is complete.
 FigureMaker point_files(const SweepPlanPoint& p, const SweepSpec& spec) {
   return [&p, &spec](const RunData& data, const std::string& dir) {
-    write_npy(data.modal.vectors, dir + "/" + kPointModesFile);
+    // modes.npy (kPointModesFile) is written by the run itself.
     write_npy(data.system.problem.M * data.modal.vectors, dir + "/" + kPointMassModesFile);
     nlohmann::json values = nlohmann::json::object();
     for (std::size_t a = 0; a < spec.axes.size(); ++a)
