@@ -81,6 +81,11 @@ if(Python3_Interpreter_FOUND)
       $<TARGET_FILE:chladni> ${PROJECT_SOURCE_DIR}/scenarios/seed/membrane_fixed_50.yaml
       ${CMAKE_CURRENT_BINARY_DIR}/no_heavy_libraries ${slepc_module_built})
   set_tests_properties(no_heavy_libraries PROPERTIES TIMEOUT 300)
+  # The progress line of `chladni run` under a pseudo-terminal, and its absence when piped.
+  add_test(NAME progress_terminal
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress_terminal.py
+      $<TARGET_FILE:chladni> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/progress_terminal)
+  set_tests_properties(progress_terminal PROPERTIES TIMEOUT 300)
 endif()
 
 # Fixture plugins for test_plugins.cpp, built with chladni_add_plugin like any user's plugin: one

@@ -15,6 +15,7 @@
 #include "chladni/scenario_loader.hpp"
 #include "chladni/study_sections.hpp"
 #include "process_group.hpp"
+#include "terminal_progress.hpp"
 
 namespace chladni::cli {
 void print_errors(const InputError& e) {
@@ -119,6 +120,9 @@ int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args) 
     opts.out_dir = args.out.empty() ? "out/" + scenario.name : args.out;
     opts.figures = make_figure_maker({args.animate});
     opts.launch_rank = launcher_rank();
+    // Only the process that reports shows progress (rank 0 under mpirun).
+    const auto progress = make_progress(args.progress, args.quiet || opts.launch_rank > 0);
+    opts.progress = progress.get();
     const RunOutcome out = run_scenario(scenario, registry, opts, std::cout);
     // Under mpirun, one process prints and writes; the others only say how they ended.
     if (!out.reports) return out.converged ? kOk : kNotConverged;

@@ -33,6 +33,7 @@ struct RunArgs : ScenarioArgs {
   std::optional<int> figure_size;
   std::vector<int> animate;  ///< modes superposed in an extra animation
   bool quiet = false;
+  bool progress = false;  ///< --progress: a status line also when stderr is not a terminal
   std::vector<std::string> backend_arguments;  ///< PETSc-style options (-eps_tol 1e-12)
 };
 

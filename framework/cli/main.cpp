@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
                    "Also animate these modes superposed, e.g. --animate 2,3")
       ->delimiter(',');
   run_cmd->add_flag("--quiet,-q", run.quiet, "Do not print the table of modes");
+  run_cmd->add_flag("--progress", run.progress,
+                    "Show progress also when stderr is not a terminal (on a terminal it is shown)");
 
   cli::DriveArgs drive;
   auto* drive_cmd = app.add_subcommand(

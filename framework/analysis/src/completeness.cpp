@@ -32,7 +32,9 @@ std::optional<InertiaCount> count_inertia(SolverBackend& backend, const Generali
                                           const SolverRequest& request, double& sigma,
                                           double step) {
   std::optional<InertiaCount> count;
+  const ProgressPhase phase(request.progress, "completeness");
   for (int move = 0; move <= kShiftMoves; ++move) {
+    phase.status(fmt::format("counting the eigenvalues below σ = {:.6g} (LDLᵀ of K − σM)", sigma));
     count = backend.count_below(problem, request, sigma);
     if (!count || !count->singular) return count;
     sigma += step;

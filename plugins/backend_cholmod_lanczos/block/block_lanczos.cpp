@@ -33,6 +33,7 @@ BlockLanczosResult BlockLanczos::run(Eigen::MatrixXd start) {
   result_.cycles = 1;
   while (true) {
     step();
+    if (s_.on_step) s_.on_step(converged_, result_.block_steps);
     if (converged_ >= s_.wanted) return finish(true);
     if (result_.cycles > s_.max_restarts) return finish(false);
   }

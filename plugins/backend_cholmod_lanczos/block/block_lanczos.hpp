@@ -21,6 +21,9 @@ struct BlockLanczosSettings {
   int max_restarts = 1000;
   std::uint64_t seed = 1;  ///< seeds the random replacements of deflated columns
   int threads = 1;         ///< threads of the basis products (the BLAS itself on one)
+  /// Called after every block step with the pairs converged so far and the steps taken (the
+  /// "iteration" phase's status); optional.
+  std::function<void(Eigen::Index converged, int block_steps)> on_step;
 };
 
 struct BlockLanczosResult {

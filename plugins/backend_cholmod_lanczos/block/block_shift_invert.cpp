@@ -100,7 +100,12 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
   const double sigma = request.shift ? *request.shift : automatic_shift(problem);
   CholeskyShiftInvert op(problem.K, problem.M, options.factor, options.cache, request.threads);
   const auto factor_start = Clock::now();
-  op.set_shift(sigma);
+  {
+    const ProgressPhase phase(request.progress, "factorization");
+    op.report_to(&phase);
+    op.set_shift(sigma);
+    op.report_to(nullptr);
+  }
   const double factor_seconds = seconds_since(factor_start);
   if (!op.ok()) return failed(op.error(), sigma);
 
@@ -132,6 +137,12 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
   // the cholmod_lanczos backend"), so the iteration runs the BLAS on the calling threads and
   // splits the products itself (team_products.hpp).
   const ScopedBlasThreads one_blas_thread(1);
+  const ProgressPhase phase(request.progress, "iteration");
+  if (phase)
+    s.on_step = [&phase, &s](Eigen::Index converged, int steps) {
+      phase.status(fmt::format("{} of {} modes converged, {} block steps of width {}", converged,
+                               s.wanted, steps, s.block));
+    };
   const BlockLanczosResult out = BlockLanczos(apply, problem.M, s).run(std::move(start));
   SolverResult r;
   r.shift = sigma;

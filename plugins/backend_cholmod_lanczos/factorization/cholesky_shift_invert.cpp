@@ -161,6 +161,10 @@ bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A) {
     configure_ordering(f->cholmod(), settings_.ordering);
     f->analyzePattern(A);
   }
+  if (progress_)
+    progress_->status(fmt::format("{}nnz(L) ≈ {:.3g}, {:.3g} Gflop",
+                                  reuse ? "analysis reused; " : "", f->cholmod().lnz,
+                                  f->cholmod().fl / 1e9));
   std::optional<ScopedBlasThreads> one_thread;  // small factors: see kThreadedFactorFlops
   if (f->cholmod().fl < kThreadedFactorFlops) one_thread.emplace(1);
   if (f->cholmod().status >= CHOLMOD_OK) f->factorize(A);

@@ -24,7 +24,8 @@ class Registry;
 ///   4: the layer split: plugins link chladni::core only; OutputWriter::write takes a WriterRun;
 ///      SolverRequest::threads; BackendEntry::is_default; GeneralizedProblem without mirrors.
 ///      BackendEntry::aliases (other names a backend answers to).
-#define CHLADNI_PLUGIN_API_VERSION 4
+///   5: SolverRequest::progress (a backend reports its factorization and iteration).
+#define CHLADNI_PLUGIN_API_VERSION 5
 
 /// The name of the entry point the host looks up with dlsym().
 #define CHLADNI_PLUGIN_ENTRY_SYMBOL "chladni_plugin_entry"

@@ -10,6 +10,7 @@
 #include "chladni/generalized_problem.hpp"
 #include "chladni/parameter.hpp"
 #include "chladni/problem_size.hpp"
+#include "chladni/progress.hpp"
 
 namespace chladni {
 
@@ -37,6 +38,9 @@ struct SolverRequest {
   /// backend follows the BLAS's count, or the cores). A parallel sweep asks for 1 per worker, so
   /// that jobs × threads never exceeds the cores.
   int threads = 0;
+  /// Where the backend may report its factorization and iteration (progress.hpp); nullptr:
+  /// nobody is watching. Not owned; outlives the solve.
+  ProgressReporter* progress = nullptr;
 };
 
 /// How a solve ended; a backend reports non-convergence here, never by throwing.

@@ -34,6 +34,9 @@ struct RunOptions {
   /// launcher's environment): a backend that is not distributed leaves the solve to rank 0. A
   /// sweep, which spreads its points over the processes, keeps 0: each solves its own points.
   int launch_rank = 0;
+  /// Sees each phase of the run (assembly, the backend's factorization and iteration, the
+  /// completeness check, outputs); nullptr: nobody is watching.
+  ProgressReporter* progress = nullptr;
 };
 
 struct RunOutcome {
@@ -61,7 +64,9 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
 ModalResult solve_system(const Model& model, const AssembledSystem& system,
                          const Scenario& scenario, const Registry& registry);
 /// The same with a backend already created (asked for its rows before assembly).
+/// `progress` (optional) sees the backend's phases and the completeness check.
 ModalResult solve_system(const Model& model, const AssembledSystem& system,
-                         const Scenario& scenario, SolverBackend& backend);
+                         const Scenario& scenario, SolverBackend& backend,
+                         ProgressReporter* progress = nullptr);
 
 }  // namespace chladni

@@ -166,16 +166,23 @@ void write_results(const RunData& data, const RunOptions& opts, const Writers& w
                    RunOutcome& out) {
   OutputDirectory dir(opts.out_dir);
   const std::string d = dir.staging().string();
+  const ProgressPhase phase(opts.progress, "outputs");
   const auto t0 = Clock::now();
+  const OutputSpec& output = data.scenario.output;
   write_eigenvalues_csv(out.modal, d + "/eigenvalues.csv");
-  if (data.scenario.output.vtk)
+  phase.status("modes.npy");
+  write_mode_arrays(data.model.nodes, data.system.problem, out.modal, d);
+  phase.status("modes.vtu");
+  if (output.vtk)
     write_modes_vtu(data.model.nodes, data.system.problem, out.modal, d + "/modes.vtu");
-  if (data.scenario.output.mode_csv) {
+  if (output.writes_mode_csv(data.model.nodes.size())) {
+    phase.status("mode CSVs");
     std::filesystem::create_directory(d + "/modes");
     write_mode_csvs(data.model.nodes, data.system.problem, out.modal, d + "/modes");
   }
   out.times.output = since(t0);
   const auto t1 = Clock::now();
+  phase.status("figures");
   if (opts.figures && data.scenario.output.figures != "none") opts.figures(data, d);
   out.times.figures = since(t1);
   if (opts.extra_outputs) opts.extra_outputs(data, d);
@@ -208,10 +215,12 @@ ModalResult solve_system(const Model& model, const AssembledSystem& system,
 }
 
 ModalResult solve_system(const Model& model, const AssembledSystem& system,
-                         const Scenario& scenario, SolverBackend& backend) {
+                         const Scenario& scenario, SolverBackend& backend,
+                         ProgressReporter* progress) {
   const auto& problem = system.problem;
   const auto n = problem.unknowns();
   SolverRequest request = scenario.solver.request;
+  request.progress = progress;
   if (request.modes > n)
     throw InputError(
         SourceMark{scenario.file, 0, 0}, "solver.modes",
@@ -257,7 +266,8 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
   out.times.build = since(start);
   const auto t_asm = Clock::now();
   AssembledSystem system = assemble_scenario(
-      scenario, model, [&](long long unknowns) { return backend->owned_rows(unknowns); });
+      scenario, model, [&](long long unknowns) { return backend->owned_rows(unknowns); },
+      options.progress);
   out.times.assembly = since(t_asm);
   out.unknowns = system.problem.unknowns();
   out.nodes = static_cast<long long>(model.nodes.size());
@@ -276,7 +286,7 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
              system.owned_rows ? fmt::format(" in rows [{}, {}) assembled here",
                                              system.owned_rows->first, system.owned_rows->second)
                                : "");
-  out.modal = solve_system(model, system, scenario, *backend);
+  out.modal = solve_system(model, system, scenario, *backend, options.progress);
   out.times.factorization = out.modal.solver.factorization_seconds;
   out.times.iteration = out.modal.solver.iteration_seconds;
   out.converged = out.modal.solver.status == SolveStatus::Converged;
