@@ -9,6 +9,7 @@
 #include "chladni/registry.hpp"
 #include "commands.hpp"
 #include "drive_command.hpp"
+#include "huge_pages.hpp"
 #include "module_path.hpp"
 #include "register_builtin.hpp"
 #include "sweep_command.hpp"
@@ -55,6 +56,7 @@ bool add_modules(chladni::PluginLoader& plugins, chladni::Registry& registry) {
 
 int main(int argc, char** argv) {
   using namespace chladni;
+  cli::restart_with_huge_pages(argc, argv);
   Registry registry;
   try {
     register_builtin(registry);
