@@ -163,22 +163,27 @@ void write_fields_vtu(const NodeModel& nodes, const std::vector<NamedField>& fie
 
 void write_group_csv(const NodeModel& nodes, const NodeGroup& g, const std::vector<double>& field,
                      const std::string& path) {
-  auto f = open_file(path);
+  // Formatted into one buffer and written at once: a string per number was half the cost.
+  fmt::memory_buffer text;
+  auto out = std::back_inserter(text);
   if (g.kind == GroupKind::Lattice) {
     // The grid row by row; a grid point the lattice lacks (a circle's corners) is nan.
     for (long long j = 1; j <= g.ny; ++j)
       for (long long i = 1; i <= g.nx; ++i) {
         const NodeId id = g.at(i, j);
         const double v = id >= 0 ? field[static_cast<std::size_t>(id)] : std::nan("");
-        f << fmt::format("{:.10g}{}", v, i < g.nx ? ',' : '\n');
+        fmt::format_to(out, "{:.10g}{}", v, i < g.nx ? ',' : '\n');
       }
-    return;
+  } else {
+    fmt::format_to(out, "index,x,y,value\n");
+    for (std::size_t i = 0; i < g.nodes.size(); ++i) {
+      const Node& n = nodes.node(g.nodes[i]);
+      fmt::format_to(out, "{},{:.10g},{:.10g},{:.10g}\n", i + 1, n.x, n.y, field[g.nodes[i]]);
+    }
   }
-  f << "index,x,y,value\n";
-  for (std::size_t i = 0; i < g.nodes.size(); ++i) {
-    const Node& n = nodes.node(g.nodes[i]);
-    f << fmt::format("{},{:.10g},{:.10g},{:.10g}\n", i + 1, n.x, n.y, field[g.nodes[i]]);
-  }
+  auto f = open_file(path, std::ios::out | std::ios::binary);
+  f.write(text.data(), static_cast<std::streamsize>(text.size()));
+  if (!f) throw std::runtime_error(fmt::format("cannot write '{}'", path));
 }
 
 void write_mode_csvs(const NodeModel& nodes, const GeneralizedProblem& problem,
