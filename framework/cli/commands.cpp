@@ -106,6 +106,7 @@ LoadOptions prepare_load(Registry& registry, PluginLoader& plugins, const Scenar
   for (const auto& s : args.set) opts.set.push_back(parse_set_option(s));
   opts.backend = args.backend;
   opts.modes = args.modes;
+  opts.max_frequency_hz = args.max_frequency_hz;
   opts.basis = args.basis;
   return opts;
 }

@@ -24,7 +24,8 @@ struct ScenarioArgs {
   std::vector<std::string> set;  ///< NAME=VALUE
   std::optional<std::string> backend;
   std::optional<int> modes;
-  std::optional<std::string> basis;  ///< --basis canonical|solver
+  std::optional<double> max_frequency_hz;  ///< --max-frequency-hz: every mode below it
+  std::optional<std::string> basis;        ///< --basis canonical|solver
 };
 
 struct RunArgs : ScenarioArgs {

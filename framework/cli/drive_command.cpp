@@ -8,6 +8,7 @@
 #include "chladni/assembler.hpp"
 #include "chladni/drive_outputs.hpp"
 #include "chladni/drive_run.hpp"
+#include "chladni/frequency_band.hpp"
 #include "chladni/model.hpp"
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_loader.hpp"
@@ -108,11 +109,13 @@ int drive_command(Registry& registry, PluginLoader& plugins, const DriveArgs& ar
     if (args.figures) sc.output.figures = *args.figures;
     if (args.figure_size) sc.output.figure_size = *args.figure_size;
     const DriveSpec drive = merged(sc, args);
-    if (drive.mode) sc.solver.request.modes = std::max(sc.solver.request.modes, *drive.mode);
     const DriveWriters writers = make_drive_writers(sc, registry);
     const Model model = build_model(sc, registry);
     const AssembledSystem system = assemble(model);
-    const ModalResult modal = solve_system(model, system, sc, registry);
+    auto backend = registry.backend(sc.solver.backend).factory();
+    resolve_frequency_band(sc, model, system, *backend, registry, std::cout);
+    if (drive.mode) sc.solver.request.modes = std::max(sc.solver.request.modes, *drive.mode);
+    const ModalResult modal = solve_system(model, system, sc, *backend);
     const DriveOutcome outcome = compute_drive(drive, model.nodes, system.problem, modal);
     const std::string dir = args.out.empty() ? "out/" + sc.name + "_drive" : args.out;
     write_drive_outputs({sc, model, system, modal, drive, outcome, &writers}, dir);

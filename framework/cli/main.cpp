@@ -21,6 +21,8 @@ void add_scenario_options(CLI::App* cmd, chladni::cli::ScenarioArgs& a) {
   cmd->add_option("--set", a.set, "Override a named scenario parameter: NAME=VALUE (repeatable)");
   cmd->add_option("--backend", a.backend, "Solver backend (see `chladni list`)");
   cmd->add_option("--modes", a.modes, "Number of lowest modes to compute");
+  cmd->add_option("--max-frequency-hz", a.max_frequency_hz,
+                  "Compute every mode below this frequency [Hz] (counted by inertia first)");
   cmd->add_option("--basis", a.basis,
                   "Basis within clusters of repeated eigenvalues: canonical (default) or solver")
       ->check(CLI::IsMember({"canonical", "solver"}));

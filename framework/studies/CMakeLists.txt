@@ -3,6 +3,7 @@
 add_library(chladni_studies STATIC
   src/study_sections.cpp
   src/run/run_pipeline.cpp
+  src/run/frequency_band.cpp
   src/sweep/sweep_section.cpp
   src/sweep/sweep_spec.cpp
   src/sweep/sweep_plan.cpp

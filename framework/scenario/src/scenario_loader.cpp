@@ -27,9 +27,9 @@ const std::vector<std::string>& reader_section_keys() {
 namespace {
 
 const std::vector<std::string> kSolverKeys = {
-    "backend", "modes",        "tolerance",   "max_iterations",    "shift",
-    "seed",    "start_vector", "start_scale", "cluster_tolerance", "zero_tolerance",
-    "basis",   "verify",       "options"};
+    "backend",        "modes", "max_frequency_hz", "tolerance",   "max_iterations",
+    "shift",          "seed",  "start_vector",     "start_scale", "cluster_tolerance",
+    "zero_tolerance", "basis", "verify",           "options"};
 const std::vector<std::string> kOutputKeys = {"figures", "figure_size", "vtk", "mode_csv",
                                               "writers"};
 
@@ -342,6 +342,27 @@ class Loader {
     s.request.options = reader_.bind(opts, backend->schema, s.backend, "solver.options");
   }
 
+  // `max_frequency_hz: F`: every mode below F Hz, counted before the solve; `modes` then has
+  // nothing to say, so giving both is a contradiction.
+  void read_band(const YAML::Node& node) {
+    auto v = node["max_frequency_hz"];
+    if (!v) return;
+    SolverSpec& s = scenario_.solver;
+    const auto f = reader_.real(v, "solver.max_frequency_hz");
+    if (!f) return;
+    if (!(*f > 0 && *f <= 1e74)) {  // ω² = (2πF)² must stay inside the scale guard's 1e150
+      reader_.error(v, "solver.max_frequency_hz",
+                    fmt::format("must be > 0 and at most 1e74 Hz (got {})", *f));
+      return;
+    }
+    if (node["modes"])
+      reader_.error(v, "solver.max_frequency_hz",
+                    "give solver.modes (the lowest N modes) or solver.max_frequency_hz (every "
+                    "mode below F Hz), not both");
+    s.max_frequency_hz = *f;
+    s.max_frequency_mark = reader_.mark(v);
+  }
+
   void read_solver_numbers(const YAML::Node& node) {
     SolverRequest& r = scenario_.solver.request;
     auto positive_int = [&](const char* key, int& out) {
@@ -363,6 +384,7 @@ class Loader {
       }
     };
     positive_int("modes", r.modes);
+    read_band(node);
     positive_int("max_iterations", r.max_iterations);
     positive_real("tolerance", r.tolerance);
     positive_real("start_scale", r.start_scale);
@@ -478,6 +500,26 @@ class Loader {
                            fmt::format("must be >= 1 (got {})", *options_.modes));
       else
         scenario_.solver.request.modes = *options_.modes;
+      scenario_.solver.max_frequency_hz.reset();  // the command line asks for a count instead
+    }
+    apply_band_option();
+  }
+
+  // --max-frequency-hz F replaces the file's `modes` or `max_frequency_hz`.
+  void apply_band_option() {
+    const auto& f = options_.max_frequency_hz;
+    if (!f) return;
+    if (options_.modes)
+      diagnostics_.error(kCommandLine, "--max-frequency-hz",
+                         "give --modes or --max-frequency-hz, not both");
+    else if (!(*f > 0 && *f <= 1e74))
+      diagnostics_.error(kCommandLine, "--max-frequency-hz",
+                         fmt::format("must be > 0 and at most 1e74 Hz (got {})", *f));
+    else {
+      SolverSpec& s = scenario_.solver;
+      s.max_frequency_hz = *f;
+      s.max_frequency_mark = kCommandLine;
+      s.max_frequency_key = "--max-frequency-hz";
     }
   }
 

@@ -27,6 +27,11 @@ struct NamedParameter {
 struct SolverSpec {
   std::string backend;  ///< empty: the registry's default backend
   SolverRequest request;
+  /// `max_frequency_hz`: every mode below this frequency instead of `modes` lowest ones. The
+  /// count is found by inertia on the assembled pencil before the solve (frequency_band.hpp).
+  std::optional<double> max_frequency_hz;
+  SourceMark max_frequency_mark;  ///< where it was given, for messages about the band
+  std::string max_frequency_key = "solver.max_frequency_hz";
   double cluster_tolerance = 1e-8;  ///< relative gap below which eigenvalues form one cluster
   /// A zero (rigid-body) mode is within rounding of 0 and below this times the first nonzero
   /// eigenvalue, and the inertia of K − τM confirms it (completeness.hpp).

@@ -18,6 +18,7 @@ struct LoadOptions {
   std::vector<std::pair<std::string, std::string>> set;  ///< --set NAME=VALUE, in order
   std::optional<std::string> backend;                    ///< --backend
   std::optional<int> modes;                              ///< --modes
+  std::optional<double> max_frequency_hz;                ///< --max-frequency-hz
   std::optional<std::string> basis;                      ///< --basis canonical|solver
   /// Sections registered by studies (`sweep:`, `drive:`); nullptr: none, and such a key is an
   /// unknown section. Must outlive the load.

@@ -7,10 +7,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <nlohmann/json.hpp>
 
 #include "chladni/completeness.hpp"
 #include "chladni/finite_check.hpp"
+#include "chladni/frequency_band.hpp"
 #include "chladni/lattice_mirrors.hpp"
 #include "chladni/output_directory.hpp"
 #include "chladni/resource_guard.hpp"
@@ -96,51 +98,53 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
                      {"symmetry", i.symmetry}});
   }
   const auto& t = out.times;
-  return json{{"chladni_version", CHLADNI_VERSION},
-              {"scenario",
-               {{"file", sc.file},
-                {"name", sc.name},
-                {"description", sc.description},
-                {"content_hash", sc.content_hash}}},
-              {"parameters", params},
-              {"overridden_parameters", overridden},
-              {"backend", sc.solver.backend},
-              {"backend_options", options},
-              {"unknowns", out.unknowns},
-              {"nodes", out.nodes},
-              {"stiffness_nonzeros", out.nonzeros},
-              {"modes_requested", sc.solver.request.modes},
-              {"times_seconds",
-               {{"build", t.build},
-                {"assembly", t.assembly},
-                {"factorization", t.factorization},
-                {"iteration", t.iteration},
-                {"output", t.output},
-                {"figures", t.figures},
-                {"completeness", m.completeness.seconds},
-                {"total", t.total}}},
-              {"convergence",
-               {{"status", status_name(m.solver.status)},
-                {"converged", m.solver.converged},
-                {"iterations", m.solver.iterations},
-                {"operations", m.solver.operations},
-                {"shift", m.solver.shift},
-                {"max_residual", max_res},
-                {"reused", m.solver.reused},
-                {"method", m.solver.method},
-                {"message", m.solver.message}}},
-              {"completeness", completeness_json(m.completeness)},
-              {"basis",
-               {{"requested", sc.solver.basis},
-                {"used", m.basis},
-                {"note", m.basis_note},
-                {"symmetries", m.symmetries}}},
-              {"origins", out.origins},
-              {"writers", writers_json(out)},
-              {"zero_modes", m.zero_modes},
-              {"zero_mode_decision", zero_modes_json(m)},
-              {"last_cluster_may_continue", m.cluster_cut},
-              {"modes", modes}};
+  return json{
+      {"chladni_version", CHLADNI_VERSION},
+      {"scenario",
+       {{"file", sc.file},
+        {"name", sc.name},
+        {"description", sc.description},
+        {"content_hash", sc.content_hash}}},
+      {"parameters", params},
+      {"overridden_parameters", overridden},
+      {"backend", sc.solver.backend},
+      {"backend_options", options},
+      {"unknowns", out.unknowns},
+      {"nodes", out.nodes},
+      {"stiffness_nonzeros", out.nonzeros},
+      {"modes_requested", sc.solver.request.modes},
+      {"max_frequency_hz", sc.solver.max_frequency_hz ? json(*sc.solver.max_frequency_hz) : json()},
+      {"times_seconds",
+       {{"build", t.build},
+        {"assembly", t.assembly},
+        {"factorization", t.factorization},
+        {"iteration", t.iteration},
+        {"output", t.output},
+        {"figures", t.figures},
+        {"completeness", m.completeness.seconds},
+        {"total", t.total}}},
+      {"convergence",
+       {{"status", status_name(m.solver.status)},
+        {"converged", m.solver.converged},
+        {"iterations", m.solver.iterations},
+        {"operations", m.solver.operations},
+        {"shift", m.solver.shift},
+        {"max_residual", max_res},
+        {"reused", m.solver.reused},
+        {"method", m.solver.method},
+        {"message", m.solver.message}}},
+      {"completeness", completeness_json(m.completeness)},
+      {"basis",
+       {{"requested", sc.solver.basis},
+        {"used", m.basis},
+        {"note", m.basis_note},
+        {"symmetries", m.symmetries}}},
+      {"origins", out.origins},
+      {"writers", writers_json(out)},
+      {"zero_modes", m.zero_modes},
+      {"zero_mode_decision", zero_modes_json(m)},
+      {"last_cluster_may_continue", m.cluster_cut},
+      {"modes", modes}};
 }
 
 using Writers = std::vector<std::pair<std::string, std::unique_ptr<OutputWriter>>>;
@@ -169,17 +173,22 @@ void write_results(const RunData& data, const RunOptions& opts, const Writers& w
   const ProgressPhase phase(opts.progress, "outputs");
   const auto t0 = Clock::now();
   const OutputSpec& output = data.scenario.output;
-  write_eigenvalues_csv(out.modal, d + "/eigenvalues.csv");
-  phase.status("modes.npy");
-  write_mode_arrays(data.model.nodes, data.system.problem, out.modal, d);
-  phase.status("modes.vtu");
+  // modes.vtu is written on a second thread while this one writes the rest: the files share
+  // nothing but the (read-only) modes.
+  std::future<void> vtu;
   if (output.vtk)
-    write_modes_vtu(data.model.nodes, data.system.problem, out.modal, d + "/modes.vtu");
+    vtu = std::async(std::launch::async, [&] {
+      write_modes_vtu(data.model.nodes, data.system.problem, out.modal, d + "/modes.vtu");
+    });
+  phase.status(output.vtk ? "modes.vtu, modes.npy" : "modes.npy");
+  write_eigenvalues_csv(out.modal, d + "/eigenvalues.csv");
+  write_mode_arrays(data.model.nodes, data.system.problem, out.modal, d);
   if (output.writes_mode_csv(data.model.nodes.size())) {
-    phase.status("mode CSVs");
+    phase.status(output.vtk ? "modes.vtu, mode CSVs" : "mode CSVs");
     std::filesystem::create_directory(d + "/modes");
     write_mode_csvs(data.model.nodes, data.system.problem, out.modal, d + "/modes");
   }
+  if (vtu.valid()) vtu.get();  // rethrows what the writer threw
   out.times.output = since(t0);
   const auto t1 = Clock::now();
   phase.status("figures");
@@ -286,7 +295,15 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
              system.owned_rows ? fmt::format(" in rows [{}, {}) assembled here",
                                              system.owned_rows->first, system.owned_rows->second)
                                : "");
-  out.modal = solve_system(model, system, scenario, *backend, options.progress);
+  // A frequency band becomes a count of modes here, on the assembled pencil.
+  Scenario banded;
+  const Scenario* solved = &scenario;
+  if (scenario.solver.max_frequency_hz) {
+    banded = scenario;
+    resolve_frequency_band(banded, model, system, *backend, registry, log);
+    solved = &banded;
+  }
+  out.modal = solve_system(model, system, *solved, *backend, options.progress);
   out.times.factorization = out.modal.solver.factorization_seconds;
   out.times.iteration = out.modal.solver.iteration_seconds;
   out.converged = out.modal.solver.status == SolveStatus::Converged;
@@ -295,8 +312,7 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
   // A failed solve has nothing worth keeping; a non-converged one is written, marked as such.
   out.written =
       !options.out_dir.empty() && out.reports && out.modal.solver.status != SolveStatus::Failed;
-  if (out.written)
-    write_results(RunData{scenario, model, system, out.modal}, options, writers, out);
+  if (out.written) write_results(RunData{*solved, model, system, out.modal}, options, writers, out);
   return out;
 }
 

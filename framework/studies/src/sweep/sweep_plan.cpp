@@ -24,6 +24,8 @@ std::string point_key(const Scenario& sc, const std::string& model_hash) {
                       exact_text(s.request.tolerance), s.request.max_iterations, s.request.seed,
                       s.basis, s.request.start_vector);
   for (const auto& [k, v] : s.request.options.as_strings()) text += fmt::format("{}={}\n", k, v);
+  if (s.max_frequency_hz)
+    text += fmt::format("max_frequency_hz={}\n", exact_text(*s.max_frequency_hz));
   const auto& csv = sc.output.mode_csv;
   text += fmt::format("{} {} {} {}\n", sc.output.figures, sc.output.figure_size, sc.output.vtk,
                       csv ? fmt::format("{}", *csv) : "by_size");

@@ -1,0 +1,6 @@
+nodes:
+  sheet: {nx: 10, ny: 10}
+components:
+  - {type: membrane_patch, on: sheet, Fs: 1, m: 1, d: 1}
+solver: {max_frequency_hz: 0.001}
+output: {figures: none}

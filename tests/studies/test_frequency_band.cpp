@@ -1,0 +1,90 @@
+// solver.max_frequency_hz / --max-frequency-hz: every mode below F, counted by inertia before
+// the solve, checked against the fixed membrane's closed form (pairs included).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "chladni/frequency_band.hpp"
+#include "support.hpp"
+
+using namespace chladni;
+
+namespace {
+
+constexpr int kBandN = 20;
+
+// The fixed n × n membrane's eigenvalues (c = 1), ascending: 4 − 2cos(iπ/(n+1)) − 2cos(jπ/(n+1)).
+std::vector<double> band_closed_form() {
+  std::vector<double> l;
+  for (int i = 1; i <= kBandN; ++i)
+    for (int j = 1; j <= kBandN; ++j)
+      l.push_back(4 - 2 * std::cos(i * std::numbers::pi / (kBandN + 1)) -
+                  2 * std::cos(j * std::numbers::pi / (kBandN + 1)));
+  std::sort(l.begin(), l.end());
+  return l;
+}
+
+double hz(double lambda) { return std::sqrt(lambda) / (2 * std::numbers::pi); }
+
+std::string band_scenario(const std::string& solver) {
+  return "nodes:\n  sheet: {type: lattice, nx: 20, ny: 20}\n"
+         "components:\n  - {type: membrane_patch, on: sheet, Fs: 1, m: 1, d: 1}\n"
+         "solver: " +
+         solver + "\n";
+}
+
+// Loads, assembles, resolves the band and solves, as `chladni run` does.
+ModalResult solve_band(const std::string& solver, LoadOptions opts = {}) {
+  const Registry& registry = test::builtin_registry();
+  Scenario sc = load_scenario_text(band_scenario(solver), "band.yaml", registry,
+                                   with_study_sections(opts));
+  const Model model = build_model(sc, registry);
+  const AssembledSystem system = assemble(model);
+  auto backend = registry.backend(sc.solver.backend).factory();
+  std::ostringstream log;
+  resolve_frequency_band(sc, model, system, *backend, registry, log);
+  return solve_system(model, system, sc, *backend);
+}
+
+}  // namespace
+
+TEST_CASE("every mode below F Hz, found once, pairs whole", "[band]") {
+  const auto exact = band_closed_form();
+  // Cut in the middle of gaps: after a single mode, after a pair, and deeper in the spectrum.
+  for (std::size_t below : {1u, 3u, 12u, 57u}) {
+    while (exact[below] - exact[below - 1] < 1e-6) ++below;  // never cut inside a pair
+    const double f = hz(0.5 * (exact[below - 1] + exact[below]));
+    const ModalResult m = solve_band(fmt::format("{{max_frequency_hz: {:.17g}}}", f));
+    INFO("F = " << f << " Hz, closed form: " << below << " modes below");
+    REQUIRE(m.modes.size() == below);
+    for (std::size_t k = 0; k < below; ++k)
+      CHECK(m.modes[k].eigenvalue == Approx(exact[k]).epsilon(1e-9));
+    CHECK(m.modes.back().frequency_hz < f);
+  }
+}
+
+TEST_CASE("a band with no mode in it is an input error at the key", "[band]") {
+  const double below_lowest = 0.5 * hz(band_closed_form().front());
+  CHECK_THROWS_WITH(solve_band(fmt::format("{{max_frequency_hz: {}}}", below_lowest)),
+                    Catch::Contains("band.yaml:5:28: error: solver.max_frequency_hz: no mode lies "
+                                    "below"));
+}
+
+TEST_CASE("modes and a band contradict each other; the command line replaces the file",
+          "[band]") {
+  CHECK_THROWS_WITH(solve_band("{modes: 4, max_frequency_hz: 0.1}"),
+                    Catch::Contains("give solver.modes (the lowest N modes) or "
+                                    "solver.max_frequency_hz"));
+  LoadOptions both;
+  both.modes = 3;
+  both.max_frequency_hz = 0.1;
+  CHECK_THROWS_WITH(solve_band("{modes: 4}", both),
+                    Catch::Contains("--max-frequency-hz: give --modes or --max-frequency-hz"));
+  LoadOptions band;
+  band.max_frequency_hz = hz(0.5 * (band_closed_form()[2] + band_closed_form()[3]));
+  CHECK(solve_band("{modes: 10}", band).modes.size() == 3);
+  LoadOptions count;
+  count.modes = 2;
+  CHECK(solve_band("{max_frequency_hz: 1}", count).modes.size() == 2);
+}
