@@ -1,0 +1,168 @@
+#!/usr/bin/python3
+"""The whole run against Octave's eigs, side by side in one run (issue "the whole run fast").
+
+For the seed's fixed membrane at 150 x 150 and at 1000 x 1000 (10⁶ unknowns), 20 modes, this
+alternates `chladni run … --figures none` (default outputs otherwise: eigenvalues.csv,
+modes.npy, modes.vtu, and the mode CSVs only up to 10⁵ nodes) with Octave building the same
+matrix and calling eigs(K, 20, 'sm'), timed inside Octave around the call alone. It reports the
+medians of each phase from chladni's summary.json, chladni's peak memory (the child's maxrss),
+the start-up cost of `chladni --version`, the ratios, and whether each target is met. Both
+programs' eigenvalues are checked against the closed form 4 - 2cos(iπ/(n+1)) - 2cos(jπ/(n+1)).
+
+usage: bench/whole_run.py [--chladni build/bin/chladni] [--sizes 150,1000] [--repeats 5,3]
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import statistics
+import subprocess
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+OCTAVE = r"""
+n = {n};
+e = ones(n, 1);
+T = spdiags([-e 2*e -e], -1:1, n, n);
+K = kron(speye(n), T) + kron(T, speye(n));
+tic; d = eigs(K, 20, 'sm'); t = toc;
+d = sort(d);
+printf('%.17g\n', t);
+printf('%.17g\n', d);
+"""
+
+GIB = 1024 ** 3
+
+
+def exact(n, count):
+    lam = sorted(4 - 2 * math.cos(i * math.pi / (n + 1)) - 2 * math.cos(j * math.pi / (n + 1))
+                 for i in range(1, 30) for j in range(1, 30))
+    return lam[:count]
+
+
+def timed(argv, **kw):
+    """Runs argv; returns (wall seconds, peak resident bytes of the child)."""
+    start = time.monotonic()
+    child = subprocess.Popen(argv, **kw)
+    _, status, usage = os.wait4(child.pid, 0)
+    wall = time.monotonic() - start
+    if status != 0:
+        raise SystemExit(f"{argv[0]} failed (status {status})")
+    return wall, usage.ru_maxrss * 1024
+
+
+def write_scenario(n, work):
+    with open(os.path.join(ROOT, "scenarios/seed/membrane_fixed_150.yaml")) as f:
+        text = f.read().replace("nx: 150, ny: 150", f"nx: {n}, ny: {n}")
+    path = os.path.join(work, f"membrane_fixed_{n}.yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def run_chladni(binary, scenario, out):
+    wall, peak = timed([binary, "run", scenario, "--out", out, "--figures", "none", "-q"],
+                       stdout=subprocess.DEVNULL)
+    with open(os.path.join(out, "summary.json")) as f:
+        times = json.load(f)["times_seconds"]
+    with open(os.path.join(out, "eigenvalues.csv")) as f:
+        values = [float(r["eigenvalue"]) for r in csv.DictReader(f)]
+    return {"wall": wall, "peak": peak, "times": times, "values": values}
+
+
+def run_octave(n, work):
+    script = os.path.join(work, "eigs_bench.m")
+    with open(script, "w") as f:
+        f.write(OCTAVE.format(n=n))
+    done = subprocess.run(["octave-cli", "--no-gui", "-q", script], check=True,
+                          capture_output=True, text=True)
+    lines = [float(x) for x in done.stdout.split()]
+    return {"solve": lines[0], "values": lines[1:]}
+
+
+def max_rel_error(values, reference):
+    return max(abs(a - b) / b for a, b in zip(values, reference))
+
+
+def start_up(binary, repeats=20):
+    walls = [timed([binary, "--version"], stdout=subprocess.DEVNULL)[0] for _ in range(repeats)]
+    return statistics.median(walls)
+
+
+def verdict(ok):
+    return "met" if ok else "NOT met"
+
+
+def measure(binary, n, repeats, work):
+    scenario = write_scenario(n, work)
+    ch, oc = [], []
+    for r in range(repeats):  # alternated, so that both see the same machine
+        ch.append(run_chladni(binary, scenario, os.path.join(work, f"out_{n}_{r}")))
+        oc.append(run_octave(n, work))
+    med = statistics.median
+    phases = {p: med([c["times"][p] for c in ch])
+              for p in ("build", "assembly", "factorization", "iteration", "completeness",
+                        "output", "total")}
+    return {
+        "n": n, "repeats": repeats, "phases": phases,
+        "solve": med([c["times"]["factorization"] + c["times"]["iteration"] for c in ch]),
+        "wall": med([c["wall"] for c in ch]), "peak": max(c["peak"] for c in ch),
+        "octave": med([o["solve"] for o in oc]),
+        "error": max_rel_error(ch[0]["values"], exact(n, 20)),
+        "octave_error": max_rel_error(oc[0]["values"], exact(n, 20)),
+    }
+
+
+def report(m):
+    n = m["n"]
+    print(f"membrane {n}x{n} ({n * n} unknowns), 20 modes, median of {m['repeats']} runs")
+    for phase, seconds in m["phases"].items():
+        print(f"  chladni {phase:<13} {seconds:8.3f} s")
+    print(f"  chladni solve         {m['solve']:8.3f} s   (factorization + iteration)")
+    print(f"  chladni process       {m['wall']:8.3f} s   peak {m['peak'] / GIB:.2f} GiB, "
+          f"max rel. error {m['error']:.1e}")
+    print(f"  octave eigs alone     {m['octave']:8.3f} s   max rel. error {m['octave_error']:.1e}")
+    print(f"  ratio, solve:         octave / chladni = {m['octave'] / m['solve']:5.2f}x")
+    print(f"  ratio, whole run:     octave eigs / chladni run = {m['octave'] / m['wall']:5.2f}x")
+
+
+def targets(m):
+    p, solve, wall = m["phases"], m["solve"], m["wall"]
+    if m["n"] <= 200:
+        return [("whole run >= 1.5x faster than eigs", m["octave"] / wall >= 1.5),
+                ("solve >= 3x faster than eigs", m["octave"] / solve >= 3)]
+    return [("solve <= 8 s", solve <= 8),
+            ("whole run >= 3x faster than eigs", m["octave"] / wall >= 3),
+            ("peak memory <= 2 GB", m["peak"] <= 2e9),
+            ("assembly <= 0.3 s", p["assembly"] <= 0.3),
+            ("outputs <= 1 s and <= solve / 5", p["output"] <= min(1.0, solve / 5))]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--chladni", default=os.path.join(ROOT, "build/bin/chladni"))
+    ap.add_argument("--sizes", default="150,1000")
+    ap.add_argument("--repeats", default="5,3", help="repeats per size, in the order of --sizes")
+    args = ap.parse_args()
+    sizes = [int(s) for s in args.sizes.split(",")]
+    repeats = [int(r) for r in args.repeats.split(",")]
+    repeats += [repeats[-1]] * (len(sizes) - len(repeats))
+    start = start_up(args.chladni)
+    print(f"process start: chladni --version {start * 1000:.1f} ms (median of 20)")
+    results = []
+    for n, r in zip(sizes, repeats):
+        with tempfile.TemporaryDirectory() as work:
+            m = measure(args.chladni, n, r, work)
+        report(m)
+        results.append(m)
+    print("targets:")
+    for m in results:
+        for name, ok in targets(m):
+            print(f"  {m['n']}²: {name:<36} {verdict(ok)}")
+
+
+if __name__ == "__main__":
+    main()
