@@ -13,6 +13,7 @@
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_loader.hpp"
 #include "chladni/study_sections.hpp"
+#include "terminal_progress.hpp"
 
 namespace chladni::cli {
 namespace {
@@ -111,11 +112,12 @@ int drive_command(Registry& registry, PluginLoader& plugins, const DriveArgs& ar
     const DriveSpec drive = merged(sc, args);
     const DriveWriters writers = make_drive_writers(sc, registry);
     const Model model = build_model(sc, registry);
-    const AssembledSystem system = assemble(model);
+    const auto progress = make_progress(args.progress, false);
+    const AssembledSystem system = assemble(model, {}, progress.get());
     auto backend = registry.backend(sc.solver.backend).factory();
     resolve_frequency_band(sc, model, system, *backend, registry, std::cout);
     if (drive.mode) sc.solver.request.modes = std::max(sc.solver.request.modes, *drive.mode);
-    const ModalResult modal = solve_system(model, system, sc, *backend);
+    const ModalResult modal = solve_system(model, system, sc, *backend, progress.get());
     const DriveOutcome outcome = compute_drive(drive, model.nodes, system.problem, modal);
     const std::string dir = args.out.empty() ? "out/" + sc.name + "_drive" : args.out;
     write_drive_outputs({sc, model, system, modal, drive, outcome, &writers}, dir);

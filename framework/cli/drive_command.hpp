@@ -20,6 +20,7 @@ struct DriveArgs : ScenarioArgs {
   std::optional<std::string> figures;
   std::optional<int> figure_size;
   bool no_residual_correction = false;  ///< --no-residual-correction
+  bool progress = false;                ///< --progress: a status line also on a pipe
 };
 
 /// Loads the scenario's `plugins:` into `registry` first, as `chladni run` does.

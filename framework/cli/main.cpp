@@ -116,6 +116,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"modal", "direct", "auto"}));
   drive_cmd->add_option("--force", drive.force, "Force amplitude [N] (default 1)")
       ->check(CLI::PositiveNumber);
+  drive_cmd->add_flag(
+      "--progress", drive.progress,
+      "Show progress also when stderr is not a terminal (on a terminal it is shown)");
   drive_cmd->add_flag("--no-residual-correction", drive.no_residual_correction,
                       "Modal method: leave out the modes not computed (no residual correction)");
   drive_cmd
