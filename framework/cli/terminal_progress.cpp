@@ -4,6 +4,7 @@
 #include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <memory>
 
 namespace chladni::cli {
@@ -29,8 +30,9 @@ std::string fit(const std::string& line, std::size_t columns) {
 
 }  // namespace
 
-TerminalProgress::TerminalProgress(std::FILE* out, bool terminal)
-    : out_(out), terminal_(terminal), ticker_([this] { tick(); }) {}
+TerminalProgress::TerminalProgress(std::FILE* out, bool terminal,
+                                   std::chrono::milliseconds show_after)
+    : out_(out), terminal_(terminal), show_after_(show_after), ticker_([this] { tick(); }) {}
 
 TerminalProgress::~TerminalProgress() {
   {
@@ -45,6 +47,7 @@ TerminalProgress::~TerminalProgress() {
 void TerminalProgress::begin(std::string_view phase) {
   const std::lock_guard lock(mutex_);
   phases_.push_back({std::string(phase), {}, Clock::now()});
+  if (show_after_.count() == 0 && terminal_) draw(phases_.back());  // shown at once
 }
 
 void TerminalProgress::status(std::string_view text) {
@@ -59,7 +62,7 @@ void TerminalProgress::end() {
   phases_.pop_back();
   erase();
   const auto lasted = Clock::now() - done.start;
-  if (!terminal_ && lasted >= kShowAfter)
+  if (!terminal_ && lasted >= show_after_)
     fmt::print(out_, "progress: {} done in {:.2f} s\n", done.name,
                std::chrono::duration<double>(lasted).count());
   std::fflush(out_);
@@ -70,7 +73,7 @@ void TerminalProgress::tick() {
   const auto period = terminal_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(1000);
   std::unique_lock lock(mutex_);
   while (!wake_.wait_for(lock, period, [this] { return stopping_; })) {
-    if (phases_.empty() || Clock::now() - phases_.back().start < kShowAfter) continue;
+    if (phases_.empty() || Clock::now() - phases_.back().start < show_after_) continue;
     draw(phases_.back());
   }
 }
@@ -95,11 +98,26 @@ void TerminalProgress::erase() {
   drawn_ = false;
 }
 
+namespace {
+
+// CHLADNI_PROGRESS_DELAY=S: show a phase once it has lasted S seconds (0: at once).
+std::chrono::milliseconds show_after_from_environment() {
+  const char* text = std::getenv("CHLADNI_PROGRESS_DELAY");
+  if (!text) return TerminalProgress::kShowAfter;
+  char* end = nullptr;
+  const double seconds = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(seconds >= 0) || seconds > 3600)
+    return TerminalProgress::kShowAfter;
+  return std::chrono::milliseconds(static_cast<long long>(seconds * 1000));
+}
+
+}  // namespace
+
 std::unique_ptr<TerminalProgress> make_progress(bool asked, bool quiet) {
   if (quiet) return nullptr;
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   if (!terminal && !asked) return nullptr;
-  return std::make_unique<TerminalProgress>(stderr, terminal);
+  return std::make_unique<TerminalProgress>(stderr, terminal, show_after_from_environment());
 }
 
 }  // namespace chladni::cli

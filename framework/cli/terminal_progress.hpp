@@ -18,8 +18,10 @@ namespace chladni::cli {
 
 class TerminalProgress final : public ProgressReporter {
  public:
-  /// `terminal`: redraw one line (stderr is a terminal); otherwise print plain lines.
-  TerminalProgress(std::FILE* out, bool terminal);
+  /// `terminal`: redraw one line (stderr is a terminal); otherwise print plain lines. A phase is
+  /// shown once it has lasted `show_after`.
+  TerminalProgress(std::FILE* out, bool terminal,
+                   std::chrono::milliseconds show_after = kShowAfter);
   ~TerminalProgress() override;
   TerminalProgress(const TerminalProgress&) = delete;
   TerminalProgress& operator=(const TerminalProgress&) = delete;
@@ -28,7 +30,7 @@ class TerminalProgress final : public ProgressReporter {
   void status(std::string_view text) override;
   void end() override;
 
-  /// How long a phase runs before it is shown.
+  /// How long a phase runs before it is shown, unless CHLADNI_PROGRESS_DELAY (seconds) says.
   static constexpr std::chrono::milliseconds kShowAfter{500};
 
  private:
@@ -43,6 +45,7 @@ class TerminalProgress final : public ProgressReporter {
 
   std::FILE* out_;
   bool terminal_;
+  std::chrono::milliseconds show_after_;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::vector<Phase> phases_;  ///< innermost last

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """The progress line of `chladni run`: shown on a terminal, absent when piped, on request there.
 
-Runs a 400 x 400 fixed membrane for 40 modes (an iteration of about a second, so that it
-outlasts the half second before a phase is shown) four ways:
+Runs the seed's 150 x 150 fixed membrane with CHLADNI_PROGRESS_DELAY=0 (every phase shown at
+once, instead of after half a second: so the test is as quick under the sanitizers) four ways:
   - under a pseudo-terminal: stderr must carry a status line redrawn in place ("\\r" and a
     phase name), and the last one must be erased;
   - piped: stderr must hold no progress at all;
@@ -20,10 +20,9 @@ PHASES = ("assembly", "factorization", "iteration", "completeness", "outputs")
 
 def scenario(source, work):
     with open(os.path.join(source, "scenarios/seed/membrane_fixed_150.yaml")) as f:
-        text = f.read().replace("nx: 150, ny: 150", "nx: 400, ny: 400")
-    text = text.replace("solver:\n  modes: 20", "solver:\n  modes: 40\n  verify: none")
+        text = f.read()
     text += "\noutput: {figures: none, vtk: false}\n"
-    path = os.path.join(work, "membrane_400.yaml")
+    path = os.path.join(work, "membrane_150.yaml")
     with open(path, "w") as f:
         f.write(text)
     return path
@@ -62,6 +61,7 @@ def fail(what, text):
 
 def main():
     binary, source, work = sys.argv[1:4]
+    os.environ["CHLADNI_PROGRESS_DELAY"] = "0"
     os.makedirs(work, exist_ok=True)
     sc = scenario(source, work)
     run = [binary, "run", sc, "--out", os.path.join(work, "out")]
