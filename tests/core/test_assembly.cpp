@@ -137,3 +137,35 @@ TEST_CASE("an unbalanced component is refused as not symmetric", "[assembly]") {
   model.components.push_back(std::make_unique<OneSided>());
   CHECK_THROWS_WITH(assemble(model), Catch::Contains("not symmetric"));
 }
+
+TEST_CASE("a component that emits something else the second time is refused", "[assembly]") {
+  class Fickle final : public Component {
+   public:
+    void assemble(const NodeModel&, AssemblySink& sink) const override {
+      for (NodeId id = 0; id < 3; ++id) sink.add_stiffness(id, id, 2.0), sink.add_mass(id, id, 1.0);
+      if (calls_++ > 0) sink.add_stiffness(1, 1, 1.0);  // one entry more than counted
+    }
+
+   private:
+    mutable int calls_ = 0;
+  };
+  class Forgetful final : public Component {
+   public:
+    void assemble(const NodeModel&, AssemblySink& sink) const override {
+      for (NodeId id = 0; id < 3; ++id) sink.add_mass(id, id, 1.0);
+      if (calls_++ == 0) sink.add_stiffness(2, 2, 1.0);  // one entry fewer than counted
+    }
+
+   private:
+    mutable int calls_ = 0;
+  };
+  for (int which = 0; which < 2; ++which) {
+    Model model;
+    model.nodes.add_chain("c", 3, 1.0);
+    if (which == 0)
+      model.components.push_back(std::make_unique<Fickle>());
+    else
+      model.components.push_back(std::make_unique<Forgetful>());
+    CHECK_THROWS_WITH(assemble(model), Catch::Contains("must give the same entries"));
+  }
+}

@@ -43,7 +43,15 @@ void CompressedFill::start_filling() {
   std::copy(next_.begin(), next_.end(), matrix_.outerIndexPtr());
 }
 
+void CompressedFill::throw_mismatch() {
+  throw std::logic_error(
+      "a component emitted different entries when assembly ran it a second time; a component's "
+      "assemble() must give the same entries on every call");
+}
+
 SparseMatrix CompressedFill::finish() {
+  for (Eigen::Index j = 0; j < n_; ++j)
+    if (next_[static_cast<std::size_t>(j)] != matrix_.outerIndexPtr()[j + 1]) throw_mismatch();
   int* outer = matrix_.outerIndexPtr();
   int* rows = matrix_.innerIndexPtr();
   double* values = matrix_.valuePtr();

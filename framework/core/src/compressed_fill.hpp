@@ -17,18 +17,23 @@ class CompressedFill {
   void count(int col) { ++next_[static_cast<std::size_t>(col) + 1]; }
   /// Between the passes: reserves a slot for every counted entry.
   void start_filling();
-  /// Pass 2: the entries counted, in the same order or any other.
+  /// Pass 2: the entries counted, in the same order or any other. Throws std::logic_error when a
+  /// column gets more entries than were counted (a component that emits something else the
+  /// second time), rather than writing past its slots.
   void fill(int row, int col, double value) {
     const int at = next_[static_cast<std::size_t>(col)]++;
+    if (at >= matrix_.outerIndexPtr()[col + 1]) throw_mismatch();
     matrix_.innerIndexPtr()[at] = row;
     matrix_.valuePtr()[at] = value;
   }
-  /// Sorts each column by row and sums duplicates; the builder is spent afterwards.
+  /// Sorts each column by row and sums duplicates; the builder is spent afterwards. Throws
+  /// std::logic_error when a column got fewer entries than were counted.
   SparseMatrix finish();
 
   long long entries() const { return entries_; }
 
  private:
+  [[noreturn]] static void throw_mismatch();
   Eigen::Index n_;
   std::vector<int> next_;  ///< pass 1: counts (shifted by one); pass 2: each column's next slot
   SparseMatrix matrix_;

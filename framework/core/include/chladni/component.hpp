@@ -20,6 +20,8 @@ class Component {
   /// every component, in scenario order, before any selection is resolved.
   virtual void declare_nodes(NodeModel& /*model*/) {}
   /// Adds this component's K and M entries. Selections are resolved with model.resolve().
+  /// Assembly calls it twice (once to count each column's entries, once to place them), so it
+  /// must give the same entries every time; one that does not is refused.
   virtual void assemble(const NodeModel& model, AssemblySink& sink) const = 0;
 };
 
