@@ -1,5 +1,6 @@
 // The gallery of a real run: every referenced file exists, and a real browser renders it.
 #include <cairo.h>
+#include <sys/stat.h>
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -37,7 +38,30 @@ std::vector<std::string> references(const std::string& html) {
   return refs;
 }
 
+// What open(…, 0666) and mkdir(…, 0777) give under the current umask.
+fs::perms gallery_umask_perms(bool directory) {
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  return static_cast<fs::perms>((directory ? 0777 : 0666) & ~mask);
+}
+
 }  // namespace
+
+TEST_CASE("every file of a run has the permissions the umask gives", "[gallery]") {
+  const fs::path out = run_gallery("scenarios/seed/membrane_fixed_corners_50.yaml",
+                                   "chladni_gallery_modes", "--modes 3 --figures all --animate 2");
+  std::set<std::string> kinds;
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    INFO(entry.path().string());
+    const bool dir = entry.is_directory();
+    CHECK((entry.status().permissions() & fs::perms::mask) == gallery_umask_perms(dir));
+    kinds.insert(entry.path().extension().string());
+  }
+  CHECK(kinds.count(".gif"));  // the file giflib used to create 0600
+  CHECK(kinds.count(".vtu"));
+  CHECK(kinds.count(".png"));
+  fs::remove_all(out);
+}
 
 TEST_CASE("a run's gallery references only files that exist", "[gallery]") {
   const fs::path out = run_gallery("scenarios/seed/membrane_fixed_corners_50.yaml",

@@ -1,6 +1,8 @@
 // Animated GIF of a mode: shape·sin(2πk/frames) on a diverging map, written with giflib.
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <gif_lib.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -115,10 +117,17 @@ std::vector<GifByteType> frame_pixels(const Raster& r, const LatticeField& f, do
 
 class GifWriter {
  public:
+  // EGifOpenFileName creates the file 0600; opening it here with 0666 lets the umask decide, as
+  // for every other output file, so that a web server can serve the gallery's animations.
   explicit GifWriter(const std::string& path) : path_(path) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) fail(path, E_GIF_ERR_OPEN_FAILED);
     int err = 0;
-    gif_ = EGifOpenFileName(path.c_str(), false, &err);
-    if (gif_ == nullptr) fail(path, err);
+    gif_ = EGifOpenFileHandle(fd, &err);
+    if (gif_ == nullptr) {
+      ::close(fd);
+      fail(path, err);
+    }
     EGifSetGifVersion(gif_, true);  // GIF89a: needed for delays and the loop extension
   }
   ~GifWriter() {
