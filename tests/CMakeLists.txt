@@ -88,6 +88,16 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(progress_terminal PROPERTIES TIMEOUT 300)
 endif()
 
+# modes.vtu parses with a generic XML parser (python3's xml.etree), and its base64 arrays, field
+# data and the wire's line cells hold what the run wrote elsewhere.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME vtu_well_formed
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_vtu.py $<TARGET_FILE:chladni>
+      ${PROJECT_SOURCE_DIR}/scenarios/seed/fabric_reinforced.yaml
+      ${CMAKE_CURRENT_BINARY_DIR}/vtu_well_formed)
+  set_tests_properties(vtu_well_formed PROPERTIES TIMEOUT 300)
+endif()
+
 # Fixture plugins for test_plugins.cpp, built with chladni_add_plugin like any user's plugin: one
 # that works and one for each way loading can fail.
 set(CHLADNI_FIXTURE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins)

@@ -28,8 +28,12 @@ class ClosedWire final : public Component {
     }
   }
 
+  // A wire along a path owns no nodes; recording the path lets modes.vtu draw it.
   void declare_nodes(NodeModel& model) override {
-    if (ring_size_ > 0) model.add_ring(name_, ring_size_, h_ * static_cast<double>(ring_size_));
+    if (ring_size_ > 0)
+      model.add_ring(name_, ring_size_, h_ * static_cast<double>(ring_size_));
+    else
+      model.add_path({name_, params_.node_set("path"), true});
   }
 
   void assemble(const NodeModel& model, AssemblySink& sink) const override {

@@ -21,22 +21,41 @@ std::ofstream open_file(const std::string& path, std::ios::openmode mode = std::
 
 std::string mode_name(int k) { return fmt::format("mode_{:03d}", k + 1); }
 
-// Appended raw VTK data: each array is a UInt64 byte count followed by the bytes.
+// RFC 4648 base64 with padding, as VTK's vtkBase64OutputStream writes it.
+void append_base64(std::string& out, const std::string& bytes) {
+  static constexpr char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto byte = [&](std::size_t k) {
+    return k < bytes.size() ? static_cast<unsigned>(static_cast<unsigned char>(bytes[k])) : 0u;
+  };
+  for (std::size_t k = 0; k < bytes.size(); k += 3) {
+    const unsigned v = byte(k) << 16 | byte(k + 1) << 8 | byte(k + 2);
+    const std::size_t left = bytes.size() - k;
+    out += kAlphabet[v >> 18 & 63];
+    out += kAlphabet[v >> 12 & 63];
+    out += left > 1 ? kAlphabet[v >> 6 & 63] : '=';
+    out += left > 2 ? kAlphabet[v & 63] : '=';
+  }
+}
+
+// Appended VTK data, base64-encoded so that the file is well-formed XML that any XML tool
+// reads: each array is one base64 stream of a UInt64 byte count followed by the bytes (VTK's
+// layout for uncompressed data), and its offset counts characters of the encoded text.
 class AppendedBlocks {
  public:
   template <class T>
   std::uint64_t add(const std::vector<T>& values) {
-    const std::uint64_t offset = bytes_.size();
+    const std::uint64_t offset = text_.size();
     const std::uint64_t n = values.size() * sizeof(T);
-    append(&n, sizeof n);
-    append(values.data(), n);
+    std::string raw(reinterpret_cast<const char*>(&n), sizeof n);
+    raw.append(reinterpret_cast<const char*>(values.data()), n);
+    append_base64(text_, raw);
     return offset;
   }
-  const std::string& bytes() const { return bytes_; }
+  const std::string& text() const { return text_; }
 
  private:
-  void append(const void* p, std::size_t n) { bytes_.append(static_cast<const char*>(p), n); }
-  std::string bytes_;
+  std::string text_;
 };
 
 struct Cells {
@@ -49,8 +68,14 @@ struct Cells {
   }
 };
 
+void add_polyline(Cells& cells, const std::vector<NodeId>& id, bool closed) {
+  constexpr std::uint8_t kLine = 3;
+  for (std::size_t k = 0; k + 1 < id.size(); ++k) cells.add({id[k], id[k + 1]}, kLine);
+  if (closed && id.size() > 2) cells.add({id.back(), id.front()}, kLine);
+}
+
 Cells make_cells(const NodeModel& nodes) {
-  constexpr std::uint8_t kLine = 3, kQuad = 9;
+  constexpr std::uint8_t kQuad = 9;
   Cells cells;
   for (const auto& g : nodes.groups()) {
     const auto& id = g.nodes;
@@ -64,10 +89,26 @@ Cells make_cells(const NodeModel& nodes) {
         }
       continue;
     }
-    for (std::size_t k = 0; k + 1 < id.size(); ++k) cells.add({id[k], id[k + 1]}, kLine);
-    if (g.kind == GroupKind::Ring && id.size() > 2) cells.add({id.back(), id.front()}, kLine);
+    add_polyline(cells, id, g.kind == GroupKind::Ring);
   }
+  for (const NodePath& path : nodes.paths())
+    add_polyline(cells, nodes.resolve(path.selection), path.closed);
   return cells;
+}
+
+// Values per dataset rather than per node (a mode's eigenvalue): VTK's FieldData, in ASCII with
+// every digit, one tuple per entry, which ParaView lists in its Information panel.
+std::string field_data_xml(const std::vector<NamedField>& arrays) {
+  if (arrays.empty()) return "";
+  std::string xml = "    <FieldData>\n";
+  for (const auto& [name, values] : arrays) {
+    xml += fmt::format(
+        "      <DataArray type=\"Float64\" Name=\"{}\" NumberOfTuples=\"{}\" format=\"ascii\">",
+        name, values.size());
+    for (double v : values) xml += fmt::format(" {:.17g}", v);
+    xml += " </DataArray>\n";
+  }
+  return xml + "    </FieldData>\n";
 }
 
 }  // namespace
@@ -106,13 +147,17 @@ void write_mode_arrays(const NodeModel& nodes, const GeneralizedProblem& problem
 void write_modes_vtu(const NodeModel& nodes, const GeneralizedProblem& problem,
                      const ModalResult& result, const std::string& path) {
   std::vector<NamedField> fields;
-  for (int k = 0; k < static_cast<int>(result.modes.size()); ++k)
+  NamedField eigenvalue{"eigenvalue", {}}, frequency{"frequency_hz", {}};
+  for (int k = 0; k < static_cast<int>(result.modes.size()); ++k) {
     fields.emplace_back(mode_name(k), node_field(problem, result.vectors.col(k), nodes.size()));
-  write_fields_vtu(nodes, fields, path);
+    eigenvalue.second.push_back(result.modes[static_cast<std::size_t>(k)].eigenvalue);
+    frequency.second.push_back(result.modes[static_cast<std::size_t>(k)].frequency_hz);
+  }
+  write_fields_vtu(nodes, fields, path, {eigenvalue, frequency});
 }
 
 void write_fields_vtu(const NodeModel& nodes, const std::vector<NamedField>& fields,
-                      const std::string& path) {
+                      const std::string& path, const std::vector<NamedField>& field_data) {
   AppendedBlocks blocks;
   std::string point_data;
   for (const auto& [name, values] : fields) {
@@ -136,6 +181,7 @@ void write_fields_vtu(const NodeModel& nodes, const std::vector<NamedField>& fie
   f << "<?xml version=\"1.0\"?>\n"
     << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
        "header_type=\"UInt64\">\n  <UnstructuredGrid>\n"
+    << field_data_xml(field_data)
     << fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", nodes.size(),
                    cells.types.size())
     << (fields.empty() ? std::string("    <PointData>\n")
@@ -156,9 +202,9 @@ void write_fields_vtu(const NodeModel& nodes, const std::vector<NamedField>& fie
     << fmt::format(
            "      <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"{}\"/>\n",
            o_typ)
-    << "    </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
-  f.write(blocks.bytes().data(), static_cast<std::streamsize>(blocks.bytes().size()));
-  f << "\n  </AppendedData>\n</VTKFile>\n";
+    << "    </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"base64\">\n  "
+       " _"
+    << blocks.text() << "\n  </AppendedData>\n</VTKFile>\n";
 }
 
 void write_group_csv(const NodeModel& nodes, const NodeGroup& g, const std::vector<double>& field,

@@ -51,6 +51,15 @@ struct NodeGroup {
   bool full_grid() const { return grid.empty(); }
 };
 
+/// A line a component runs along nodes it does not own (a wire on a lattice's boundary), kept as
+/// the selection it was given so that it may name groups declared after it; modes.vtu draws it
+/// as line cells, closed into a loop when `closed`.
+struct NodePath {
+  std::string name;
+  NodeSelection selection;
+  bool closed = true;
+};
+
 /// Where v springs sit on an edge of n nodes (1-based positions).
 /// "seed": floor(s(n-1)/(v+1)) + 1, s = 1..v, as the seed's §6.3 code places them.
 /// "symmetric": the same spacing rounded to the nearest node from both ends, so the placement is
@@ -78,6 +87,10 @@ class NodeModel {
   int add_chain(const std::string& name, long long n, double spacing);
   /// n nodes equally spaced on a circle of the given circumference; sets: all.
   int add_ring(const std::string& name, long long n, double circumference);
+
+  /// Records a line along existing nodes (NodePath); it adds no node and no set.
+  void add_path(NodePath path) { paths_.push_back(std::move(path)); }
+  const std::vector<NodePath>& paths() const { return paths_; }
 
   /// Node groups that would take the model past `limit` nodes are refused (std::length_error),
   /// so that a mistyped count fails at once instead of exhausting memory.
@@ -110,6 +123,7 @@ class NodeModel {
   std::vector<Node> nodes_;
   std::vector<NodeGroup> groups_;
   std::size_t node_limit_ = static_cast<std::size_t>(-1);
+  std::vector<NodePath> paths_;  // last, so that the members before it keep their offsets
 };
 
 }  // namespace chladni

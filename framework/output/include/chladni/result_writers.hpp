@@ -23,16 +23,19 @@ void write_eigenvalues_csv(const ModalResult& result, const std::string& path);
 void write_mode_arrays(const NodeModel& nodes, const GeneralizedProblem& problem,
                        const ModalResult& result, const std::string& dir);
 
-/// One VTK XML unstructured grid holding every node, the lattice quads and chain/ring segments,
-/// and one point array per mode (mode_001, ...). Binary appended data, so it stays small.
+/// One VTK XML unstructured grid holding every node, the lattice quads, chain/ring segments and
+/// the segments of paths (NodeModel::paths, a wire on a lattice's boundary), one point array per
+/// mode (mode_001, ...) and the field data `eigenvalue` and `frequency_hz` (one tuple per mode).
+/// Appended data in base64, so that it stays compact and the file is well-formed XML.
 void write_modes_vtu(const NodeModel& nodes, const GeneralizedProblem& problem,
                      const ModalResult& result, const std::string& path);
 
 /// Named node fields (values per node, as node_field gives) in one .vtu on the same cells as
 /// write_modes_vtu: how a driven response is written in a mode's format.
 using NamedField = std::pair<std::string, std::vector<double>>;
+/// `field_data`: arrays per dataset (FieldData), e.g. the eigenvalue of each mode.
 void write_fields_vtu(const NodeModel& nodes, const std::vector<NamedField>& fields,
-                      const std::string& path);
+                      const std::string& path, const std::vector<NamedField>& field_data = {});
 
 /// One node field of one group in a mode CSV's layout (a lattice as a grid, bottom row first;
 /// a chain or ring as rows "index,x,y,value").
