@@ -18,6 +18,19 @@
 #include "terminal_progress.hpp"
 
 namespace chladni::cli {
+
+const std::vector<std::pair<std::string, std::string>>& figure_choices() {
+  static const std::vector<std::pair<std::string, std::string>> choices{
+      {"none", "no figures"},
+      {"chladni", "Chladni figures, line and ring plots, the gallery; the default"},
+      {"all", "also surfaces and animations"}};
+  return choices;
+}
+
+std::string count_of(long long n, const std::string& noun, const std::string& many) {
+  return fmt::format("{} {}", n, n == 1 ? noun : (many.empty() ? noun + "s" : many));
+}
+
 void print_errors(const InputError& e) {
   fmt::print(stderr, "{}", e.diagnostics().format());
   const auto n = e.diagnostics().size();
@@ -46,7 +59,8 @@ std::string residual_summary(const ModalResult& modal) {
   if (modal.modes.empty()) return "no mode came back";
   double worst = 0;
   for (const auto& m : modal.modes) worst = std::max(worst, m.residual);
-  return fmt::format("{} mode(s) came back, largest residual {:.2e}", modal.modes.size(), worst);
+  return fmt::format("{} came back, largest residual {:.2e}",
+                     count_of(static_cast<long long>(modal.modes.size()), "mode"), worst);
 }
 
 void print_times(const RunOutcome& out) {
@@ -72,6 +86,21 @@ void print_completeness(const ModalResult& modal) {
                c.count_below_shift, hz, c.reported_below_shift);
   else
     fmt::print("completeness: not verified ({})\n", c.note);
+}
+
+// Everything a successful run prints on stdout (-q prints none of it).
+void print_report(const RunOutcome& out, const std::string& dir) {
+  print_table(out);
+  print_times(out);
+  print_completeness(out.modal);
+  if (out.modal.cluster_cut)
+    fmt::print(
+        "note: the last cluster may continue beyond mode {}; ask for more modes to see "
+        "its full multiplicity\n",
+        out.modal.modes.size());
+  if (!out.replaced.empty())
+    fmt::print("note: replaced {}, which held the result of {}\n", dir, out.replaced);
+  if (out.written) fmt::print("results: {}\n", dir);
 }
 
 }  // namespace
@@ -123,18 +152,11 @@ int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args) 
     // Only the process that reports shows progress (rank 0 under mpirun).
     const auto progress = make_progress(args.progress, args.quiet || opts.launch_rank > 0);
     opts.progress = progress.get();
-    const RunOutcome out = run_scenario(scenario, registry, opts, std::cout);
+    std::ostream silent(nullptr);
+    const RunOutcome out = run_scenario(scenario, registry, opts, args.quiet ? silent : std::cout);
     // Under mpirun, one process prints and writes; the others only say how they ended.
     if (!out.reports) return out.converged ? kOk : kNotConverged;
-    if (!args.quiet) print_table(out);
-    print_times(out);
-    print_completeness(out.modal);
-    if (out.modal.cluster_cut)
-      fmt::print(
-          "note: the last cluster may continue beyond mode {}; ask for more modes to see "
-          "its full multiplicity\n",
-          out.modal.modes.size());
-    if (out.written) fmt::print("results: {}\n", opts.out_dir);
+    if (!args.quiet) print_report(out, opts.out_dir);
     if (out.modal.solver.status == SolveStatus::Failed) {
       fmt::print(stderr, "chladni: the solve failed: {}; nothing was written\n",
                  out.modal.solver.message);
@@ -175,9 +197,12 @@ int check_command(Registry& registry, PluginLoader& plugins, const ScenarioArgs&
       throw InputError(SourceMark{scenario.file, 0, 0}, "solver.modes",
                        fmt::format("{} modes asked, but the problem has only {} unknowns",
                                    scenario.solver.request.modes, n));
-    fmt::print("{}: OK: {} components, {} nodes, {} unknowns, {} modes with backend '{}'\n",
-               args.scenario, scenario.components.size(), model.nodes.size(), n,
-               scenario.solver.request.modes, scenario.solver.backend);
+    if (!args.quiet)
+      fmt::print("{}: OK: {}, {}, {}, {} with backend '{}'\n", args.scenario,
+                 count_of(static_cast<long long>(scenario.components.size()), "component"),
+                 count_of(static_cast<long long>(model.nodes.size()), "node"),
+                 count_of(n, "unknown"), count_of(scenario.solver.request.modes, "mode"),
+                 scenario.solver.backend);
     return kOk;
   } catch (const InputError& e) {
     print_errors(e);

@@ -25,6 +25,7 @@ struct ScenarioArgs {
   std::optional<std::string> backend;
   std::optional<int> modes;
   std::optional<std::string> basis;  ///< --basis canonical|solver
+  bool quiet = false;                ///< -q: print nothing but errors
 };
 
 struct RunArgs : ScenarioArgs {
@@ -32,10 +33,15 @@ struct RunArgs : ScenarioArgs {
   std::optional<std::string> figures;
   std::optional<int> figure_size;
   std::vector<int> animate;  ///< modes superposed in an extra animation
-  bool quiet = false;
-  bool progress = false;  ///< --progress: a status line also when stderr is not a terminal
+  bool progress = false;     ///< --progress: a status line also when stderr is not a terminal
   std::vector<std::string> backend_arguments;  ///< PETSc-style options (-eps_tol 1e-12)
 };
+
+/// The values `--figures` and `output.figures` accept, each with what it draws.
+const std::vector<std::pair<std::string, std::string>>& figure_choices();
+
+/// "1 mode", "3 modes": a count with its noun in the right number (`many`, default noun + "s").
+std::string count_of(long long n, const std::string& noun, const std::string& many = "");
 
 /// Prints every diagnostic and "N errors; nothing was run." to stderr.
 void print_errors(const InputError& e);

@@ -116,7 +116,7 @@ int drive_command(Registry& registry, PluginLoader& plugins, const DriveArgs& ar
     const DriveOutcome outcome = compute_drive(drive, model.nodes, system.problem, modal);
     const std::string dir = args.out.empty() ? "out/" + sc.name + "_drive" : args.out;
     write_drive_outputs({sc, model, system, modal, drive, outcome, &writers}, dir);
-    print_outcome(outcome, drive.force, dir);
+    if (!args.quiet) print_outcome(outcome, drive.force, dir);
     return modal.solver.status == SolveStatus::Converged ? kOk : kNotConverged;
   } catch (const InputError& e) {
     fmt::print(stderr, "{}", e.diagnostics().format());

@@ -1,13 +1,17 @@
 // chladni: vibration modes and Chladni figures of fabric, wire, beams and springs.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdlib>
 
 #include "backend_arguments.hpp"
 #include "chladni/plugin_loader.hpp"
 #include "chladni/registry.hpp"
+#include "chladni/suggest.hpp"
 #include "commands.hpp"
+#include "completion.hpp"
 #include "drive_command.hpp"
 #include "huge_pages.hpp"
 #include "module_path.hpp"
@@ -24,6 +28,33 @@ void add_scenario_options(CLI::App* cmd, chladni::cli::ScenarioArgs& a) {
   cmd->add_option("--basis", a.basis,
                   "Basis within clusters of repeated eigenvalues: canonical (default) or solver")
       ->check(CLI::IsMember({"canonical", "solver"}));
+  cmd->add_flag("--quiet,-q", a.quiet, "Print nothing but errors");
+}
+
+// --figures of run, drive and sweep: one table of values, listed in each command's help.
+void add_figure_options(CLI::App* cmd, std::optional<std::string>& figures,
+                        std::optional<int>& size, const std::string& what) {
+  std::vector<std::string> names, described;
+  for (const auto& [name, doc] : chladni::cli::figure_choices()) {
+    names.push_back(name);
+    described.push_back(fmt::format("{} ({})", name, doc));
+  }
+  cmd->add_option("--figures", figures, fmt::format("{}: {}", what, fmt::join(described, "; ")))
+      ->check(CLI::IsMember(names));
+  cmd->add_option("--figure-size", size, "Figure size in pixels")->check(CLI::Range(64, 4096));
+}
+
+// A first word that is no subcommand gets the suggestion every other unknown name gets, rather
+// than CLI11's "A subcommand is required".
+bool unknown_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return false;
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    names.push_back(sub->get_name());
+  if (std::find(names.begin(), names.end(), argv[1]) != names.end()) return false;
+  fmt::print(stderr, "chladni: {}\nRun `chladni --help` for the usage.\n",
+             chladni::unknown_name_message("command", argv[1], names));
+  return true;
 }
 
 // Plugins on CHLADNI_PLUGIN_PATH are loaded for every command, after the command line is parsed
@@ -52,6 +83,113 @@ bool add_modules(chladni::PluginLoader& plugins, chladni::Registry& registry) {
   }
 }
 
+// The command table: every subcommand with its options. Shell completion is generated from it.
+struct Commands {
+  chladni::cli::RunArgs run;
+  chladni::cli::DriveArgs drive;
+  chladni::cli::SweepArgs sweep;
+  chladni::cli::ScenarioArgs check;
+  bool list_json = false;
+  std::string shell;
+  CLI::App *run_cmd = nullptr, *drive_cmd = nullptr, *sweep_cmd = nullptr, *check_cmd = nullptr,
+           *list_cmd = nullptr, *completion_cmd = nullptr;
+};
+
+void add_run(CLI::App& app, Commands& c) {
+  c.run_cmd = app.add_subcommand("run", "Solve a scenario and write its results");
+  add_scenario_options(c.run_cmd, c.run);
+  c.run_cmd->add_option("--out", c.run.out, "Output directory (default: out/<scenario name>)");
+  add_figure_options(c.run_cmd, c.run.figures, c.run.figure_size, "Figures to draw");
+  c.run_cmd
+      ->add_option("--animate", c.run.animate,
+                   "Also animate these modes superposed, e.g. --animate 2,3")
+      ->delimiter(',');
+  c.run_cmd->add_flag(
+      "--progress", c.run.progress,
+      "Show progress also when stderr is not a terminal (on a terminal it is shown)");
+}
+
+void add_drive(CLI::App& app, Commands& c) {
+  auto& d = c.drive;
+  auto* cmd = c.drive_cmd = app.add_subcommand(
+      "drive", "Response to a harmonic force: fields, figures and FRF (docs/driven-response.md)");
+  add_scenario_options(cmd, d);
+  cmd->add_option("--out", d.out, "Output directory (default: out/<scenario name>_drive)");
+  cmd->add_option("--at", d.at, "Drive point X,Y: fractions of the lattice's width and height");
+  cmd->add_option("--node", d.node, "Drive node: global 1-based id or lattice(i,j)");
+  cmd->add_option("--lattice", d.lattice, "Lattice of --at and --probe (default: the first)");
+  cmd->add_option("--probe", d.probes, "Extra FRF point X,Y (repeatable)");
+  cmd->add_option("--frequency-hz", d.frequency_hz, "Drive frequencies [Hz], e.g. 4.2 or 1,2,3")
+      ->delimiter(',');
+  cmd->add_option("--mode", d.mode, "Drive at the N-th eigenfrequency")->check(CLI::PositiveNumber);
+  cmd->add_option("--frequency-range", d.frequency_range, "FRF over FMIN:FMAX:COUNT [Hz]");
+  cmd->add_option("--zeta", d.zeta, "Damping ratio: structural loss factor 2*zeta (default 0.01)")
+      ->check(CLI::Range(0.0, 0.999));
+  cmd->add_option("--rayleigh", d.rayleigh, "Rayleigh damping A,B: C = A M + B K");
+  cmd->add_option("--method", d.method, "modal, direct or auto (default)")
+      ->check(CLI::IsMember({"modal", "direct", "auto"}));
+  cmd->add_option("--force", d.force, "Force amplitude [N] (default 1)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--no-residual-correction", d.no_residual_correction,
+                "Modal method: leave out the modes not computed (no residual correction)");
+  cmd->add_option("--residual-terms", d.residual_terms,
+                  "Modal method: terms of the residual series (default 10; 1 = static only)")
+      ->check(CLI::Range(1, 50));
+  add_figure_options(cmd, d.figures, d.figure_size, "Figures of the response and its modes");
+}
+
+void add_sweep(CLI::App& app, Commands& c) {
+  auto& s = c.sweep;
+  auto* cmd = c.sweep_cmd = app.add_subcommand(
+      "sweep", "Solve a scenario over a grid or zip of parameter values and track its modes");
+  add_scenario_options(cmd, s);
+  cmd->add_option("--over", s.over,
+                  "Sweep NAME over VALUES: 1,10,100 | FROM:TO:STEP | lin:FROM:TO:COUNT | "
+                  "log:FROM:TO:COUNT (repeatable; replaces the scenario's sweep.over)");
+  cmd->add_option("--combine", s.combine, "grid (every combination) or zip")
+      ->check(CLI::IsMember({"grid", "zip"}));
+  cmd->add_option("--out", s.out, "Output directory (default: out/<scenario name>_sweep)");
+  cmd->add_option("--jobs,-j", s.jobs,
+                  "Points solved at once on this process "
+                  "(default: the cores, divided among MPI processes)")
+      ->check(CLI::Range(1, 256));
+  add_figure_options(cmd, s.figures, s.figure_size, "Figures of each point");
+  cmd->add_flag("--no-reuse", s.no_reuse,
+                "Start every point afresh (no reused factorization analysis or start modes)");
+  cmd->add_flag("--dry-run", s.dry_run, "List the points and exit");
+}
+
+void add_commands(CLI::App& app, Commands& c) {
+  add_run(app, c);
+  add_drive(app, c);
+  add_sweep(app, c);
+  c.check_cmd = app.add_subcommand("check", "Validate a scenario and report every error");
+  add_scenario_options(c.check_cmd, c.check);
+  c.list_cmd = app.add_subcommand("list", "List components and backends with their parameters");
+  c.list_cmd->add_flag("--json", c.list_json, "Machine-readable output");
+  c.completion_cmd = app.add_subcommand(
+      "completion", "Print the shell completion script: source <(chladni completion bash)");
+  c.completion_cmd->add_option("shell", c.shell, "bash or zsh")
+      ->required()
+      ->check(CLI::IsMember(chladni::cli::completion_shells()));
+}
+
+int dispatch(chladni::Registry& registry, chladni::PluginLoader& plugins, Commands& c) {
+  using namespace chladni;
+  if (*c.run_cmd) return cli::run_command(registry, plugins, c.run);
+  if (*c.drive_cmd && c.run.backend_arguments.empty())
+    return cli::drive_command(registry, plugins, c.drive);
+  if (*c.sweep_cmd && c.run.backend_arguments.empty())
+    return cli::sweep_command(registry, plugins, c.sweep);
+  if (!c.run.backend_arguments.empty()) {
+    fmt::print(stderr, "chladni: backend options such as {} apply to `chladni run` only\n",
+               c.run.backend_arguments.front());
+    return cli::kInputError;
+  }
+  if (*c.check_cmd) return cli::check_command(registry, plugins, c.check);
+  return cli::list_command(registry, plugins, c.list_json);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -65,119 +203,31 @@ int main(int argc, char** argv) {
     return cli::kInternalError;
   }
 
-  CLI::App app{"chladni: vibration modes and Chladni figures of fabric, wire, beams and springs"};
-  app.set_version_flag("--version", std::string("chladni ") + CHLADNI_VERSION);
+  CLI::App app{"chladni: vibration modes and Chladni figures of fabric, wire, beams and springs",
+               "chladni"};
+  app.set_version_flag("-V,--version", std::string("chladni ") + CHLADNI_VERSION);
   app.require_subcommand(1);
-
-  cli::RunArgs run;
-  auto* run_cmd = app.add_subcommand("run", "Solve a scenario and write its results");
-  add_scenario_options(run_cmd, run);
-  run_cmd->add_option("--out", run.out, "Output directory (default: out/<scenario name>)");
-  run_cmd->add_option("--figures", run.figures, "Figures to draw: none, chladni or all")
-      ->check(CLI::IsMember({"none", "chladni", "all"}));
-  run_cmd->add_option("--figure-size", run.figure_size, "Figure size in pixels")
-      ->check(CLI::Range(64, 4096));
-  run_cmd
-      ->add_option("--animate", run.animate,
-                   "Also animate these modes superposed, e.g. --animate 2,3")
-      ->delimiter(',');
-  run_cmd->add_flag("--quiet,-q", run.quiet, "Do not print the table of modes");
-  run_cmd->add_flag("--progress", run.progress,
-                    "Show progress also when stderr is not a terminal (on a terminal it is shown)");
-
-  cli::DriveArgs drive;
-  auto* drive_cmd = app.add_subcommand(
-      "drive", "Response to a harmonic force: fields, figures and FRF (docs/driven-response.md)");
-  add_scenario_options(drive_cmd, drive);
-  drive_cmd->add_option("--out", drive.out,
-                        "Output directory (default: out/<scenario name>_drive)");
-  drive_cmd->add_option("--at", drive.at,
-                        "Drive point X,Y: fractions of the lattice's width and height");
-  drive_cmd->add_option("--node", drive.node, "Drive node: global 1-based id or lattice(i,j)");
-  drive_cmd->add_option("--lattice", drive.lattice,
-                        "Lattice of --at and --probe (default: the first)");
-  drive_cmd->add_option("--probe", drive.probes, "Extra FRF point X,Y (repeatable)");
-  drive_cmd
-      ->add_option("--frequency-hz", drive.frequency_hz,
-                   "Drive frequencies [Hz], e.g. 4.2 or 1,2,3")
-      ->delimiter(',');
-  drive_cmd->add_option("--mode", drive.mode, "Drive at the N-th eigenfrequency")
-      ->check(CLI::PositiveNumber);
-  drive_cmd->add_option("--frequency-range", drive.frequency_range,
-                        "FRF over FMIN:FMAX:COUNT [Hz]");
-  drive_cmd
-      ->add_option("--zeta", drive.zeta,
-                   "Damping ratio: structural loss factor 2*zeta (default 0.01)")
-      ->check(CLI::Range(0.0, 0.999));
-  drive_cmd->add_option("--rayleigh", drive.rayleigh, "Rayleigh damping A,B: C = A M + B K");
-  drive_cmd->add_option("--method", drive.method, "modal, direct or auto (default)")
-      ->check(CLI::IsMember({"modal", "direct", "auto"}));
-  drive_cmd->add_option("--force", drive.force, "Force amplitude [N] (default 1)")
-      ->check(CLI::PositiveNumber);
-  drive_cmd->add_flag("--no-residual-correction", drive.no_residual_correction,
-                      "Modal method: leave out the modes not computed (no residual correction)");
-  drive_cmd
-      ->add_option("--residual-terms", drive.residual_terms,
-                   "Modal method: terms of the residual series (default 10; 1 = static only)")
-      ->check(CLI::Range(1, 50));
-  drive_cmd->add_option("--figures", drive.figures, "Figures: none, chladni or all")
-      ->check(CLI::IsMember({"none", "chladni", "all"}));
-  drive_cmd->add_option("--figure-size", drive.figure_size, "Figure size in pixels")
-      ->check(CLI::Range(64, 4096));
-
-  cli::SweepArgs sweep;
-  auto* sweep_cmd = app.add_subcommand(
-      "sweep", "Solve a scenario over a grid or zip of parameter values and track its modes");
-  add_scenario_options(sweep_cmd, sweep);
-  sweep_cmd->add_option("--over", sweep.over,
-                        "Sweep NAME over VALUES: 1,10,100 | FROM:TO:STEP | lin:FROM:TO:COUNT | "
-                        "log:FROM:TO:COUNT (repeatable; replaces the scenario's sweep.over)");
-  sweep_cmd->add_option("--combine", sweep.combine, "grid (every combination) or zip")
-      ->check(CLI::IsMember({"grid", "zip"}));
-  sweep_cmd->add_option("--out", sweep.out,
-                        "Output directory (default: out/<scenario name>_sweep)");
-  sweep_cmd
-      ->add_option("--jobs,-j", sweep.jobs,
-                   "Points solved at once on this process "
-                   "(default: the cores, divided among MPI processes)")
-      ->check(CLI::Range(1, 256));
-  sweep_cmd->add_option("--figures", sweep.figures, "Figures of each point: none, chladni or all")
-      ->check(CLI::IsMember({"none", "chladni", "all"}));
-  sweep_cmd->add_option("--figure-size", sweep.figure_size, "Figure size in pixels")
-      ->check(CLI::Range(64, 4096));
-  sweep_cmd->add_flag("--no-reuse", sweep.no_reuse,
-                      "Start every point afresh (no reused factorization analysis or start modes)");
-  sweep_cmd->add_flag("--dry-run", sweep.dry_run, "List the points and exit");
-  sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress output");
-
-  cli::ScenarioArgs check;
-  auto* check_cmd = app.add_subcommand("check", "Validate a scenario and report every error");
-  add_scenario_options(check_cmd, check);
-
-  bool list_json = false;
-  auto* list_cmd = app.add_subcommand("list", "List components and backends with their parameters");
-  list_cmd->add_flag("--json", list_json, "Machine-readable output");
+  Commands commands;
+  add_commands(app, commands);
+  if (argc == 1) {  // a bare `chladni`: the usage, and no command was run
+    fmt::print("{}", app.help());
+    return cli::kInputError;
+  }
+  if (unknown_command(app, argc, argv)) return cli::kInputError;
 
   // PETSc-style options (-eps_tol 1e-12) would be rejected by CLI11; they go to the backend.
-  run.backend_arguments = cli::take_backend_arguments(argc, argv);
+  commands.run.backend_arguments = cli::take_backend_arguments(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : cli::kInputError;
   }
+  if (*commands.completion_cmd) {
+    fmt::print("{}", cli::completion_script(app, commands.shell));
+    return cli::kOk;
+  }
   PluginLoader plugins;
   if (!load_environment_plugins(plugins, registry) || !add_modules(plugins, registry))
     return cli::kInputError;
-  if (*run_cmd) return cli::run_command(registry, plugins, run);
-  if (*drive_cmd && run.backend_arguments.empty())
-    return cli::drive_command(registry, plugins, drive);
-  if (*sweep_cmd && run.backend_arguments.empty())
-    return cli::sweep_command(registry, plugins, sweep);
-  if (!run.backend_arguments.empty()) {
-    fmt::print(stderr, "chladni: backend options such as {} apply to `chladni run` only\n",
-               run.backend_arguments.front());
-    return cli::kInputError;
-  }
-  if (*check_cmd) return cli::check_command(registry, plugins, check);
-  return cli::list_command(registry, plugins, list_json);
+  return dispatch(registry, plugins, commands);
 }

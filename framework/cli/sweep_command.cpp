@@ -54,7 +54,8 @@ void refuse_distributed_backend(const SweepPlan& plan, const Registry& registry,
 }
 
 void print_plan(const SweepPlan& plan) {
-  fmt::print("{}: {} points ({})\n", plan.scenario_name, plan.points.size(),
+  fmt::print("{}: {} ({})\n", plan.scenario_name,
+             count_of(static_cast<long long>(plan.points.size()), "point"),
              plan.spec.combine == SweepCombine::Zip ? "zip" : "grid");
   for (const auto& p : plan.points)
     fmt::print("  point {:>4}  {}  -> {}\n", p.point.index + 1, p.label, p.dir);
@@ -80,11 +81,13 @@ void finish(const SweepPlan& plan, const SweepRunOutcome& run, const SweepArgs& 
   const int size = args.figure_size.value_or(plan.points.front().scenario.output.figure_size);
   const int images = write_sweep_figures(plan, tracks, out, size);
   write_sweep_json(plan, run, &tracks, true, out);
-  fmt::print(
-      "{}: {} points ({} computed, {} resumed) in {:.2f} s; {} tracks, {} low-confidence "
-      "matches, {} modes entering the window; {} sweep figures\n",
-      plan.scenario_name, plan.points.size(), run.computed, run.resumed, run.seconds, tracks.tracks,
-      tracks.low_matches, tracks.new_tracks, images);
+  if (args.quiet) return;
+  const auto n = [](auto count) { return static_cast<long long>(count); };
+  fmt::print("{}: {} ({} computed, {} resumed) in {:.2f} s; {}, {}, {} entering the window; {}\n",
+             plan.scenario_name, count_of(n(plan.points.size()), "point"), run.computed,
+             run.resumed, run.seconds, count_of(n(tracks.tracks), "track"),
+             count_of(n(tracks.low_matches), "low-confidence match", "low-confidence matches"),
+             count_of(n(tracks.new_tracks), "mode"), count_of(images, "sweep figure"));
   fmt::print("results: {}/sweep.csv, {}/index.html\n", out, out);
 }
 
@@ -103,7 +106,7 @@ int run(Registry& registry, PluginLoader& plugins, const SweepArgs& args, SweepP
   options.jobs = args.jobs.value_or(default_jobs(group));
   const BackendEntry& backend = registry.backend(plan.points.front().scenario.solver.backend);
   if (!backend.thread_safe && options.jobs > 1) {
-    if (group.rank == 0)
+    if (group.rank == 0 && !args.quiet)
       fmt::print(stderr,
                  "note: backend '{}' cannot solve in several threads at once; the points "
                  "run one at a time (use mpirun to spread them over processes)\n",

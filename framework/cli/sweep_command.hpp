@@ -19,7 +19,6 @@ struct SweepArgs : ScenarioArgs {
   std::optional<int> figure_size;
   bool no_reuse = false;
   bool dry_run = false;
-  bool quiet = false;
 };
 
 int sweep_command(Registry& registry, PluginLoader& plugins, const SweepArgs& args);

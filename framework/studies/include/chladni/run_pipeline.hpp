@@ -49,6 +49,9 @@ struct RunOutcome {
   bool reports = true;
   /// Whether the result directory was written (never after a failed solve).
   bool written = false;
+  /// "scenario 'NAME' (FILE)" when the directory written held another scenario's result, which
+  /// it replaced; empty otherwise (a new directory, or a rerun of the same scenario).
+  std::string replaced;
   /// Where each registry entry the run used came from ("built-in" or a plugin file), keyed
   /// "component <type>", "backend <name>", "writer <type>"; recorded in summary.json.
   std::map<std::string, std::string> origins;

@@ -162,6 +162,24 @@ std::map<std::string, std::string> origins(const Scenario& sc, const Registry& r
   return o;
 }
 
+// Which other scenario's result `dir` holds, as its summary.json names it; empty when it holds
+// none or one of this scenario.
+std::string other_result(const std::filesystem::path& dir, const Scenario& sc) {
+  std::ifstream in(dir / "summary.json");
+  if (!in) return "";
+  const auto summary = nlohmann::json::parse(in, nullptr, false);
+  const auto* scenario =
+      summary.is_object() && summary.contains("scenario") && summary["scenario"].is_object()
+          ? &summary["scenario"]
+          : nullptr;
+  if (!scenario) return "an earlier chladni run";
+  const std::string name = scenario->value("name", ""), file = scenario->value("file", "");
+  std::error_code ec;  // the same file, named from another folder, is the same scenario
+  if (name == sc.name && (file == sc.file || std::filesystem::equivalent(file, sc.file, ec)))
+    return "";
+  return fmt::format("scenario '{}' ({})", name, file);
+}
+
 void write_results(const RunData& data, const RunOptions& opts, const Writers& writers,
                    RunOutcome& out) {
   OutputDirectory dir(opts.out_dir);
@@ -193,6 +211,7 @@ void write_results(const RunData& data, const RunOptions& opts, const Writers& w
   summary << summary_json(data.scenario, out).dump(2) << "\n";
   summary.close();
   if (!summary) throw std::runtime_error(fmt::format("cannot write '{}/summary.json'", d));
+  out.replaced = other_result(dir.target(), data.scenario);
   dir.commit();
 }
 
