@@ -172,3 +172,17 @@ TEST_CASE("an unknown backend gets a did-you-mean", "[errors]") {
       Catch::StartsWith("<command line>: error: --backend: unknown backend 'eigne'; "
                         "did you mean 'eigen'?"));
 }
+
+TEST_CASE("a directory given as the scenario is named as one", "[scenario]") {
+  const auto dir = std::filesystem::temp_directory_path() / "chladni_scenario_is_a_dir";
+  std::filesystem::create_directories(dir);
+  try {
+    load_scenario(dir.string(), builtin_registry(), with_study_sections());
+    FAIL("a directory was loaded as a scenario");
+  } catch (const InputError& e) {
+    CHECK(e.diagnostics().format() ==
+          dir.string() +
+              ": error: is a directory, not a scenario file; give the YAML file in it\n");
+  }
+  std::filesystem::remove_all(dir);
+}

@@ -303,10 +303,26 @@ void number_unknowns(const Model& model, GeneralizedProblem& p) {
     }
 }
 
+// Points at the `fixed:` selection that leaves no node free, which assemble() cannot name.
+void refuse_all_fixed(const ModelSpec& scenario, const Model& model) {
+  std::vector<char> fixed(model.nodes.size(), 0);
+  std::size_t count = 0;
+  for (const NodeSelection& selection : scenario.fixed) {
+    for (NodeId id : model.nodes.resolve(selection))
+      if (!fixed[static_cast<std::size_t>(id)]) fixed[static_cast<std::size_t>(id)] = 1, ++count;
+    if (count > 0 && count == model.nodes.size())
+      throw InputError(selection.mark, selection.key_path,
+                       fmt::format("every node is fixed (all {} of them); there are no unknowns to "
+                                   "solve for",
+                                   count));
+  }
+}
+
 }  // namespace
 
 AssembledSystem assemble_scenario(const ModelSpec& scenario, const Model& model,
                                   const RowOwnership& owned_rows, ProgressReporter* progress) {
+  refuse_all_fixed(scenario, model);
   try {
     return assemble(model, owned_rows, progress);
   } catch (const InputError& e) {

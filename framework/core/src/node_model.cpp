@@ -180,7 +180,12 @@ std::vector<NodeId> NodeModel::per_edge(const NodeSelectionTerm& term) const {
     throw InputError(term.mark, term.key_path, unknown_name_message("lattice", term.set, lattices));
   }
   const long long shortest = std::min(g->nx, g->ny);
-  if (term.per_edge < 0 || term.per_edge > shortest - 2)
+  if (term.per_edge > 0 && shortest <= 2)
+    throw InputError(term.mark, term.key_path,
+                     fmt::format("'{}' is {} × {}: its shortest edge has no nodes between the "
+                                 "corners to place springs on, so per_edge can only be 0 (got {})",
+                                 g->name, g->nx, g->ny, term.per_edge));
+  if (term.per_edge < 0 || term.per_edge > std::max(shortest - 2, 0LL))
     throw InputError(term.mark, term.key_path,
                      fmt::format("per_edge must be between 0 and {} (the nodes between the corners "
                                  "of the shortest edge of '{}'), got {}",

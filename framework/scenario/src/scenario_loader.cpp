@@ -1,6 +1,7 @@
 #include "chladni/scenario_loader.hpp"
 
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -77,6 +78,13 @@ class Loader {
             fmt::format("a scenario must be a map of sections ({}), got {}",
                         fmt::join(top_level_keys(), ", "), describe_node_kind(root)));
       return root;
+    } catch (const YAML::DeepRecursion& e) {
+      // yaml-cpp says only "bad file" when it stops at its nesting limit.
+      diagnostics_.error({reader_.file(), e.mark.line + 1, e.mark.column + 1}, "",
+                         fmt::format("invalid YAML: nested more than {} levels deep (the reader's "
+                                     "limit); flatten the nesting",
+                                     e.depth() - 1));
+      return {};
     } catch (const YAML::Exception& e) {
       // yaml-cpp's message for a tab in indentation is cryptic and points past the tab.
       if (const auto tab = indenting_tab(text, e.mark.line + 1))
@@ -512,10 +520,14 @@ Scenario load_scenario_text(const std::string& text, const std::string& file,
 Scenario load_scenario(const std::string& path, const Registry& registry,
                        const LoadOptions& options) {
   std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path))
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
     throw InputError(SourceMark{path, 0, 0}, "",
-                     std::filesystem::exists(path) ? "cannot read the scenario file"
-                                                   : "scenario file not found");
+                     "is a directory, not a scenario file; give the YAML file in it");
+  if (!in)
+    throw InputError(SourceMark{path, 0, 0}, "",
+                     std::filesystem::exists(path, ec) ? "cannot read the scenario file"
+                                                       : "scenario file not found");
   std::ostringstream text;
   text << in.rdbuf();
   return load_scenario_text(text.str(), path, registry, options);

@@ -136,7 +136,12 @@ std::optional<double> YamlReader::real(const YAML::Node& node, const std::string
 std::optional<long long> YamlReader::integer(const YAML::Node& node, const std::string& path) {
   const auto v = real(node, path);
   if (!v) return std::nullopt;
-  if (std::floor(*v) != *v || std::fabs(*v) > 9e15) {
+  if (std::floor(*v) == *v && std::fabs(*v) > 9e15) {
+    // Beyond 9e15 doubles skip integers, so the value cannot be taken as a count at all.
+    error(node, path, fmt::format("{} is too large for an integer (at most 9e15)", node.Scalar()));
+    return std::nullopt;
+  }
+  if (std::floor(*v) != *v) {
     const std::string& text = node.Scalar();
     // "$edge_springs" alone does not tell the user which value it had (e.g. a sweep point's).
     error(node, path,
