@@ -181,6 +181,13 @@ TEST_CASE("summary.json records what is needed to reproduce the run", "[robust]"
   CHECK(s["overridden_parameters"][0] == "Fs");
   CHECK(s["backend"] == "eigen");
   CHECK(s["backend_options"].contains("ordering"));
+  // The whole solver request, the start vector's seed included (scenario defaults here).
+  CHECK(s["solver"]["modes"] == 4);
+  CHECK(s["solver"]["seed"] == 1);
+  CHECK(s["solver"]["start_vector"] == "random");
+  CHECK(s["solver"]["shift"] == "auto");
+  CHECK(s["solver"]["tolerance"].get<double>() > 0);
+  CHECK(s["solver"]["verify"] == "auto");
   CHECK(s["convergence"]["status"] == "converged");
   fs::remove_all(out);
 }

@@ -97,7 +97,11 @@ TEST_CASE("symmetric placement mirrors about the edge midpoint", "[anchor_spring
         // An odd count on an even edge has its middle spring on the midpoint (n+1)/2, which is
         // not a node; that one spring cannot be mirrored, every other one must be.
         const bool middle = 2 * (s + 1) == static_cast<std::size_t>(v + 1);
-        if (middle && n % 2 == 0) continue;
+        if (middle && n % 2 == 0) {
+          // docs/scenario-format.md: it goes to the upper of the two nodes beside the midpoint.
+          CHECK(p[s] == n / 2 + 1);
+          continue;
+        }
         INFO("n = " << n << ", v = " << v << ", s = " << s + 1);
         CHECK(p[s] + p[p.size() - 1 - s] == n + 1);
       }

@@ -69,6 +69,24 @@ nlohmann::json zero_modes_json(const ModalResult& m) {
            m.zero_decision.by_inertia ? nlohmann::json(m.zero_decision.shift) : nlohmann::json()}};
 }
 
+// The whole request the backend was given, as the scenario and the command line set it, so
+// that a run can be repeated exactly: the start vector's seed included.
+nlohmann::json solver_request_json(const SolverSpec& spec) {
+  const SolverRequest& r = spec.request;
+  return {{"modes", r.modes},
+          {"shift", r.shift ? nlohmann::json(*r.shift) : nlohmann::json("auto")},
+          {"tolerance", r.tolerance},
+          {"max_iterations", r.max_iterations},
+          {"seed", r.seed},
+          {"start_vector", r.start_vector},
+          {"start_scale", r.start_scale},
+          {"cluster_tolerance", spec.cluster_tolerance},
+          {"zero_tolerance", spec.zero_tolerance},
+          {"basis", spec.basis},
+          {"verify", spec.verify},
+          {"backend_arguments", r.backend_arguments}};
+}
+
 nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
   using nlohmann::json;
   json params = json::object(), overridden = json::array();
@@ -106,6 +124,7 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
               {"overridden_parameters", overridden},
               {"backend", sc.solver.backend},
               {"backend_options", options},
+              {"solver", solver_request_json(sc.solver)},
               {"unknowns", out.unknowns},
               {"nodes", out.nodes},
               {"stiffness_nonzeros", out.nonzeros},
