@@ -139,7 +139,8 @@ TEST_CASE("every command's help lists every --figures value", "[cli]") {
     INFO(command);
     const Streams help = usability_run(std::string(command) + " --help");
     CHECK(help.code == 0);
-    for (const char* value : {"none (", "chladni (", "all ("}) CHECK(help.out.find(value) != std::string::npos);
+    for (const char* value : {"none (", "chladni (", "all ("})
+      CHECK(help.out.find(value) != std::string::npos);
   }
   // ... and those are exactly what the scenario's output.figures accepts.
   const Streams bad = usability_run("drive " + usability_scenario("string_fixed") +
@@ -161,13 +162,14 @@ TEST_CASE("shell completion comes from the command table", "[cli]") {
   std::set<std::string> offered;
   for (std::string line; std::getline(files, line);) offered.insert(line);
   CHECK(offered == std::set<std::string>{"string_fixed.yaml", "string_free_end.yaml"});
-  CHECK(complete_in_bash(script, "chladni run -") .find("--quiet") != std::string::npos);
+  CHECK(complete_in_bash(script, "chladni run -").find("--quiet") != std::string::npos);
 
   const Streams zsh = usability_run("completion zsh");
   REQUIRE(zsh.code == 0);
   CHECK(zsh.out.rfind("#compdef chladni\n", 0) == 0);
-  for (const char* s : {"'run:Solve a scenario", "'--figures[", "'--dry-run[", "'-q[Print nothing but errors]' \\\n",
-                        "*.(yaml|yml)", "'1:shell:(bash zsh)'"})
+  for (const char* s :
+       {"'run:Solve a scenario", "'--figures[", "'--dry-run[",
+        "'-q[Print nothing but errors]' \\\n", "*.(yaml|yml)", "'1:shell:(bash zsh)'"})
     CHECK(zsh.out.find(s) != std::string::npos);
   const Streams fish = usability_run("completion fish");
   CHECK(fish.code == 2);

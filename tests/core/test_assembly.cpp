@@ -113,7 +113,9 @@ TEST_CASE("restricted rows keep only those rows, summed the same", "[assembly]")
   const NodeId nodes = 120;
   const auto entries = scrambled_entries(nodes, rng);
   const Model model = list_model(nodes, entries, {0});
-  const auto rows = [](long long) { return std::optional<std::pair<long long, long long>>({30, 70}); };
+  const auto rows = [](long long) {
+    return std::optional<std::pair<long long, long long>>({30, 70});
+  };
   const AssembledSystem sys = assemble(model, rows);
   const auto& p = sys.problem;
   Eigen::MatrixXd want = dense_reference(entries, p.node_dof, p.unknowns());
