@@ -67,7 +67,7 @@ TEST_CASE("a mistyped subcommand gets a suggestion, a bare chladni the usage", "
   CHECK(usability_run("--version").out == version.out);
 }
 
-TEST_CASE("-q prints nothing but errors", "[cli]") {
+TEST_CASE("quiet runs (-q) print nothing but errors", "[cli]") {
   const fs::path out = fs::temp_directory_path() / "chladni_usability_quiet";
   fs::remove_all(out);
   const std::string string_fixed = usability_scenario("string_fixed");
