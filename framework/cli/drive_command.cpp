@@ -112,7 +112,7 @@ int drive_command(Registry& registry, PluginLoader& plugins, const DriveArgs& ar
     const DriveSpec drive = merged(sc, args);
     const DriveWriters writers = make_drive_writers(sc, registry);
     const Model model = build_model(sc, registry);
-    const auto progress = make_progress(args.progress, false);
+    const auto progress = make_progress(args.progress, args.quiet);
     const AssembledSystem system = assemble(model, {}, progress.get());
     auto backend = registry.backend(sc.solver.backend).factory();
     resolve_frequency_band(sc, model, system, *backend, registry, std::cout);
@@ -121,7 +121,7 @@ int drive_command(Registry& registry, PluginLoader& plugins, const DriveArgs& ar
     const DriveOutcome outcome = compute_drive(drive, model.nodes, system.problem, modal);
     const std::string dir = args.out.empty() ? "out/" + sc.name + "_drive" : args.out;
     write_drive_outputs({sc, model, system, modal, drive, outcome, &writers}, dir);
-    print_outcome(outcome, drive.force, dir);
+    if (!args.quiet) print_outcome(outcome, drive.force, dir);
     return modal.solver.status == SolveStatus::Converged ? kOk : kNotConverged;
   } catch (const InputError& e) {
     fmt::print(stderr, "{}", e.diagnostics().format());

@@ -37,8 +37,8 @@ std::string band_scenario(const std::string& solver) {
 // Loads, assembles, resolves the band and solves, as `chladni run` does.
 ModalResult solve_band(const std::string& solver, LoadOptions opts = {}) {
   const Registry& registry = test::builtin_registry();
-  Scenario sc = load_scenario_text(band_scenario(solver), "band.yaml", registry,
-                                   with_study_sections(opts));
+  Scenario sc =
+      load_scenario_text(band_scenario(solver), "band.yaml", registry, with_study_sections(opts));
   const Model model = build_model(sc, registry);
   const AssembledSystem system = assemble(model);
   auto backend = registry.backend(sc.solver.backend).factory();
@@ -71,8 +71,7 @@ TEST_CASE("a band with no mode in it is an input error at the key", "[band]") {
                                     "below"));
 }
 
-TEST_CASE("modes and a band contradict each other; the command line replaces the file",
-          "[band]") {
+TEST_CASE("modes and a band contradict each other; the command line replaces the file", "[band]") {
   CHECK_THROWS_WITH(solve_band("{modes: 4, max_frequency_hz: 0.1}"),
                     Catch::Contains("give solver.modes (the lowest N modes) or "
                                     "solver.max_frequency_hz"));

@@ -71,6 +71,24 @@ nlohmann::json zero_modes_json(const ModalResult& m) {
            m.zero_decision.by_inertia ? nlohmann::json(m.zero_decision.shift) : nlohmann::json()}};
 }
 
+// The whole request the backend was given, as the scenario and the command line set it, so
+// that a run can be repeated exactly: the start vector's seed included.
+nlohmann::json solver_request_json(const SolverSpec& spec) {
+  const SolverRequest& r = spec.request;
+  return {{"modes", r.modes},
+          {"shift", r.shift ? nlohmann::json(*r.shift) : nlohmann::json("auto")},
+          {"tolerance", r.tolerance},
+          {"max_iterations", r.max_iterations},
+          {"seed", r.seed},
+          {"start_vector", r.start_vector},
+          {"start_scale", r.start_scale},
+          {"cluster_tolerance", spec.cluster_tolerance},
+          {"zero_tolerance", spec.zero_tolerance},
+          {"basis", spec.basis},
+          {"verify", spec.verify},
+          {"backend_arguments", r.backend_arguments}};
+}
+
 nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
   using nlohmann::json;
   json params = json::object(), overridden = json::array();
@@ -98,53 +116,52 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
                      {"symmetry", i.symmetry}});
   }
   const auto& t = out.times;
-  return json{
-      {"chladni_version", CHLADNI_VERSION},
-      {"scenario",
-       {{"file", sc.file},
-        {"name", sc.name},
-        {"description", sc.description},
-        {"content_hash", sc.content_hash}}},
-      {"parameters", params},
-      {"overridden_parameters", overridden},
-      {"backend", sc.solver.backend},
-      {"backend_options", options},
-      {"unknowns", out.unknowns},
-      {"nodes", out.nodes},
-      {"stiffness_nonzeros", out.nonzeros},
-      {"modes_requested", sc.solver.request.modes},
-      {"max_frequency_hz", sc.solver.max_frequency_hz ? json(*sc.solver.max_frequency_hz) : json()},
-      {"times_seconds",
-       {{"build", t.build},
-        {"assembly", t.assembly},
-        {"factorization", t.factorization},
-        {"iteration", t.iteration},
-        {"output", t.output},
-        {"figures", t.figures},
-        {"completeness", m.completeness.seconds},
-        {"total", t.total}}},
-      {"convergence",
-       {{"status", status_name(m.solver.status)},
-        {"converged", m.solver.converged},
-        {"iterations", m.solver.iterations},
-        {"operations", m.solver.operations},
-        {"shift", m.solver.shift},
-        {"max_residual", max_res},
-        {"reused", m.solver.reused},
-        {"method", m.solver.method},
-        {"message", m.solver.message}}},
-      {"completeness", completeness_json(m.completeness)},
-      {"basis",
-       {{"requested", sc.solver.basis},
-        {"used", m.basis},
-        {"note", m.basis_note},
-        {"symmetries", m.symmetries}}},
-      {"origins", out.origins},
-      {"writers", writers_json(out)},
-      {"zero_modes", m.zero_modes},
-      {"zero_mode_decision", zero_modes_json(m)},
-      {"last_cluster_may_continue", m.cluster_cut},
-      {"modes", modes}};
+  return json{{"chladni_version", CHLADNI_VERSION},
+              {"scenario",
+               {{"file", sc.file},
+                {"name", sc.name},
+                {"description", sc.description},
+                {"content_hash", sc.content_hash}}},
+              {"parameters", params},
+              {"overridden_parameters", overridden},
+              {"backend", sc.solver.backend},
+              {"backend_options", options},
+              {"solver", solver_request_json(sc.solver)},
+              {"unknowns", out.unknowns},
+              {"nodes", out.nodes},
+              {"stiffness_nonzeros", out.nonzeros},
+              {"modes_requested", sc.solver.request.modes},
+              {"times_seconds",
+               {{"build", t.build},
+                {"assembly", t.assembly},
+                {"factorization", t.factorization},
+                {"iteration", t.iteration},
+                {"output", t.output},
+                {"figures", t.figures},
+                {"completeness", m.completeness.seconds},
+                {"total", t.total}}},
+              {"convergence",
+               {{"status", status_name(m.solver.status)},
+                {"converged", m.solver.converged},
+                {"iterations", m.solver.iterations},
+                {"operations", m.solver.operations},
+                {"shift", m.solver.shift},
+                {"max_residual", max_res},
+                {"reused", m.solver.reused},
+                {"method", m.solver.method},
+                {"message", m.solver.message}}},
+              {"completeness", completeness_json(m.completeness)},
+              {"basis",
+               {{"requested", sc.solver.basis},
+                {"used", m.basis},
+                {"note", m.basis_note},
+                {"symmetries", m.symmetries}}},
+              {"origins", out.origins},
+              {"writers", writers_json(out)},
+              {"zero_modes", m.zero_modes},
+              {"zero_mode_decision", zero_modes_json(m)},
+              {"last_cluster_may_continue", m.cluster_cut},
+              {"modes", modes}};
 }
 
 using Writers = std::vector<std::pair<std::string, std::unique_ptr<OutputWriter>>>;
@@ -164,6 +181,24 @@ std::map<std::string, std::string> origins(const Scenario& sc, const Registry& r
   o["backend " + sc.solver.backend] = registry.backend(sc.solver.backend).origin;
   for (const auto& w : sc.output.writers) o["writer " + w.type] = registry.writer(w.type).origin;
   return o;
+}
+
+// Which other scenario's result `dir` holds, as its summary.json names it; empty when it holds
+// none or one of this scenario.
+std::string other_result(const std::filesystem::path& dir, const Scenario& sc) {
+  std::ifstream in(dir / "summary.json");
+  if (!in) return "";
+  const auto summary = nlohmann::json::parse(in, nullptr, false);
+  const auto* scenario =
+      summary.is_object() && summary.contains("scenario") && summary["scenario"].is_object()
+          ? &summary["scenario"]
+          : nullptr;
+  if (!scenario) return "an earlier chladni run";
+  const std::string name = scenario->value("name", ""), file = scenario->value("file", "");
+  std::error_code ec;  // the same file, named from another folder, is the same scenario
+  if (name == sc.name && (file == sc.file || std::filesystem::equivalent(file, sc.file, ec)))
+    return "";
+  return fmt::format("scenario '{}' ({})", name, file);
 }
 
 void write_results(const RunData& data, const RunOptions& opts, const Writers& writers,
@@ -202,6 +237,7 @@ void write_results(const RunData& data, const RunOptions& opts, const Writers& w
   summary << summary_json(data.scenario, out).dump(2) << "\n";
   summary.close();
   if (!summary) throw std::runtime_error(fmt::format("cannot write '{}/summary.json'", d));
+  out.replaced = other_result(dir.target(), data.scenario);
   dir.commit();
 }
 
