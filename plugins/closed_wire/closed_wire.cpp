@@ -41,6 +41,7 @@ class ClosedWire final : public Component {
       const NodeId triple[3] = {ring[(k + n - 1) % n], ring[k], ring[(k + 1) % n]};
       sink.add_stiffness_element(triple, local);
       sink.add_lumped_mass(ring[k], mu_ * h_);
+      sink.mark_node(ring[k], "wire");  // drawn by the figures that show the scene
     }
   }
 

@@ -69,6 +69,7 @@ class MembranePatch final : public Component {
         const int ties =
             fixed_edge_ties(i, j, g) + corner_tie_count(i, j, g) + missing_ties(i, j, g);
         if (ties > 0) sink.add_ground_spring(here, ties * k);
+        if (ties > 0) sink.mark_node(here, "tied");  // drawn as the fixed edge by explore.html
         if (!(boundary_external_ && on_boundary(i, j))) sink.add_lumped_mass(here, mass_);
       }
   }
