@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "chladni/explore_page.hpp"
 #include "chladni/figures.hpp"
 #include "chladni/result_writers.hpp"
 
@@ -98,6 +99,10 @@ class FigureWriter {
     if (failure) std::rethrow_exception(failure);
     std::vector<std::pair<std::string, std::string>> links = overview_plots();
     if (!request_.animate.empty()) links.push_back(superposition_animation());
+    if (write_explore_page(run_, ExploreStart{}, dir_))
+      links.insert(
+          links.begin(),
+          {"explore.html: drive the sheet, sweep the frequency, watch the sand", "explore.html"});
     write_gallery(per_mode, links);
   }
 

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <set>
 
+#include "chladni/explore_page.hpp"
 #include "chladni/figure_outputs.hpp"
 #include "chladni/figures.hpp"
 #include "chladni/output_directory.hpp"
@@ -47,6 +48,9 @@ class DriveWriter {
     if (!run_.outcome.fields.empty()) write_fields(page);
     if (run_.outcome.frf) write_frf(page);
     run_writers();
+    if (figures_ && write_explore_page(run_data(), explore_start(), dir_))
+      page.links.insert(page.links.begin(),
+                        {"explore.html: this drive, interactive", "explore.html"});
     if (figures_) fig::write_gallery_html(page, dir_ + "/index.html");
     std::ofstream(dir_ + "/summary.json") << summary().dump(2) << "\n";
   }
@@ -66,10 +70,28 @@ class DriveWriter {
                : fmt::format("structural damping ζ = {:g} (loss factor {:g})", d.zeta, 2 * d.zeta);
   }
 
+  RunData run_data() const { return {run_.scenario, run_.model, run_.system, run_.modal}; }
+
+  // The page starts where this drive is: its point, first frequency, damping and probes.
+  ExploreStart explore_start() const {
+    const DriveSpec& d = run_.drive;
+    ExploreStart s{"drive", d.damping.zeta, d.force, d.at, d.probes, std::nullopt, d.lattice, ""};
+    if (!run_.outcome.fields.empty())
+      s.frequency_hz = run_.outcome.fields.front().frequency_hz;
+    else if (run_.outcome.frf && !run_.outcome.frf->peaks.empty())
+      s.frequency_hz = run_.outcome.frf->peaks.front().frequency_hz;
+    if (d.damping.rayleigh)
+      s.note = "This drive used Rayleigh damping; the page uses structural damping with ζ = " +
+               fmt::format("{:g}.", d.damping.zeta);
+    if (!d.at && (d.over || !d.node.empty()))
+      s.note += " The drive acted on a node or node set; the page drives one point.";
+    return s;
+  }
+
   // The scenario's output writers see the modes, as under `chladni run`.
   void run_writers() {
     if (!run_.writers) return;
-    const RunData data{run_.scenario, run_.model, run_.system, run_.modal};
+    const RunData data = run_data();
     for (const auto& [type, writer] : *run_.writers)
       writer_files_.emplace_back(type, writer->write(writer_view(data), dir_));
   }
