@@ -7,8 +7,10 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "chladni/explore_page.hpp"
 #include "chladni/figures.hpp"
 #include "chladni/sweep_outputs.hpp"
 
@@ -177,6 +179,60 @@ std::string image_grid(const std::vector<Image>& images) {
   return h.str();
 }
 
+// A point's sand figure of mode {mode} ("points/…/figures/mode_{mode}_sheet_sand.png"), from the
+// files its run wrote; "" when it drew none (figures: none).
+std::string figure_pattern(const std::string& dir, const std::string& point_dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / point_dir / "figures", ec)) {
+    const std::string name = e.path().filename().string();
+    const std::string head = "mode_001_", tail = "_sand.png";
+    if (name.size() > head.size() + tail.size() && name.starts_with(head) && name.ends_with(tail))
+      return fmt::format("{}/figures/mode_{{mode}}_{}", point_dir, name.substr(head.size()));
+  }
+  return "";
+}
+
+// The slider's data: axes, and per point its values, folder, figure and (frequency, track) of
+// each mode.
+std::string slider_data(const SweepPlan& plan, const SweepTracks& tracks, const std::string& dir) {
+  using nlohmann::json;
+  json axes = json::array(), points = json::array();
+  for (const auto& a : plan.spec.axes) axes.push_back({{"name", a.name}, {"values", a.values}});
+  for (const auto& p : plan.points) {
+    json modes = json::array();
+    for (const auto& r : rows_of(tracks, p.point.index)) modes.push_back({r.frequency_hz, r.track});
+    points.push_back({{"point", p.point.index + 1},
+                      {"values", p.point.values},
+                      {"dir", p.dir},
+                      {"figure", figure_pattern(dir, p.dir)},
+                      {"modes", modes}});
+  }
+  const json data{{"combine", plan.spec.combine == SweepCombine::Zip ? "zip" : "grid"},
+                  {"axes", axes},
+                  {"points", points}};
+  std::string text = data.dump();
+  // "</" would end the <script> element early.
+  for (auto at = text.find("</"); at != std::string::npos; at = text.find("</", at + 2))
+    text.replace(at, 2, "<\\/");
+  return text;
+}
+
+std::string slider_section(const SweepPlan& plan, const SweepTracks& tracks,
+                           const std::string& dir) {
+  std::ostringstream h;
+  h << "<h2>Points, by slider</h2>\n<p>One slider per swept parameter"
+    << (plan.spec.combine == SweepCombine::Zip ? " (a zip: one slider over the points)" : "")
+    << "; the point's figure and the frequency-against-parameter plot follow. Mode "
+    << "<select id=\"sweep-mode\"></select></p>\n<div id=\"sweep-sliders\"></div>\n"
+    << "<p id=\"sweep-point\"></p>\n<div class=\"grid\"><img id=\"sweep-figure\" alt=\"the point's "
+    << "sand figure\" style=\"width:420px\"><canvas id=\"sweep-plot\" width=\"560\" "
+    << "height=\"420\"></canvas></div>\n"
+    << "<script type=\"application/json\" id=\"sweep-data\">" << slider_data(plan, tracks, dir)
+    << "</script>\n<script>\n"
+    << sweep_slider_script() << "</script>\n";
+  return h.str();
+}
+
 void write_index(const SweepPlan& plan, const SweepTracks& tracks, const std::string& dir,
                  const std::vector<Image>& frequency, const std::vector<Image>& mac) {
   std::ostringstream h;
@@ -185,13 +241,14 @@ void write_index(const SweepPlan& plan, const SweepTracks& tracks, const std::st
     << "body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"
     << "td,th{border:1px solid #ccc;padding:2px 8px}.num{text-align:right}"
     << ".grid{display:flex;flex-wrap:wrap;gap:12px}figure{margin:0}img{width:320px}"
-    << "</style></head><body>\n";
+    << "</style></head><body data-state=\"loading\">\n";
   h << "<h1>sweep of " << escape(plan.scenario_name) << "</h1>\n<p>" << plan.points.size()
     << " points (" << (plan.spec.combine == SweepCombine::Zip ? "zip" : "grid") << "), "
     << tracks.tracks << " tracks, " << tracks.low_matches << " low-confidence matches (MAC &lt; "
     << plan.spec.low_mac << "), " << tracks.new_tracks
     << " modes entering the window. Data: <a href=\"sweep.csv\">sweep.csv</a> · "
     << "<a href=\"sweep.json\">sweep.json</a></p>\n";
+  h << slider_section(plan, tracks, dir);
   h << "<h2>Frequencies</h2>\n" << image_grid(frequency);
   h << "<h2>Points</h2>\n" << points_table(plan, tracks, dir);
   h << "<h2>MAC between neighbouring points</h2>\n<p>Rows: the parent point's modes; columns: "
