@@ -106,3 +106,29 @@ add_test(NAME circle_lattice_example
     ${CMAKE_GENERATOR} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/circle_lattice_example circle_lattice)
 set_tests_properties(plugin_example circle_lattice_example PROPERTIES TIMEOUT 600)
+
+# The explore page and the sweep slider in real headless Chromium (tests/browser, docs/explore.md):
+# Debian's chromium, chromium-driver and python3-selenium (scripts/setup-debian.sh). The Python
+# that runs it is the first one that imports selenium: Debian's own when another python3 is first
+# on the PATH.
+find_program(CHLADNI_CHROMIUM NAMES chromium chromium-browser)
+find_program(CHLADNI_CHROMEDRIVER NAMES chromedriver)
+set(browser_python "")
+foreach(candidate ${Python3_EXECUTABLE} /usr/bin/python3)
+  if(NOT browser_python AND EXISTS "${candidate}")
+    execute_process(COMMAND ${candidate} -c "import selenium" RESULT_VARIABLE no_selenium
+      OUTPUT_QUIET ERROR_QUIET)
+    if(no_selenium EQUAL 0)
+      set(browser_python ${candidate})
+    endif()
+  endif()
+endforeach()
+if(browser_python AND CHLADNI_CHROMIUM AND CHLADNI_CHROMEDRIVER)
+  add_test(NAME browser_explore
+    COMMAND ${browser_python} ${CMAKE_CURRENT_SOURCE_DIR}/browser/test_explore.py
+      $<TARGET_FILE:chladni> ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_BINARY_DIR}/browser)
+  set_tests_properties(browser_explore PROPERTIES TIMEOUT 300)
+else()
+  message(WARNING "browser_explore test skipped: it needs chromium, chromium-driver and "
+                  "python3-selenium (bash scripts/setup-debian.sh)")
+endif()
