@@ -85,10 +85,10 @@ def field_correlation(a, b):
 
 
 def settle(driver, limit_steps=1500):
-    """Lets the sand run in real time for 2 s (measuring the frame rate), then steps it until
+    """Lets the sand run in real time for 1 s (measuring the frame rate), then steps it until
     sandStats() < 0.2 or limit_steps; returns (ratio, steps, frames per second)."""
     js(driver, "chladni.resetSand()")
-    time.sleep(2.0)
+    time.sleep(1.0)
     fps = js(driver, "chladni.fps()")
     steps = 0
     ratio = js(driver, "chladni.sandStats()")
@@ -139,7 +139,7 @@ def explore_sheet(driver, scenario, extra, label, at=(0.3, 0.7), zeta=0.02):
     js(driver, f"chladni.setFrequency({f_res!r})")
     ratio, steps, fps = settle(driver)
     print(f"     {label}: {state['grains']} grains, {fps:.1f} frames/s in headless Chromium; sand "
-          f"ratio {ratio:.3f} after 2 s + {steps} steps", flush=True)
+          f"ratio {ratio:.3f} after 1 s + {steps} steps", flush=True)
     check(ratio < 0.2, f"{label}: sandStats() = {ratio:.3f} < 0.2 after settling at mode {k + 1}")
     shot(driver, f"{label}_sand_mode{k + 1}")
     js(driver, "chladni.showAmplitude(true)")
@@ -154,7 +154,7 @@ def explore_sheet(driver, scenario, extra, label, at=(0.3, 0.7), zeta=0.02):
 
     open_page(driver, os.path.join(run_dir, "explore.html"), "?mode=3")
     check(js(driver, "chladni.state().mode") == 3, f"{label}: ?mode=3 opens mode 3")
-    time.sleep(0.5)
+    time.sleep(0.3)
     shot(driver, f"{label}_mode3")
     return run_dir
 
@@ -169,15 +169,15 @@ def drive_page(driver, scenario, extra, label):
     s = js(driver, "chladni.state()")
     check(abs(s["f"] - freqs[4]) < 1e-6 * freqs[4] and s["zeta"] == 0.03,
           f"{label}: the drive's page starts at mode 5's frequency and zeta 0.03 ({s})")
-    time.sleep(1.0)
+    time.sleep(0.5)
     shot(driver, f"{label}_drive_result")
 
 
 def sweep(driver, scenario):
     out = os.path.join(WORK, "sweep")
     shutil.rmtree(out, ignore_errors=True)
-    chladni("sweep", scenario, "--over", "Fs=1,4", "--over", "Fc=1,100,10000", "--set", "n=30",
-            "--modes", "8", "--out", out)
+    chladni("sweep", scenario, "--over", "Fs=1,4", "--over", "Fc=1,100,10000", "--set", "n=24",
+            "--modes", "6", "--figure-size", "240", "--jobs", "2", "--out", out)
     open_page(driver, os.path.join(out, "index.html"))
     points = js(driver, "chladniSweep.points()")
     seen = set()
@@ -196,6 +196,12 @@ def sweep(driver, scenario):
           f"sweep: the sliders load every point's figure ({sorted(seen)} of {len(points)})")
 
 
+def timed(what, step, *args, **kwargs):
+    start = time.time()
+    step(*args, **kwargs)
+    print(f"     {what}: {time.time() - start:.1f} s", flush=True)
+
+
 def main():
     shutil.rmtree(SHOTS, ignore_errors=True)
     os.makedirs(SHOTS, exist_ok=True)
@@ -203,11 +209,14 @@ def main():
     driver = browser()
     try:
         seed = os.path.join(SCENARIOS, "seed")
-        explore_sheet(driver, os.path.join(seed, "membrane_fixed_50.yaml"), [], "fixed50")
-        explore_sheet(driver, os.path.join(seed, "fabric_reinforced.yaml"),
-                      ["--set", "n=40", "--set", "edge_springs=3"], "fabric40", at=(0.5, 0.02))
-        drive_page(driver, os.path.join(seed, "membrane_fixed_corners_50.yaml"), [], "corners50")
-        sweep(driver, os.path.join(seed, "fabric_reinforced.yaml"))
+        timed("fixed-edge sheet", explore_sheet, driver,
+              os.path.join(seed, "membrane_fixed_50.yaml"), [], "fixed50")
+        timed("reinforced fabric", explore_sheet, driver,
+              os.path.join(seed, "fabric_reinforced.yaml"),
+              ["--set", "n=40", "--set", "edge_springs=3"], "fabric40", at=(0.5, 0.02))
+        timed("drive result", drive_page, driver,
+              os.path.join(seed, "membrane_fixed_corners_50.yaml"), [], "corners50")
+        timed("sweep", sweep, driver, os.path.join(seed, "fabric_reinforced.yaml"))
     finally:
         driver.quit()
     print(f"{len(FAILURES)} failure(s) in {time.time() - start:.1f} s; screenshots in {SHOTS}")

@@ -51,7 +51,7 @@
     const fs = pts.flatMap((p) => p.modes.map((m) => m[0]));
     const [x0, x1] = [Math.min(...xs.map(tx)), Math.max(...xs.map(tx))];
     const [y0, y1] = [0, Math.max(...fs) * 1.05 || 1];
-    const X = (x) => l + ((tx(x) - x0) / (x1 - x0 || 1)) * (w - l - 10);
+    const X = (x) => l + ((tx(x) - x0) / (x1 - x0 || 1)) * (w - l - 40);
     const Y = (y) => h - b - ((y - y0) / (y1 - y0)) * (h - b - 10);
     g.fillStyle = "#fff"; g.fillRect(0, 0, w, h);
     const tracks = new Map();
