@@ -112,6 +112,21 @@ def amplitudes_agree(driver, drive_dir, f_res, points, zeta, label):
                               f"{page:.6g}, chladni drive {want:.6g} (rel {rel:.1e})")
 
 
+def bound_holds(driver, full_dir, points, label):
+    """The page's truncation bound covers what the modes left out add: against chladni drive with
+    its residual correction (the default, close to the exact answer), at every point
+    | |x_page| − |x_full| | ≤ ‖x_exact − x_page‖_M / sqrt(M_pp) ≤ bound / sqrt(M_pp)."""
+    table = frf(full_dir)
+    for f in sorted({k[1] for k in table}):
+        js(driver, f"chladni.setFrequency({f!r})")
+        bound = js(driver, "chladni.truncation().bound")
+        for name, (x, y) in points.items():
+            page, full = js(driver, f"chladni.amplitudeAt({x}, {y})"), table[(name, f)]
+            allowed = 1.02 * bound / math.sqrt(js(driver, f"chladni.massAt({x}, {y})"))
+            check(abs(page - full) <= allowed, f"{label}: at {name}, {f:.6g} Hz the page differs "
+                  f"from the residual-corrected drive by {abs(page - full):.3g} <= {allowed:.3g}")
+
+
 def explore_sheet(driver, scenario, extra, label, at=(0.3, 0.7), zeta=0.02):
     """One lattice scenario: run, drive (modal, no residual correction) and the page's checks."""
     run_dir = os.path.join(WORK, label + "_run")
@@ -127,6 +142,10 @@ def explore_sheet(driver, scenario, extra, label, at=(0.3, 0.7), zeta=0.02):
             "--zeta", str(zeta), "--frequency-range", f"{f_res!r}:{mid!r}:2", "--out", drive_dir,
             "--figures", "none")
     points = {"drive": at, **{f"probe{i + 1}": p for i, p in enumerate(probes)}}
+    full_dir = os.path.join(WORK, label + "_drive_full")
+    chladni("drive", scenario, *extra, "--method", "modal", "--at", f"{at[0]},{at[1]}",
+            *sum((["--probe", f"{x},{y}"] for x, y in probes), []), "--zeta", str(zeta),
+            "--frequency-range", f"{f_res!r}:{mid!r}:2", "--out", full_dir, "--figures", "none")
 
     open_page(driver, os.path.join(run_dir, "explore.html"),
               f"?f={f_res!r}&at={at[0]},{at[1]}&zeta={zeta}")
@@ -135,6 +154,7 @@ def explore_sheet(driver, scenario, extra, label, at=(0.3, 0.7), zeta=0.02):
           f"{label}: the URL's f and zeta are the page's state {state}")
     check(len(js(driver, "chladni.modes()")) == len(freqs), f"{label}: modes() lists every mode")
     amplitudes_agree(driver, drive_dir, f_res, points, zeta, label)
+    bound_holds(driver, full_dir, points, label)
 
     js(driver, f"chladni.setFrequency({f_res!r})")
     ratio, steps, fps = settle(driver)

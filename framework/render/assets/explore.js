@@ -23,8 +23,8 @@
     return new Float32Array(bytes.buffer);
   }
   const all = decode(D.data);
-  const mask = all.subarray(0, CELLS);
-  const phi = MODES.map((m, k) => all.subarray(CELLS * (k + 1), CELLS * (k + 2)));
+  const mask = all.subarray(0, CELLS), mass = all.subarray(CELLS, 2 * CELLS);
+  const phi = MODES.map((m, k) => all.subarray(CELLS * (k + 2), CELLS * (k + 3)));
   const freeCells = [];
   for (let s = 0; s < CELLS; ++s) if (mask[s] === 1) freeCells.push(s);
   const positive = MODES.filter((m) => !m.zero_mode && m.frequency_hz > 0);
@@ -83,6 +83,22 @@
       re += cr * phi[k][state.drive]; im += ci * phi[k][state.drive];
     });
     return Math.hypot(re, im);
+  }
+  // chladni drive's bound on ‖x_exact − x‖_M for the modes left out (modal_response.hpp, no
+  // residual terms): ‖f_left‖_{M⁻¹} / min_{λ≥λ_N} |(1 + 2iζ)λ − ω²|, with
+  // ‖f_left‖²_{M⁻¹} = F²/M_dd − Σ_k (F φ_k(d))² for a point force F at d.
+  function truncation() {
+    const md = mass[state.drive];
+    if (!(md > 0)) return null;
+    let left = (H.force * H.force) / md;
+    for (const p of phi) left -= (H.force * p[state.drive]) ** 2;
+    const w2 = (2 * Math.PI * state.f) ** 2, z = state.zeta;
+    const top = MODES[MODES.length - 1].eigenvalue, l = Math.max(top, w2 / (1 + 4 * z * z));
+    const bound = Math.sqrt(Math.max(left, 0)) / Math.hypot(l - w2, 2 * z * l);
+    let norm = 0;
+    for (let s = 0; s < CELLS; ++s) norm += mass[s] * field.amp[s] ** 2;
+    norm = Math.sqrt(norm * STRIDE * STRIDE);  // over the samples; exact when every node is one
+    return { bound, relative: bound / norm, exact_norm: STRIDE === 1 };
   }
   function updateView() {
     const src = state.mode ? phi[state.mode - 1].map(Math.abs) : field.amp;
@@ -308,9 +324,20 @@
     const top = MODES[MODES.length - 1];
     $("status").innerHTML = `|x| at the drive point: <b>${driveResponse(state.f).toPrecision(5)}</b> ` +
       `(force ${H.force} N). Superposes all ${MODES.length} computed modes (up to ${fmt(top.frequency_hz)} Hz); ` +
-      `the figure is truncated to them: the modes above are left out.`;
+      `the figure is truncated to them: the modes above are left out. ` + truncationText();
     $("sandText").textContent = `${GRAINS} grains; sand ratio ${sandStats().toFixed(3)} ` +
       `(mean amplitude at the grains / over the sheet); ${fps.toFixed(0)} frames/s`;
+  }
+  function truncationText() {
+    const t = truncation();
+    if (!t) return "(No truncation bound: the mass matrix is not lumped.)";
+    const pct = (100 * t.relative).toPrecision(2);
+    const text = `Bound on what they miss: ‖x_exact − x‖_M ≤ ${t.bound.toPrecision(3)}, ` +
+      `${t.exact_norm ? "" : "≈ "}${pct} % of ‖x‖_M.`;
+    return t.relative > 0.01
+      ? `<span style="color:#b00">${text} Above 1 %: near the drive point the figure may be off; ` +
+        `chladni drive (with its residual correction) or more modes (--modes) give the full answer.</span>`
+      : text;
   }
   function shareLink() {
     const [fx, fy] = fracOf(state.drive % SX, Math.floor(state.drive / SX));
@@ -358,6 +385,8 @@
               return { f: state.f, zeta: state.zeta, at: [fx, fy], mode: state.mode, grains: GRAINS,
                        samples: [SX, SY], stride: STRIDE }; },
     fps() { return fps; },
+    truncation,
+    massAt(x, y) { const s = nearestFree(x, y); return s < 0 ? 0 : mass[s]; },
   };
   window.chladni = api;
 

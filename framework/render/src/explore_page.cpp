@@ -67,6 +67,7 @@ class ExploreWriter {
 
   void write(const std::string& dir) const {
     std::vector<float> data = mask();
+    append_masses(data);
     const std::size_t modes = run_.modal.modes.size();
     for (std::size_t k = 0; k < modes; ++k) append_mode(k, data);
     const std::string js = fmt::format(
@@ -93,6 +94,20 @@ class ExploreWriter {
         m.push_back(id < 0 ? 0.0f : fixed(id) ? 2.0f : 1.0f);
       }
     return m;
+  }
+
+  // The lumped mass of each sample's unknown, for the page's truncation bound (as chladni drive's,
+  // which needs fᵀM⁻¹f); all zero when M is not diagonal, and the page then shows no bound.
+  void append_masses(std::vector<float>& out) const {
+    const SparseMatrix& M = run_.system.problem.M;
+    const Eigen::VectorXd d = M.diagonal();
+    const bool lumped = d.cwiseAbs().sum() == M.cwiseAbs().sum();
+    for (long long b = 0; b < s_.sy; ++b)
+      for (long long a = 0; a < s_.sx; ++a) {
+        const NodeId id = node_at(a, b);
+        const long long dof = id < 0 ? -1 : run_.system.problem.node_dof[static_cast<std::size_t>(id)];
+        out.push_back(lumped && dof >= 0 ? static_cast<float>(d[dof]) : 0.0f);
+      }
   }
 
   // Mode k, mass-normalised (φᵀMφ = 1) as the solver returns it, at the samples (0 where fixed).
@@ -153,8 +168,9 @@ class ExploreWriter {
         {"lattice",
          {{"name", g_.name}, {"nx", g_.nx}, {"ny", g_.ny}, {"spacing", g_.spacing}}},
         {"sampling", {{"stride", s_.stride}, {"sx", s_.sx}, {"sy", s_.sy}}},
-        {"layout", "float32 little-endian: mask[sy][sx] (0 none, 1 free, 2 fixed), then per mode "
-                   "phi[sy][sx], rows from the bottom, mass-normalised"},
+        {"layout", "float32 little-endian: mask[sy][sx] (0 none, 1 free, 2 fixed), mass[sy][sx] "
+                   "(lumped, 0 if fixed), then per mode phi[sy][sx]; rows from the bottom; "
+                   "phi mass-normalised"},
         {"modes", modes()},
         {"basis", run_.modal.basis},
         {"damping",
