@@ -78,13 +78,8 @@ ComponentEntry ground_springs_entry() {
 }
 
 BackendEntry dense_entry() {
-  // Field by field: an aggregate initializer that names only some fields trips
-  // -Wmissing-field-initializers under CHLADNI_WERROR.
-  BackendEntry e;
-  e.name = "fixture_dense";
-  e.description = "dense generalized eigensolver from a plugin";
-  e.factory = [] { return std::make_unique<DenseBackend>(); };
-  return e;
+  return {"fixture_dense", "dense generalized eigensolver from a plugin", ParamSchema{},
+          [] { return std::make_unique<DenseBackend>(); }};
 }
 
 void register_fixture(Registry& registry) {
