@@ -84,7 +84,7 @@ def field_correlation(a, b):
     return num / den
 
 
-def settle(driver, limit_steps=1500):
+def settle(driver, limit_steps=3000):
     """Lets the sand run in real time for 1 s (measuring the frame rate), then steps it until
     sandStats() < 0.2 or limit_steps; returns (ratio, steps, frames per second)."""
     js(driver, "chladni.resetSand()")
@@ -136,7 +136,8 @@ def explore_sheet(driver, scenario, extra, label, at=(0.3, 0.7), zeta=0.02):
     f_res, f_low, f_high = freqs[k], freqs[k - 2], freqs[k + 2]
     probes = [(0.5, 0.5), (0.12, 0.81), (0.77, 0.33)]
     drive_dir = os.path.join(WORK, label + "_drive")
-    mid = 0.5 * (freqs[k] + freqs[k + 1])
+    above = next(f for f in freqs if f > f_res * (1 + 1e-6))  # the next cluster's
+    mid = 0.5 * (f_res + above)
     chladni("drive", scenario, *extra, "--method", "modal", "--no-residual-correction",
             "--at", f"{at[0]},{at[1]}", *sum((["--probe", f"{x},{y}"] for x, y in probes), []),
             "--zeta", str(zeta), "--frequency-range", f"{f_res!r}:{mid!r}:2", "--out", drive_dir,

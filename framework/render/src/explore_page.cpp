@@ -101,7 +101,10 @@ class ExploreWriter {
   void append_masses(std::vector<float>& out) const {
     const SparseMatrix& M = run_.system.problem.M;
     const Eigen::VectorXd d = M.diagonal();
-    const bool lumped = d.cwiseAbs().sum() == M.cwiseAbs().sum();
+    bool lumped = true;
+    for (Eigen::Index c = 0; c < M.outerSize(); ++c)
+      for (SparseMatrix::InnerIterator it(M, c); it; ++it)
+        lumped = lumped && (it.row() == it.col() || it.value() == 0.0);
     for (long long b = 0; b < s_.sy; ++b)
       for (long long a = 0; a < s_.sx; ++a) {
         const NodeId id = node_at(a, b);
