@@ -108,16 +108,17 @@ class ExploreWriter {
     for (long long b = 0; b < s_.sy; ++b)
       for (long long a = 0; a < s_.sx; ++a) {
         const NodeId id = node_at(a, b);
-        const long long dof = id < 0 ? -1 : run_.system.problem.node_dof[static_cast<std::size_t>(id)];
+        const long long dof =
+            id < 0 ? -1 : run_.system.problem.node_dof[static_cast<std::size_t>(id)];
         out.push_back(lumped && dof >= 0 ? static_cast<float>(d[dof]) : 0.0f);
       }
   }
 
   // Mode k, mass-normalised (φᵀMφ = 1) as the solver returns it, at the samples (0 where fixed).
   void append_mode(std::size_t k, std::vector<float>& out) const {
-    const auto field = node_field(run_.system.problem,
-                                  run_.modal.vectors.col(static_cast<Eigen::Index>(k)),
-                                  run_.model.nodes.size());
+    const auto field =
+        node_field(run_.system.problem, run_.modal.vectors.col(static_cast<Eigen::Index>(k)),
+                   run_.model.nodes.size());
     for (long long b = 0; b < s_.sy; ++b)
       for (long long a = 0; a < s_.sx; ++a) {
         const NodeId id = node_at(a, b);
@@ -168,12 +169,12 @@ class ExploreWriter {
         {"scenario", run_.scenario.name},
         {"description", run_.scenario.description},
         {"kind", start_.kind},
-        {"lattice",
-         {{"name", g_.name}, {"nx", g_.nx}, {"ny", g_.ny}, {"spacing", g_.spacing}}},
+        {"lattice", {{"name", g_.name}, {"nx", g_.nx}, {"ny", g_.ny}, {"spacing", g_.spacing}}},
         {"sampling", {{"stride", s_.stride}, {"sx", s_.sx}, {"sy", s_.sy}}},
-        {"layout", "float32 little-endian: mask[sy][sx] (0 none, 1 free, 2 fixed), mass[sy][sx] "
-                   "(lumped, 0 if fixed), then per mode phi[sy][sx]; rows from the bottom; "
-                   "phi mass-normalised"},
+        {"layout",
+         "float32 little-endian: mask[sy][sx] (0 none, 1 free, 2 fixed), mass[sy][sx] "
+         "(lumped, 0 if fixed), then per mode phi[sy][sx]; rows from the bottom; "
+         "phi mass-normalised"},
         {"modes", modes()},
         {"basis", run_.modal.basis},
         {"damping",
@@ -189,9 +190,9 @@ class ExploreWriter {
     std::string html = explore_assets::explore_html();
     // Every occurrence of a key; the values never contain one.
     const auto replace = [&html](const std::string& key, const std::string& value) {
-      if (html.find(key) == std::string::npos)
-        throw std::logic_error("explore.html lacks " + key);
-      for (auto at = html.find(key); at != std::string::npos; at = html.find(key, at + value.size()))
+      if (html.find(key) == std::string::npos) throw std::logic_error("explore.html lacks " + key);
+      for (auto at = html.find(key); at != std::string::npos;
+           at = html.find(key, at + value.size()))
         html.replace(at, key.size(), value);
     };
     replace("@TITLE@", figures::html_escape(run_.scenario.name));

@@ -30,7 +30,8 @@ struct ExploreStart {
 constexpr long long kExploreSamples = 200;
 
 /// Writes explore.html and explore-data.js into `dir`; returns false (writing nothing) when the
-/// scenario has no such lattice or no mode. Throws std::runtime_error naming a file it cannot write.
+/// scenario has no such lattice or no mode. Throws std::runtime_error naming a file it cannot
+/// write.
 bool write_explore_page(const RunData& run, const ExploreStart& start, const std::string& dir);
 
 /// The script of the sweep index's point slider (render/assets/sweep_slider.js).
