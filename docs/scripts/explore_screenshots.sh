@@ -39,9 +39,11 @@ def state(page, query, settle, name, amplitude=False):
 modes = lambda: driver.execute_script("return chladni.modes()")
 driver.get(f"file://{work}/fixed150/explore.html")
 time.sleep(1)
-f14 = modes()[13]["frequency_hz"]
-state("fixed150", f"?f={f14}&at=0.3,0.7&zeta=0.01", 8, "explore_fixed150_sand")
-state("fixed150", f"?f={f14}&at=0.3,0.7&zeta=0.01", 0.5, "explore_fixed150_amplitude", True)
+# A mode of its own (no pair) and light damping: the response is nearly that mode's standing wave.
+single = [m for m in modes()[:14] if m["multiplicity"] == 1][-1]
+f = single["frequency_hz"]
+state("fixed150", f"?f={f}&at=0.3,0.7&zeta=0.002", 8, "explore_fixed150_sand")
+state("fixed150", f"?f={f}&at=0.3,0.7&zeta=0.002", 0.5, "explore_fixed150_amplitude", True)
 driver.get(f"file://{work}/fabric/explore.html")
 time.sleep(1)
 f5 = modes()[4]["frequency_hz"]
