@@ -86,6 +86,12 @@ if(Python3_Interpreter_FOUND)
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress_terminal.py
       $<TARGET_FILE:chladni> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/progress_terminal)
   set_tests_properties(progress_terminal PROPERTIES TIMEOUT 300)
+  # run restarts with glibc's malloc on transparent huge pages (skipped where the kernel does not
+  # give them on request).
+  add_test(NAME huge_pages
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/huge_pages.py
+      $<TARGET_FILE:chladni> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/huge_pages)
+  set_tests_properties(huge_pages PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 
 # modes.vtu parses with a generic XML parser (python3's xml.etree), and its base64 arrays, field

@@ -21,21 +21,31 @@ std::ofstream open_file(const std::string& path, std::ios::openmode mode = std::
 
 std::string mode_name(int k) { return fmt::format("mode_{:03d}", k + 1); }
 
-// RFC 4648 base64 with padding, as VTK's vtkBase64OutputStream writes it.
+// RFC 4648 base64 with padding, as VTK's vtkBase64OutputStream writes it. The text is sized
+// once and filled three bytes at a time: appending a character at a time made the VTU of 10⁶
+// unknowns and 20 modes cost more than a second.
 void append_base64(std::string& out, const std::string& bytes) {
   static constexpr char kAlphabet[] =
       "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  const auto byte = [&](std::size_t k) {
-    return k < bytes.size() ? static_cast<unsigned>(static_cast<unsigned char>(bytes[k])) : 0u;
-  };
-  for (std::size_t k = 0; k < bytes.size(); k += 3) {
-    const unsigned v = byte(k) << 16 | byte(k + 1) << 8 | byte(k + 2);
-    const std::size_t left = bytes.size() - k;
-    out += kAlphabet[v >> 18 & 63];
-    out += kAlphabet[v >> 12 & 63];
-    out += left > 1 ? kAlphabet[v >> 6 & 63] : '=';
-    out += left > 2 ? kAlphabet[v & 63] : '=';
+  const auto* in = reinterpret_cast<const unsigned char*>(bytes.data());
+  const std::size_t n = bytes.size(), whole = n / 3 * 3;
+  const std::size_t start = out.size();
+  out.resize(start + (n + 2) / 3 * 4);
+  char* to = out.data() + start;
+  for (std::size_t k = 0; k < whole; k += 3, to += 4) {
+    const unsigned v = unsigned{in[k]} << 16 | unsigned{in[k + 1]} << 8 | in[k + 2];
+    to[0] = kAlphabet[v >> 18 & 63];
+    to[1] = kAlphabet[v >> 12 & 63];
+    to[2] = kAlphabet[v >> 6 & 63];
+    to[3] = kAlphabet[v & 63];
   }
+  if (whole == n) return;
+  const bool two = n - whole == 2;
+  const unsigned v = unsigned{in[whole]} << 16 | (two ? unsigned{in[whole + 1]} << 8 : 0u);
+  to[0] = kAlphabet[v >> 18 & 63];
+  to[1] = kAlphabet[v >> 12 & 63];
+  to[2] = two ? kAlphabet[v >> 6 & 63] : '=';
+  to[3] = '=';
 }
 
 // Appended VTK data, base64-encoded so that the file is well-formed XML that any XML tool
@@ -53,6 +63,10 @@ class AppendedBlocks {
     return offset;
   }
   const std::string& text() const { return text_; }
+  /// Room for `arrays` arrays of `raw_bytes` bytes in all, each with its 8-byte count.
+  void reserve(std::size_t raw_bytes, std::size_t arrays) {
+    text_.reserve((raw_bytes + arrays * (sizeof(std::uint64_t) + 2)) / 3 * 4 + 4 * arrays);
+  }
 
  private:
   std::string text_;
@@ -158,7 +172,18 @@ void write_modes_vtu(const NodeModel& nodes, const GeneralizedProblem& problem,
 
 void write_fields_vtu(const NodeModel& nodes, const std::vector<NamedField>& fields,
                       const std::string& path, const std::vector<NamedField>& field_data) {
+  std::vector<double> xyz;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const Node& n = nodes.node(static_cast<NodeId>(i));
+    xyz.insert(xyz.end(), {n.x, n.y, 0.0});
+  }
+  const Cells cells = make_cells(nodes);
   AppendedBlocks blocks;
+  // The encoded text is sized once: grown array by array, a 300 MB text was copied many times.
+  std::size_t raw = sizeof(double) * xyz.size() + sizeof(std::int64_t) * cells.connectivity.size() +
+                    sizeof(std::int64_t) * cells.offsets.size() + cells.types.size();
+  for (const auto& field : fields) raw += sizeof(double) * field.second.size();
+  blocks.reserve(raw, fields.size() + 4);
   std::string point_data;
   for (const auto& [name, values] : fields) {
     const auto offset = blocks.add(values);
@@ -166,12 +191,6 @@ void write_fields_vtu(const NodeModel& nodes, const std::vector<NamedField>& fie
         "      <DataArray type=\"Float64\" Name=\"{}\" format=\"appended\" offset=\"{}\"/>\n", name,
         offset);
   }
-  std::vector<double> xyz;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const Node& n = nodes.node(static_cast<NodeId>(i));
-    xyz.insert(xyz.end(), {n.x, n.y, 0.0});
-  }
-  const Cells cells = make_cells(nodes);
   const auto o_pts = blocks.add(xyz);
   const auto o_con = blocks.add(cells.connectivity);
   const auto o_off = blocks.add(cells.offsets);
