@@ -9,7 +9,8 @@ namespace chladni {
 namespace {
 
 // Sorts rows[0, n) with values alongside. Columns of a stencil hold a few entries, where an
-// insertion sort beats everything; a long column (a node tied to many others) takes std::sort.
+// insertion sort beats everything; a long column (a node tied to many others) takes a stable
+// sort, so that duplicates are summed in the order they were given.
 void sort_column(int* rows, double* values, int n) {
   constexpr int kShort = 24;
   if (n <= kShort) {
