@@ -14,33 +14,20 @@ usage: bench/whole_run.py [--chladni build/bin/chladni] [--sizes 150,1000] [--re
 import argparse
 import csv
 import json
-import math
 import os
 import statistics
 import subprocess
+import sys
 import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-OCTAVE = r"""
-n = {n};
-e = ones(n, 1);
-T = spdiags([-e 2*e -e], -1:1, n, n);
-K = kron(speye(n), T) + kron(T, speye(n));
-tic; d = eigs(K, 20, 'sm'); t = toc;
-d = sort(d);
-printf('%.17g\n', t);
-printf('%.17g\n', d);
-"""
+# The same Octave script and closed form as the 150² benchmark, so both measure one thing.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from membrane_150 import OCTAVE, exact  # noqa: E402
 
 GIB = 1024 ** 3
-
-
-def exact(n, count):
-    lam = sorted(4 - 2 * math.cos(i * math.pi / (n + 1)) - 2 * math.cos(j * math.pi / (n + 1))
-                 for i in range(1, 30) for j in range(1, 30))
-    return lam[:count]
 
 
 def timed(argv, **kw):

@@ -100,12 +100,7 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
   const double sigma = request.shift ? *request.shift : automatic_shift(problem);
   CholeskyShiftInvert op(problem.K, problem.M, options.factor, options.cache, request.threads);
   const auto factor_start = Clock::now();
-  {
-    const ProgressPhase phase(request.progress, "factorization");
-    op.report_to(&phase);
-    op.set_shift(sigma);
-    op.report_to(nullptr);
-  }
+  op.set_shift(sigma, request.progress);
   const double factor_seconds = seconds_since(factor_start);
   if (!op.ok()) return failed(op.error(), sigma);
 

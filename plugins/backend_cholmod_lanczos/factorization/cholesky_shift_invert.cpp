@@ -130,20 +130,21 @@ CholeskyShiftInvert::CholeskyShiftInvert(const SparseMatrix& K, const SparseMatr
 
 CholeskyShiftInvert::~CholeskyShiftInvert() = default;
 
-void CholeskyShiftInvert::set_shift(double sigma) {
+void CholeskyShiftInvert::set_shift(double sigma, ProgressReporter* progress) {
   if (sigma_ && *sigma_ == sigma) return;
+  const ProgressPhase phase(progress, "factorization");
   sigma_ = sigma;
   factors_ = std::make_unique<Factors>();
   error_.clear();
   // A lives only during the factorization: the factors own their data, and at 10⁶ unknowns A
   // is worth 60 MB.
   const SparseMatrix A = K_ - sigma * M_;
-  ok_ = factor_llt(A) || factor_ldlt(A);
+  ok_ = factor_llt(A, phase) || factor_ldlt(A);
   if (!ok_ && error_.empty())
     error_ = fmt::format("K - σM cannot be factored at σ = {} (σ is an eigenvalue?)", sigma);
 }
 
-bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A) {
+bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A, const ProgressPhase& phase) {
   if (settings_.method == FactorMethod::Simplicial) {
     factors_->llt = std::make_unique<EigenLLT>(A);
     description_ = "Eigen simplicial LLᵀ, AMD ordering";
@@ -161,10 +162,9 @@ bool CholeskyShiftInvert::factor_llt(const SparseMatrix& A) {
     configure_ordering(f->cholmod(), settings_.ordering);
     f->analyzePattern(A);
   }
-  if (progress_)
-    progress_->status(fmt::format("{}nnz(L) ≈ {:.3g}, {:.3g} Gflop",
-                                  reuse ? "analysis reused; " : "", f->cholmod().lnz,
-                                  f->cholmod().fl / 1e9));
+  if (phase)
+    phase.status(fmt::format("{}nnz(L) ≈ {:.3g}, {:.3g} Gflop", reuse ? "analysis reused; " : "",
+                             f->cholmod().lnz, f->cholmod().fl / 1e9));
   std::optional<ScopedBlasThreads> one_thread;  // small factors: see kThreadedFactorFlops
   if (f->cholmod().fl < kThreadedFactorFlops) one_thread.emplace(1);
   if (f->cholmod().status >= CHOLMOD_OK) f->factorize(A);

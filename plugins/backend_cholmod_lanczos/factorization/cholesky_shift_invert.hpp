@@ -58,10 +58,9 @@ class CholeskyShiftInvert {
 
   /// Factors K - σM: LLᵀ, or LDLᵀ when LLᵀ fails because σ lies inside the spectrum. Does nothing
   /// when already factored at this σ, because Spectra's constructor calls it once more.
-  void set_shift(double sigma);
-  /// Where set_shift reports the factor's size once CHOLMOD's analysis has estimated it (the
-  /// "factorization" phase); nullptr: nowhere. Not owned.
-  void report_to(const ProgressPhase* phase) { progress_ = phase; }
+  /// `progress` (optional) sees the phase "factorization", with the factor's size once CHOLMOD's
+  /// analysis has estimated it.
+  void set_shift(double sigma, ProgressReporter* progress = nullptr);
   /// y = (K - σM)⁻¹ x.
   void perform_op(const double* x, double* y) const;
   /// Y = (K - σM)⁻¹ X for a block of right-hand sides at once: one pass over the factor serves
@@ -79,7 +78,7 @@ class CholeskyShiftInvert {
 
  private:
   struct Factors;  // the factorization objects; keeps CHOLMOD's headers out of this one
-  bool factor_llt(const SparseMatrix& A);
+  bool factor_llt(const SparseMatrix& A, const ProgressPhase& phase);
   bool factor_ldlt(const SparseMatrix& A);
   void choose_solves(const cholmod_factor_struct* factor);
 
@@ -90,7 +89,6 @@ class CholeskyShiftInvert {
   int threads_;  ///< SolverRequest::threads: 0 = the BLAS's count or the cores
   std::unique_ptr<Factors> factors_;
   std::optional<double> sigma_;
-  const ProgressPhase* progress_ = nullptr;
   bool ok_ = false;
   bool reused_ = false;
   std::string error_;

@@ -67,12 +67,8 @@ SolverResult solve_as_given(const GeneralizedProblem& problem, const SolverReque
 
   CholeskyShiftInvert op(problem.K, problem.M, opt.factor, opt.cache, request.threads);
   const auto factor_start = Clock::now();
-  {
-    const ProgressPhase phase(request.progress, "factorization");
-    op.report_to(&phase);
-    op.set_shift(sigma);  // Spectra's constructor calls it again; the operator factors only once
-    op.report_to(nullptr);
-  }
+  // Spectra's constructor calls it again; the operator factors only once
+  op.set_shift(sigma, request.progress);
   r.factorization_seconds = seconds_since(factor_start);
   if (!op.ok()) return failed(op.error(), sigma);
   if (op.reused_analysis()) r.reused = "symbolic factorization";
