@@ -6,6 +6,7 @@ add_library(chladni_analysis STATIC
   src/lattice_mirrors.cpp
   src/canonical_basis.cpp
   src/modal_analysis.cpp
+  src/rayleigh.cpp
   src/mode_tracking.cpp)
 add_library(chladni::analysis ALIAS chladni_analysis)
 target_include_directories(chladni_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -96,9 +96,11 @@ void print_outcome(const DriveOutcome& o, double force, const std::string& dir) 
                f.x.cwiseAbs().maxCoeff(), f.nearest_mode);
   if (o.frf)
     for (const auto& p : o.frf->peaks)
-      fmt::print("  peak at {:.6g} Hz, |x| = {:.4g}, mode{} {}\n", p.frequency_hz, p.amplitude,
-                 p.modes.size() > 1 ? "s" : "", fmt::join(p.modes, "+"));
-  for (const auto& n : o.notes) fmt::print("note: {}\n", n);
+      fmt::print("  peak at {:.6g} Hz, |x| = {:.4g}, {}\n", p.frequency_hz, p.amplitude,
+                 p.modes.empty() ? std::string("no computed mode (above them: raise --modes)")
+                                 : fmt::format("mode{} {}", p.modes.size() > 1 ? "s" : "",
+                                               fmt::join(p.modes, "+")));
+  for (const auto& n : o.notes) fmt::print(stderr, "note: {}\n", n);
   fmt::print("results: {}\n", dir);
 }
 

@@ -193,7 +193,8 @@ TEST_CASE("summary.json records what is needed to reproduce the run", "[robust]"
 }
 
 TEST_CASE("a backend's convergence is checked against chladni's own residuals", "[robust]") {
-  // K = diag(1, 2), M = I: the second "eigenvalue" 2.5 leaves a residual of 0.25.
+  // K = diag(1, 2), M = I. A wrong value with the right vector is mended (the eigenvalue is the
+  // vector's Rayleigh quotient); a wrong vector, (0.6, 0.8), leaves a residual of 0.48.
   chladni::GeneralizedProblem p;
   p.K = Eigen::Vector2d(1, 2).asDiagonal().toDenseMatrix().sparseView();
   p.M = Eigen::Vector2d(1, 1).asDiagonal().toDenseMatrix().sparseView();
@@ -206,6 +207,10 @@ TEST_CASE("a backend's convergence is checked against chladni's own residuals", 
   spec.basis = "solver";
   CHECK(chladni::analyse_modes(p, r, spec, 2, {}).solver.status == chladni::SolveStatus::Converged);
   r.eigenvalues[1] = 2.5;
+  const auto mended = chladni::analyse_modes(p, r, spec, 2, {});
+  CHECK(mended.solver.status == chladni::SolveStatus::Converged);
+  CHECK(mended.modes[1].eigenvalue == 2);
+  r.vectors.col(1) = Eigen::Vector2d(0.6, 0.8);
   const auto wrong = chladni::analyse_modes(p, r, spec, 2, {});
   CHECK(wrong.solver.status == chladni::SolveStatus::NotConverged);
   CHECK_THAT(wrong.solver.message,

@@ -61,26 +61,6 @@ solver: {modes: 1}
   }
 }
 
-TEST_CASE("below the first resonance the drive point and a probe lag the force", "[drive][phase]") {
-  const Solved s = solve_file("scenarios/seed/membrane_fixed_50.yaml");
-  const Model model = build_model(s.scenario, builtin_registry());
-  const double f1 = s.modal.modes[0].frequency_hz;
-  for (const char* method : {"direct", "modal"}) {
-    DriveSpec d = range_drive(0.3, 0.7, {0.2 * f1, 0.5 * f1, 4}, method);
-    d.probes = {{0.5, 0.5}};
-    const DriveOutcome o = compute_drive(d, model.nodes, s.system.problem, s.modal);
-    for (Eigen::Index r = 0; r < o.frf->values.rows(); ++r)
-      for (Eigen::Index p = 0; p < 2; ++p) {
-        const double phase = phase_degrees(o.frf->values(r, p));
-        INFO(method << ", " << o.frf->points[static_cast<std::size_t>(p)] << " at "
-                    << o.frf->frequencies_hz[static_cast<std::size_t>(r)] << " Hz: " << phase);
-        // Every mode is driven below its resonance, so every term lags by less than 90°.
-        CHECK(phase < 0);
-        CHECK(phase > -90);
-      }
-  }
-}
-
 namespace {
 
 // The steady response to `force` solved here, independently of the framework's drive code: the
@@ -247,5 +227,27 @@ TEST_CASE("a force at 0 Hz on a free structure is refused", "[drive]") {
   for (const char* method : {"modal", "direct"}) {
     const DriveSpec d = range_drive(0.3, 0.7, {0.0, 0.01, 5}, method);
     CHECK_THROWS_AS(compute_drive(d, model.nodes, s.system.problem, s.modal), InputError);
+  }
+}
+
+TEST_CASE("below the first resonance the drive point lags the force by the exact phase",
+          "[drive][phase]") {
+  const Solved s = solve_file("scenarios/seed/membrane_fixed_50.yaml");
+  const Model model = build_model(s.scenario, builtin_registry());
+  const double f1 = s.modal.modes[0].frequency_hz;
+  for (const char* method : {"direct", "modal"}) {
+    DriveSpec d = range_drive(0.3, 0.7, {0.2 * f1, 0.5 * f1, 4}, method);
+    const DriveOutcome o = compute_drive(d, model.nodes, s.system.problem, s.modal);
+    const Eigen::VectorXd& f = o.load.force;
+    for (Eigen::Index r = 0; r < o.frf->values.rows(); ++r) {
+      const double w = 2 * pi * o.frf->frequencies_hz[static_cast<std::size_t>(r)];
+      const Eigen::VectorXcd x = independent_solve(s.system.problem, d.damping, w, f);
+      const std::complex<double> exact =
+          (f.transpose().cast<std::complex<double>>() * x).value() / f.sum();
+      const double phase = phase_degrees(o.frf->values(r, 0));
+      INFO(method << " at " << w << " rad/s: " << phase << "°, exact " << phase_degrees(exact));
+      CHECK(phase < 0);  // every mode is driven below its resonance: a lag
+      CHECK(phase == Approx(phase_degrees(exact)).epsilon(1e-6));
+    }
   }
 }

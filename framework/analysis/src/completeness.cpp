@@ -7,6 +7,8 @@
 #include <limits>
 #include <numbers>
 
+#include "chladni/rayleigh.hpp"
+
 namespace chladni {
 namespace {
 
@@ -106,6 +108,7 @@ SolverResult solve_verified(const GeneralizedProblem& problem, SolverRequest req
                             CompletenessReport& report) {
   const Eigen::Index n = problem.unknowns();
   SolverResult solved = backend.solve(problem, request);
+  use_rayleigh_quotients(problem, solved);
   for (int attempt = 0;; ++attempt) {
     report.solves = attempt + 1;
     report.note.clear();
@@ -132,6 +135,7 @@ SolverResult solve_verified(const GeneralizedProblem& problem, SolverRequest req
         n, std::max<long long>(request.modes, report.count_below_shift + 2) + 2 * attempt));
     request.seed += 0x9e3779b97f4a7c15ULL;
     solved = backend.solve(problem, request);
+    use_rayleigh_quotients(problem, solved);
   }
   report.status = "failed";
   solved.status = SolveStatus::NotConverged;
@@ -141,45 +145,74 @@ SolverResult solve_verified(const GeneralizedProblem& problem, SolverRequest req
   return solved;
 }
 
-ZeroModes decide_zero_modes(const GeneralizedProblem& problem, const Eigen::VectorXd& lambda,
-                            double k_norm, double level, SolverBackend* backend,
-                            const SolverRequest& request, const CheckSettings& settings) {
+ZeroModes decide_zero_modes(const GeneralizedProblem& problem, const SolverResult& solved,
+                            double k_norm, SolverBackend* backend, const SolverRequest& request) {
   ZeroModes out;
-  const Eigen::Index n = lambda.size();
+  const Eigen::Index n = solved.eigenvalues.size();
   if (n == 0) return out;
   if (k_norm == 0) {  // no stiffness at all: every mode is a zero mode
     out.count = static_cast<int>(n);
     return out;
   }
-  Eigen::Index run = 0;
-  while (run < n && std::fabs(lambda[run]) <= level) ++run;
-  // The largest z whose modes are far below the next one: a real gap, not a soft spring.
-  Eigen::Index z = run == n ? n : std::min(run, n - 1);
-  if (z < n)
-    for (; z > 0; --z) {
-      const double largest = lambda.head(z).cwiseAbs().maxCoeff();
-      if (lambda[z] > 0 && largest <= settings.zero_tolerance * lambda[z]) break;
-    }
-  out.count = static_cast<int>(z);
-  if (z == 0 || !backend) return out;
-  // Every computed mode is within rounding of zero: count at the rounding level itself.
-  out.shift = z == n ? level : std::sqrt(settings.zero_tolerance) * lambda[z];
+  const ZeroInterval zeros = zero_interval(problem, solved);
+  out.count = zeros.count;
+  out.level = zeros.top;
+  if (zeros.count == 0 || !backend) return out;
+  // τ above every zero mode's interval and below the next mode's: K − τM then has as many
+  // negative pivots as K has null vectors.
+  out.shift = zeros.count == n ? 2 * zeros.top : 0.5 * (zeros.top + zeros.next_low);
   const auto count = backend->count_below(problem, request, out.shift);
   if (!count || count->singular) return out;
   out.by_inertia = true;
-  // K − τM has as many negative pivots as K has null vectors (τ below every nonzero eigenvalue).
-  out.count = static_cast<int>(std::min<long long>(z, count->below));
+  out.count = static_cast<int>(std::min<long long>(zeros.count, count->below));
+  return out;
+}
+
+ZeroInterval zero_interval(const GeneralizedProblem& problem, const SolverResult& solved) {
+  ZeroInterval out;
+  const Eigen::VectorXd& lambda = solved.eigenvalues;
+  const Eigen::Index n = lambda.size();
+  if (!whole_solution(problem, solved)) {
+    // A distributed solve leaves this process only its own rows, and every process must decide
+    // alike (the inertia count is collective): the whole pencil's norms set the level there.
+    const double eps = std::numeric_limits<double>::epsilon();
+    const double level = solved.k_one_norm && solved.m_one_norm && *solved.m_one_norm > 0
+                             ? kRoundingFactor * eps * *solved.k_one_norm / *solved.m_one_norm
+                             : 0;
+    while (out.count < n && std::fabs(lambda[out.count]) <= level) ++out.count;
+    out.top = level;
+    out.next_low = out.count < n ? lambda[out.count] : level;
+    return out;
+  }
+  // A mode is a zero mode when zero lies within its error bound: the rounding floor of the
+  // parts it lives on plus what its residual allows. A loose pass (ρ alone) finds the
+  // candidates; the gap to the first other mode then sharpens ρ to ρ²/gap (Kato–Temple).
+  const RayleighEvaluator rayleigh(problem);
+  std::vector<RayleighQuotient> q;
+  auto candidate = [](const RayleighQuotient& r) { return std::fabs(r.lambda) <= r.loose_bound(); };
+  for (Eigen::Index i = 0; i < n; ++i) {
+    q.push_back(rayleigh(solved.vectors.col(i)));
+    if (!candidate(q.back())) break;
+  }
+  const bool all = q.size() == static_cast<std::size_t>(n) && candidate(q.back());
+  const std::size_t candidates = all ? q.size() : q.size() - 1;
+  double top = 0;
+  for (std::size_t i = 0; i < candidates; ++i) top = std::max(top, std::fabs(q[i].lambda));
+  const double gap = all ? std::numeric_limits<double>::infinity()
+                         : q.back().lambda - q.back().loose_bound() - top;
+  for (std::size_t i = 0; i < candidates; ++i) {
+    const double bound = q[i].bound(gap);
+    if (std::fabs(q[i].lambda) > bound) break;
+    ++out.count;
+    out.top = std::max(out.top, std::fabs(q[i].lambda) + bound);
+  }
+  const auto next = static_cast<std::size_t>(out.count);
+  out.next_low = next < q.size() ? q[next].lambda - q[next].loose_bound() : out.top;
   return out;
 }
 
 double zero_level(const GeneralizedProblem& problem, const SolverResult& solved) {
-  const double eps = std::numeric_limits<double>::epsilon();
-  // A distributed solve leaves this process only its own rows, and every process must decide
-  // alike (the inertia count is collective): the whole pencil's norms stand in there.
-  if (solved.k_one_norm && solved.m_one_norm && *solved.m_one_norm > 0)
-    return kRoundingFactor * eps * *solved.k_one_norm / *solved.m_one_norm;
-  // The typical ratio, not ‖K‖/min M: one 1e15 spring must not make λ = 0.0075 look like zero.
-  return kRoundingFactor * eps * 1e7 * -automatic_shift(problem);
+  return zero_interval(problem, solved).top;
 }
 
 }  // namespace chladni

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/SparseCholesky>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -10,6 +9,7 @@
 
 #include "chladni/canonical_basis.hpp"
 #include "chladni/clusters.hpp"
+#include "chladni/rayleigh.hpp"
 
 namespace chladni {
 
@@ -62,6 +62,59 @@ std::vector<std::string> choose_basis(const GeneralizedProblem& problem, SolverR
   return signatures;
 }
 
+/// The Kato–Temple bound of mode i plus the floor (RayleighQuotient::bound), with δ the distance
+/// from its Rayleigh quotient to the nearest computed mode of another cluster less that mode's
+/// own first-order bound (so δ is a lower bound on the gap to every other eigenvalue); and the
+/// Davis–Kahan angle bound ρ/δ.
+void error_bounds(const std::vector<RayleighQuotient>& q, const std::vector<int>& clusters,
+                  std::size_t i, ModeInfo& m) {
+  double gap = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < q.size(); ++j)
+    if (clusters[j] != clusters[i])
+      gap = std::min(gap, std::fabs(q[j].lambda - q[i].lambda) - q[j].loose_bound());
+  m.eigenvalue_error_bound = q[i].bound(gap);
+  const double rho = q[i].residual;
+  m.angle_bound = std::isfinite(gap) && gap > rho ? std::min(1.0, rho / gap) : 1.0;
+}
+
+/// The bound of a member of a cluster of several modes. Kato–Temple needs one eigenvalue in its
+/// interval, which a cluster does not give; and the canonical basis, not the value, orders the
+/// modes within it, so a spring that splits a pair by less than the cluster tolerance leaves
+/// each member's quotient between the two eigenvalues. With H = XᵀKX over the cluster's
+/// M-orthonormal vectors, its off-diagonal entries are at most the residuals ρⱼ, its eigenvalues
+/// lie within the block residual ‖R‖ ≤ √Σρⱼ² of the cluster's eigenvalues (sorted), and its
+/// diagonal (the quotients) within its eigenvalues' spread, itself at most the quotients'
+/// spread plus 2·max ρⱼ: bound = spread + 3·√Σρⱼ² + the floor.
+double cluster_bound(const std::vector<RayleighQuotient>& q, const std::vector<int>& clusters,
+                     std::size_t i) {
+  double lo = q[i].lambda, hi = q[i].lambda, squares = 0;
+  for (std::size_t j = 0; j < q.size(); ++j)
+    if (clusters[j] == clusters[i]) {
+      lo = std::min(lo, q[j].lambda), hi = std::max(hi, q[j].lambda);
+      // The residual of the part the vector lives on where that is the smaller (rayleigh.hpp).
+      const double rho = std::min(q[j].residual, q[j].part_offset + q[j].part_residual);
+      squares += rho * rho;
+    }
+  return (hi - lo) + 3 * std::sqrt(squares) + std::max(q[i].rounding, q[i].part_rounding);
+}
+
+/// A negative eigenvalue whose error interval does not reach zero is no rounding: K is not
+/// positive semi-definite, or the solve went wrong. It is never written as a vibration.
+void refuse_negative(ModalResult& out) {
+  for (std::size_t i = 0; i < out.modes.size(); ++i) {
+    const ModeInfo& m = out.modes[i];
+    if (m.zero_mode || !(m.eigenvalue < 0)) continue;
+    out.solver.status = SolveStatus::NotConverged;
+    const std::string note = fmt::format(
+        "mode {} has the eigenvalue {:.6g}, below zero by more than its error bound {:.3g}: "
+        "either K is not positive semi-definite (a component with negative stiffness) or the "
+        "solve failed; no frequency is reported for it",
+        i + 1, m.eigenvalue, m.eigenvalue_error_bound);
+    out.solver.message = out.solver.message.empty() ? note : note + "; " + out.solver.message;
+    return;
+  }
+}
+
 double residual(const GeneralizedProblem& p, const Eigen::VectorXd& x, double lambda,
                 double knorm) {
   const Eigen::VectorXd r = p.K * x - lambda * (p.M * x);
@@ -69,61 +122,45 @@ double residual(const GeneralizedProblem& p, const Eigen::VectorXd& x, double la
   return denom > 0 ? r.norm() / denom : r.norm();
 }
 
-/// ‖y‖_{M⁻¹}: M is lumped (diagonal) for every built-in component; a plugin's consistent mass
-/// is factored once.
-class InverseMassNorm {
- public:
-  explicit InverseMassNorm(const SparseMatrix& M) : diagonal_(M.nonZeros() == M.rows()) {
-    if (diagonal_)
-      inverse_ = M.diagonal().cwiseInverse();
-    else
-      llt_.compute(M);
-  }
-  double operator()(const Eigen::VectorXd& y) const {
-    if (diagonal_) return std::sqrt((y.array().square() * inverse_.array()).sum());
-    return std::sqrt(std::max(y.dot(llt_.solve(y)), 0.0));
-  }
-
- private:
-  bool diagonal_;
-  Eigen::VectorXd inverse_;
-  Eigen::SimplicialLLT<SparseMatrix> llt_;
-};
-
-/// The distance from mode i's eigenvalue to the nearest computed one of another cluster.
-double cluster_gap(const std::vector<double>& lambda, const std::vector<int>& clusters,
-                   std::size_t i) {
-  double gap = std::numeric_limits<double>::infinity();
-  for (std::size_t j = 0; j < lambda.size(); ++j)
-    if (clusters[j] != clusters[i]) gap = std::min(gap, std::fabs(lambda[j] - lambda[i]));
-  return gap;
-}
-
-/// Kato–Temple and Davis–Kahan bounds for mode i (ModeInfo's fields).
-void error_bounds(const GeneralizedProblem& p, const InverseMassNorm& inverse_mass,
-                  const Eigen::VectorXd& x, double gap, ModeInfo& m) {
-  const double x_m = std::sqrt(std::max(x.dot(p.M * x), 0.0));
-  if (!(x_m > 0)) return;
-  const Eigen::VectorXd r = p.K * x - m.eigenvalue * (p.M * x);
-  const double rho = inverse_mass(r) / x_m;
-  m.eigenvalue_error_bound = std::isfinite(gap) ? std::min(rho, rho * rho / gap) : rho;
-  m.angle_bound = std::isfinite(gap) && gap > 0 ? std::min(1.0, rho / gap) : 1.0;
-}
-
 // A backend's "converged" is checked against chladni's own residuals: Spectra once reported
 // wrong Ritz pairs as converged (residual 0.16, exit 0) on a pencil it mis-scaled. A residual
 // 1e4 times the tolerance, and at least 1e-6, is no rounding: the result is marked not
 // converged (exit 3, written with that status) instead of passing as a trusted answer.
-void distrust_large_residuals(ModalResult& out, double tolerance) {
+/// The relative spread max|λ − λ'|/max|λ| of the cluster holding mode i.
+double cluster_spread(const std::vector<double>& lambda, const std::vector<int>& clusters,
+                      std::size_t i) {
+  double lo = lambda[i], hi = lambda[i];
+  for (std::size_t j = 0; j < lambda.size(); ++j)
+    if (clusters[j] == clusters[i]) lo = std::min(lo, lambda[j]), hi = std::max(hi, lambda[j]);
+  const double scale = std::max(std::fabs(lo), std::fabs(hi));
+  return scale > 0 ? (hi - lo) / scale : 0.0;
+}
+
+/// Who made mode i's residual large: chladni's rotation within a cluster of several modes, or
+/// the backend.
+std::string residual_culprit(const ModalResult& out, const std::vector<double>& solved_lambda,
+                             const std::vector<int>& clusters, std::size_t i) {
+  if (out.basis != "canonical" || out.modes[i].multiplicity < 2)
+    return "the backend reported convergence, but";
+  return fmt::format(
+      "chladni's canonical rotation within cluster {} (solver.cluster_tolerance grouped {} "
+      "eigenvalues that differ by {:.3g} relative, so they are not one eigenvalue) spoiled it: "
+      "lower solver.cluster_tolerance or set solver.basis: solver;",
+      out.modes[i].cluster, out.modes[i].multiplicity, cluster_spread(solved_lambda, clusters, i));
+}
+
+void distrust_large_residuals(ModalResult& out, double tolerance,
+                              const std::vector<double>& solved_lambda,
+                              const std::vector<int>& clusters) {
   if (out.solver.status != SolveStatus::Converged) return;
   const double limit = std::max(1e-6, 1e4 * tolerance);
   for (std::size_t i = 0; i < out.modes.size(); ++i) {
     if (!(out.modes[i].residual > limit)) continue;
     out.solver.status = SolveStatus::NotConverged;
     const std::string note = fmt::format(
-        "the backend reported convergence, but mode {} has the residual "
-        "‖Kx − λMx‖/(‖K‖₁‖x‖) = {:.3g}, above {:.3g}; its eigenpair cannot be trusted",
-        i + 1, out.modes[i].residual, limit);
+        "{} mode {} has the residual ‖Kx − λMx‖/(‖K‖₁‖x‖) = {:.3g}, above {:.3g}; its eigenpair "
+        "cannot be trusted",
+        residual_culprit(out, solved_lambda, clusters, i), i + 1, out.modes[i].residual, limit);
     out.solver.message = out.solver.message.empty() ? note : note + "; " + out.solver.message;
     return;
   }
@@ -137,7 +174,7 @@ ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved
   ModalResult out;
   // A distributed backend knows the norms of the whole pencil; this process holds only its rows.
   out.k_norm = solved.k_one_norm.value_or(one_norm(problem.K));
-  const bool given_residuals = !solved.residuals.empty();
+  const bool whole = whole_solution(problem, solved);
   const int got = static_cast<int>(solved.eigenvalues.size());
   std::vector<double> lambda(got);
   std::vector<bool> zero(got);
@@ -146,31 +183,39 @@ ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved
     zero[i] = i < zeros.count;
   }
   out.zero_decision = zeros;
+  const std::vector<double> solved_lambda = lambda;
   const auto clusters = cluster_ids(lambda, zero, spec.cluster_tolerance);
   const auto mult = multiplicities(clusters);
   const auto signatures = choose_basis(problem, solved, clusters, spec, mirrors, out);
-  // Rotated vectors are no longer the ones a backend measured its residuals on.
-  const bool measured = given_residuals && out.basis != "canonical";
-  const bool bounds = whole_pencil(problem) && solved.vectors.rows() == problem.unknowns();
-  std::optional<InverseMassNorm> inverse_mass;
-  if (bounds) inverse_mass.emplace(problem.M);
+  // After the rotation, each reported eigenvalue is the Rayleigh quotient of the vector written.
+  std::vector<RayleighQuotient> q;
+  if (whole) {
+    const RayleighEvaluator rayleigh(problem);
+    for (int i = 0; i < got; ++i) q.push_back(rayleigh(solved.vectors.col(i)));
+  }
   const int shown = std::min(wanted, got);
   out.vectors = solved.vectors.leftCols(shown);
   for (int i = 0; i < shown; ++i) {
     fix_sign(out.vectors.col(i));
     ModeInfo m;
     m.zero_mode = zero[i];
-    m.residual = measured ? solved.residuals.at(i)
-                          : residual(problem, out.vectors.col(i), lambda[i], out.k_norm);
-    m.eigenvalue = m.zero_mode ? 0.0 : lambda[i];
-    if (bounds)
-      error_bounds(problem, *inverse_mass, out.vectors.col(i),
-                   cluster_gap(lambda, clusters, static_cast<std::size_t>(i)), m);
+    const auto at = static_cast<std::size_t>(i);
+    if (whole) {
+      lambda[at] = q[at].lambda;
+      m.residual = out.k_norm > 0 ? q[at].residual_2 / out.k_norm : q[at].residual_2;
+      error_bounds(q, clusters, at, m);
+      if (mult[at] > 1) m.eigenvalue_error_bound = cluster_bound(q, clusters, at);
+    } else {
+      m.residual = !solved.residuals.empty()
+                       ? solved.residuals.at(at)
+                       : residual(problem, out.vectors.col(i), lambda[at], out.k_norm);
+    }
+    m.eigenvalue = m.zero_mode ? 0.0 : lambda[at];
     m.omega = std::sqrt(std::max(m.eigenvalue, 0.0));
     m.frequency_hz = m.omega / (2 * std::numbers::pi);
-    m.cluster = clusters[i];
-    m.multiplicity = mult[i];
-    m.symmetry = signatures[i];
+    m.cluster = clusters[at];
+    m.multiplicity = mult[at];
+    m.symmetry = signatures[at];
     out.zero_modes += m.zero_mode ? 1 : 0;
     out.modes.push_back(m);
   }
@@ -179,7 +224,8 @@ ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved
   out.cluster_cut = shown > 0 && got > shown && clusters[got - 1] == clusters[shown - 1];
   solved.vectors.resize(0, 0);
   out.solver = std::move(solved);
-  distrust_large_residuals(out, spec.request.tolerance);
+  distrust_large_residuals(out, spec.request.tolerance, solved_lambda, clusters);
+  refuse_negative(out);
   return out;
 }
 

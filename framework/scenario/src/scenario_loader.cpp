@@ -397,7 +397,10 @@ class Loader {
     positive_real("tolerance", r.tolerance);
     positive_real("start_scale", r.start_scale);
     positive_real("cluster_tolerance", scenario_.solver.cluster_tolerance);
-    positive_real("zero_tolerance", scenario_.solver.zero_tolerance);
+    if (auto v = node["zero_tolerance"])
+      reader_.error(v, "solver.zero_tolerance",
+                    "is no longer used: a mode is a zero mode when zero lies within its error "
+                    "bound (docs/validation.md); remove the key");
     if (auto v = node["shift"]) {
       if (!(v.IsScalar() && v.Scalar() == "auto"))
         if (auto x = reader_.real(v, "solver.shift")) r.shift = *x;

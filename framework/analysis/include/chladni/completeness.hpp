@@ -36,13 +36,20 @@ struct ZeroModes {
   int count = 0;
   bool by_inertia = false;  ///< confirmed by the inertia of K − τM
   double shift = 0;         ///< τ, between the zero modes and the first nonzero eigenvalue
+  double level = 0;         ///< the largest |λ| + error bound among the zero modes
+};
+
+/// The leading computed modes whose error interval [λ − bound, λ + bound] holds zero.
+struct ZeroInterval {
+  int count = 0;
+  double top = 0;       ///< the largest |λ| + bound among them: where "zero" ends
+  double next_low = 0;  ///< the lower end of the next mode's interval (top when there is none)
 };
 
 /// Eigenvalues of one cluster of repeated eigenvalues differ by at most rtol·|λ| from the next.
 struct CheckSettings {
   double cluster_tolerance = 1e-8;
-  double zero_tolerance = 1e-6;  ///< zero modes: |λ| ≤ this · the first nonzero eigenvalue
-  int max_recoveries = 3;        ///< solves after the first when the count disagrees
+  int max_recoveries = 3;  ///< solves after the first when the count disagrees
 };
 
 /// σ for the check: halfway between the cluster holding mode `wanted` (1-based) and the next
@@ -59,16 +66,20 @@ SolverResult solve_verified(const GeneralizedProblem& problem, SolverRequest req
                             SolverBackend& backend, const CheckSettings& settings,
                             CompletenessReport& report);
 
-/// The leading zero modes of ascending computed eigenvalues: those within `level` of zero and
-/// below zero_tolerance times the next eigenvalue, confirmed by the inertia at τ between them
-/// where the backend can count. A K without a null space has none, however stiff or soft its
-/// springs.
-ZeroModes decide_zero_modes(const GeneralizedProblem& problem, const Eigen::VectorXd& eigenvalues,
-                            double k_norm, double level, SolverBackend* backend,
-                            const SolverRequest& request, const CheckSettings& settings);
+/// The zero modes among ascending computed modes (Rayleigh quotients, use_rayleigh_quotients):
+/// the leading ones whose error interval holds zero (zero_interval), confirmed by the inertia at
+/// τ between them and the next mode where the backend can count. The interval's rounding floor
+/// is that of the connected parts a mode lives on (rayleigh.hpp), so a stiff steel ring left
+/// free beside a soft sheet keeps its zero mode, and a sheet held by one soft spring has none
+/// while its eigenvalue stands above its own rounding.
+ZeroModes decide_zero_modes(const GeneralizedProblem& problem, const SolverResult& solved,
+                            double k_norm, SolverBackend* backend, const SolverRequest& request);
 
-/// How close to zero a computed eigenvalue must be to be a zero-mode candidate: 1e3·ε times the
-/// typical Kᵢᵢ/Mᵢᵢ (their median); for a distributed solve ‖K‖₁/‖M‖₁ of the whole pencil.
+/// The leading modes within their error bound of zero, and where zero ends.
+ZeroInterval zero_interval(const GeneralizedProblem& problem, const SolverResult& solved);
+
+/// How close to zero a computed eigenvalue must be to count as zero: zero_interval's top; for a
+/// distributed solve 1e3·ε·‖K‖₁/‖M‖₁ of the whole pencil.
 double zero_level(const GeneralizedProblem& problem, const SolverResult& solved);
 
 }  // namespace chladni

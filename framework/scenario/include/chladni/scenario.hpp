@@ -33,9 +33,6 @@ struct SolverSpec {
   SourceMark max_frequency_mark;  ///< where it was given, for messages about the band
   std::string max_frequency_key = "solver.max_frequency_hz";
   double cluster_tolerance = 1e-8;  ///< relative gap below which eigenvalues form one cluster
-  /// A zero (rigid-body) mode is within rounding of 0 and below this times the first nonzero
-  /// eigenvalue, and the inertia of K − τM confirms it (completeness.hpp).
-  double zero_tolerance = 1e-6;
   /// "inertia": prove by Sylvester's law that no mode below the last reported one was missed
   /// (completeness.hpp); "auto": the same up to kAutoInertiaUnknowns; "none": skip the proof (the
   /// result is marked not verified).

@@ -56,15 +56,23 @@ std::vector<int> cluster_of(const ModalResult& modal, int m) {
 }
 
 // Local maxima of the drive point's amplitude, labelled with the nearest computed modes.
+// The computed modes behind a peak: the nearest mode's cluster, unless that is a zero mode (a
+// resonance at f > 0 is none) or the peak lies above every computed mode.
+std::vector<int> peak_modes(const ModalResult& modal, double hz) {
+  if (modal.modes.empty()) return {};
+  const int nearest = nearest_mode(modal, hz);
+  const ModeInfo& m = modal.modes[static_cast<std::size_t>(nearest - 1)];
+  if (m.zero_mode || hz > 1.02 * modal.modes.back().frequency_hz) return {};
+  return cluster_of(modal, nearest);
+}
+
 std::vector<FrfPeak> find_peaks(const FrfTable& t, const ModalResult& modal) {
   std::vector<FrfPeak> peaks;
   const Eigen::VectorXd a = t.values.col(0).cwiseAbs();
   for (Eigen::Index k = 1; k + 1 < a.size(); ++k)
     if (a[k] > a[k - 1] && a[k] >= a[k + 1]) {
       const double hz = t.frequencies_hz[k];
-      peaks.push_back(
-          {hz, a[k],
-           modal.modes.empty() ? std::vector<int>{} : cluster_of(modal, nearest_mode(modal, hz))});
+      peaks.push_back({hz, a[k], peak_modes(modal, hz)});
     }
   return peaks;
 }
@@ -176,6 +184,26 @@ std::optional<std::string> loose_bound_note(const FrfTable& t) {
       count, t.relative_bounds.size(), t.frequencies_hz[first]);
 }
 
+// The same warnings for a single frequency's field: above the highest computed mode, or with a
+// truncation bound above 1 % of the field.
+std::optional<std::string> loose_field_note(const DriveField& f, const ModalResult& modal,
+                                            const SparseMatrix& M) {
+  constexpr double kLoose = 0.01;
+  const double top = modal.modes.empty() ? 0.0 : modal.modes.back().frequency_hz;
+  if (f.frequency_hz > top)
+    return fmt::format(
+        "the field at {:g} Hz lies above the highest computed mode ({:g} Hz): modes above it "
+        "enter only through the static residual correction, and its truncation bound is {:.3g} "
+        "of ‖x‖_M; ask for more modes (--modes) or --method direct",
+        f.frequency_hz, top, f.truncation_bound / m_norm(f.x, M));
+  const double relative = f.truncation_bound / m_norm(f.x, M);
+  if (relative <= kLoose) return std::nullopt;
+  return fmt::format(
+      "the field at {:g} Hz has a modal truncation bound of {:.3g} of the response (‖x‖_M), "
+      "above 1 %: ask for more modes (--modes) or --method direct",
+      f.frequency_hz, relative);
+}
+
 }  // namespace
 
 DriveOutcome compute_drive(const DriveSpec& d, const NodeModel& nodes,
@@ -195,6 +223,9 @@ DriveOutcome compute_drive(const DriveSpec& d, const NodeModel& nodes,
   for (double hz : fields) {
     const double omega = kTwoPi * hz;
     out.fields.push_back({hz, solver.at(omega, 0), nearest_mode(modal, hz), solver.bound(omega)});
+    if (out.method == "modal")
+      if (auto note = loose_field_note(out.fields.back(), modal, problem.M))
+        out.notes.push_back(*note);
   }
   if (d.range) {
     out.frf = frequency_response(d, locate, out.load, solver, modal, problem.M);

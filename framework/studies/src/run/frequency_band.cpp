@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <cmath>
 #include <numbers>
 
+#include "chladni/rayleigh.hpp"
 #include "chladni/resource_guard.hpp"
 
 namespace chladni {
@@ -27,6 +29,20 @@ InertiaCount count_modes_below(const SolverSpec& s, const GeneralizedProblem& pr
   return *count;
 }
 
+// The zero modes of a free part are computed within their rounding floor of 0, on either side;
+// a count at σ below twice that floor may or may not include them, so such a band is refused.
+void refuse_band_within_rounding(const SolverSpec& s, const GeneralizedProblem& problem,
+                                 double sigma) {
+  const double level = rigid_rounding_level(problem);
+  if (sigma > 2 * level) return;
+  const double f_level = std::sqrt(2 * level) / (2 * std::numbers::pi);
+  throw band_error(
+      s, fmt::format("{:g} Hz is within rounding of zero for this model: an eigenvalue below "
+                     "λ = {:.3g} ({:.3g} Hz) cannot be told from the zero modes of a free part "
+                     "(docs/validation.md); ask for a band above {:.3g} Hz",
+                     *s.max_frequency_hz, 2 * level, f_level, f_level));
+}
+
 }  // namespace
 
 std::optional<long long> resolve_frequency_band(Scenario& scenario, const Model& model,
@@ -37,6 +53,7 @@ std::optional<long long> resolve_frequency_band(Scenario& scenario, const Model&
   if (!s.max_frequency_hz) return std::nullopt;
   const double f = *s.max_frequency_hz;
   const double omega = 2 * std::numbers::pi * f;
+  refuse_band_within_rounding(s, system.problem, omega * omega);
   const InertiaCount count = count_modes_below(s, system.problem, backend, omega * omega);
   if (count.below == 0)
     throw band_error(s, fmt::format("no mode lies below {:g} Hz (the inertia of K − σM at σ = "

@@ -15,6 +15,7 @@
 #include "chladni/frequency_band.hpp"
 #include "chladni/lattice_mirrors.hpp"
 #include "chladni/output_directory.hpp"
+#include "chladni/rayleigh.hpp"
 #include "chladni/resource_guard.hpp"
 #include "chladni/result_writers.hpp"
 
@@ -68,7 +69,8 @@ nlohmann::json zero_modes_json(const ModalResult& m) {
   return {{"count", m.zero_modes},
           {"decided_by", m.zero_decision.by_inertia ? "inertia" : "eigenvalues"},
           {"shift",
-           m.zero_decision.by_inertia ? nlohmann::json(m.zero_decision.shift) : nlohmann::json()}};
+           m.zero_decision.by_inertia ? nlohmann::json(m.zero_decision.shift) : nlohmann::json()},
+          {"level", m.zero_decision.level}};
 }
 
 // The whole request the backend was given, as the scenario and the command line set it, so
@@ -83,7 +85,6 @@ nlohmann::json solver_request_json(const SolverSpec& spec) {
           {"start_vector", r.start_vector},
           {"start_scale", r.start_scale},
           {"cluster_tolerance", spec.cluster_tolerance},
-          {"zero_tolerance", spec.zero_tolerance},
           {"basis", spec.basis},
           {"verify", spec.verify},
           {"backend_arguments", r.backend_arguments}};
@@ -274,18 +275,20 @@ ModalResult solve_system(const Model& model, const AssembledSystem& system,
   // Two extra modes tell whether the last reported cluster of repeated eigenvalues is complete.
   request.modes = static_cast<int>(std::min<Eigen::Index>(wanted + 2, n));
   const SolverSpec& spec = scenario.solver;
-  const CheckSettings settings{spec.cluster_tolerance, spec.zero_tolerance};
+  const CheckSettings settings{spec.cluster_tolerance};
   const bool verify =
       spec.verify == "inertia" || (spec.verify == "auto" && n <= kAutoInertiaUnknowns);
   CompletenessReport report;
   SolverResult solved = verify ? solve_verified(problem, request, wanted, backend, settings, report)
                                : backend.solve(problem, request);
-  if (!verify) report.note = unverified_note(spec.verify, n);
+  if (!verify) {
+    report.note = unverified_note(spec.verify, n);
+    use_rayleigh_quotients(problem, solved);
+  }
   reject_non_finite(solved);
   const double k_norm = solved.k_one_norm.value_or(one_norm(problem.K));
   const ZeroModes zeros =
-      decide_zero_modes(problem, solved.eigenvalues, k_norm, zero_level(problem, solved),
-                        verify ? &backend : nullptr, request, settings);
+      decide_zero_modes(problem, solved, k_norm, verify ? &backend : nullptr, request);
   // Mirrors are judged on the whole pencil; a process holding some rows cannot tell.
   const std::vector<DofMirror> mirrors =
       system.owned_rows ? std::vector<DofMirror>{} : lattice_mirrors(model.nodes, problem);
