@@ -40,6 +40,12 @@ set_target_properties(chladni_tests PROPERTIES UNITY_BUILD ${CHLADNI_UNITY_TESTS
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 catch_discover_tests(chladni_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 
+# framework/cli parses and prints; reading, the memory guard, building, assembling and solving live
+# in framework/studies (issue 25). A grep over the sources, which also shows it finds the flows
+# where they do live.
+add_test(NAME cli_holds_no_flow
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_flow_in_cli.sh ${PROJECT_SOURCE_DIR})
+
 # The slepc backend under mpirun: 2 processes must give the eigenvalues of 1 (to 1e-10).
 if(CHLADNI_WITH_SLEPC)
   find_package(Python3 COMPONENTS Interpreter)

@@ -12,6 +12,7 @@
 #include "chladni/assembler.hpp"
 #include "chladni/model.hpp"
 #include "chladni/plugin_loader.hpp"
+#include "chladni/prepared_model.hpp"
 #include "chladni/registry.hpp"
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_loader.hpp"
@@ -72,11 +73,13 @@ struct Solved {
   ModalResult modal;
 };
 
+/// The scenario prepared as every study prepares it (prepared_model.hpp: the memory guards, the
+/// model, the whole pencil) and solved with its backend.
 inline Solved solve_scenario(const Scenario& sc, const Registry& registry = builtin_registry()) {
-  Model model = build_model(sc, registry);
-  AssembledSystem sys = assemble(model);
-  ModalResult modal = solve_system(model, sys, sc, registry);
-  return {sc, std::move(sys), std::move(modal)};
+  const auto backend = registry.backend(sc.solver.backend).factory();
+  PreparedModel prepared = prepare_model(sc, registry, *backend, {false});
+  ModalResult modal = solve_system(prepared.model, prepared.system, sc, *backend);
+  return {sc, std::move(prepared.system), std::move(modal)};
 }
 
 inline Solved solve_file(const std::string& rel, const LoadOptions& opts = {},

@@ -7,13 +7,9 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "chladni/assembler.hpp"
 #include "chladni/figure_outputs.hpp"
-#include "chladni/model.hpp"
-#include "chladni/resource_guard.hpp"
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_loader.hpp"
-#include "chladni/study_sections.hpp"
 #include "process_group.hpp"
 #include "terminal_progress.hpp"
 
@@ -38,10 +34,6 @@ void print_errors(const InputError& e) {
 }
 
 namespace {
-
-Scenario load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
-  return load_scenario(args.scenario, registry, prepare_load(registry, plugins, args));
-}
 
 void print_table(const RunOutcome& out) {
   fmt::print("{:>5} {:>22} {:>16} {:>8} {:>5} {:>10}\n", "mode", "eigenvalue", "frequency_hz",
@@ -105,49 +97,50 @@ void print_report(const RunOutcome& out, const std::string& dir) {
 
 }  // namespace
 
+int exit_code_of(const std::function<int()>& command, const FailureReport& report) {
+  int code = kOk;
+  try {
+    return command();
+  } catch (const InputError& e) {
+    if (report.print_input_errors) print_errors(e);
+    return kInputError;
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "chladni: {}\n", e.what());
+    code = kOutputError;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "chladni: internal error: {}\n", e.what());
+    code = kInternalError;
+  }
+  if (report.on_failure) report.on_failure(code);
+  return code;
+}
+
 namespace {
 
-const SourceMark kCommandLine{"<command line>", 0, 0};
-
-// The backend's module, if one provides it, is opened before the scenario is loaded, which checks
-// `solver.options` against the backend's schema. An unknown name is left to the loader, whose
-// message lists every backend, those of modules not opened included.
-void open_chosen_backend(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
-  std::optional<BackendChoice> choice;
-  if (args.backend)
-    choice = BackendChoice{*args.backend, kCommandLine};
-  else
-    choice = scenario_backend(args.scenario);
-  if (!choice) return;
-  try {
-    plugins.open_backend_module(choice->name, registry);
-  } catch (const PluginError& e) {
-    throw InputError(choice->mark, args.backend ? "--backend" : "solver.backend", e.what());
+// What a finished run says on stderr and how it ends.
+int run_exit(const RunOutcome& out, const std::string& dir) {
+  if (out.modal.solver.status == SolveStatus::Failed) {
+    fmt::print(stderr, "chladni: the solve failed: {}; nothing was written\n",
+               out.modal.solver.message);
+    return kNotConverged;
   }
+  if (!out.converged) {
+    fmt::print(stderr,
+               "chladni: the solver did not converge: {}; {} (results are marked "
+               "'not_converged' in {}/summary.json)\n",
+               out.modal.solver.message, residual_summary(out.modal), dir);
+    return kNotConverged;
+  }
+  return kOk;
 }
 
 }  // namespace
 
-LoadOptions prepare_load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
-  plugins.load_references(scenario_plugins(args.scenario), registry);
-  open_chosen_backend(registry, plugins, args);
-  LoadOptions opts = with_study_sections();
-  for (const auto& s : args.set) opts.set.push_back(parse_set_option(s));
-  opts.backend = args.backend;
-  opts.modes = args.modes;
-  opts.max_frequency_hz = args.max_frequency_hz;
-  opts.basis = args.basis;
-  return opts;
-}
-
 int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args) {
-  try {
-    Scenario scenario = load(registry, plugins, args);
-    if (args.figures) scenario.output.figures = *args.figures;
-    if (args.figure_size) scenario.output.figure_size = *args.figure_size;
-    scenario.solver.request.backend_arguments = args.backend_arguments;
+  return exit_code_of([&]() -> int {
+    const Scenario scenario = read_scenario(registry, plugins, args);
     RunOptions opts;
-    opts.out_dir = args.out.empty() ? "out/" + scenario.name : args.out;
+    opts.out_dir = result_dir(args.out, scenario.name);
     opts.figures = make_figure_maker({args.animate});
     opts.launch_rank = launcher_rank();
     // Only the process that reports shows progress (rank 0 under mpirun).
@@ -158,60 +151,19 @@ int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args) 
     // Under mpirun, one process prints and writes; the others only say how they ended.
     if (!out.reports) return out.converged ? kOk : kNotConverged;
     if (!args.quiet) print_report(out, opts.out_dir);
-    if (out.modal.solver.status == SolveStatus::Failed) {
-      fmt::print(stderr, "chladni: the solve failed: {}; nothing was written\n",
-                 out.modal.solver.message);
-      return kNotConverged;
-    }
-    if (!out.converged) {
-      fmt::print(stderr,
-                 "chladni: the solver did not converge: {}; {} (results are marked "
-                 "'not_converged' in {}/summary.json)\n",
-                 out.modal.solver.message, residual_summary(out.modal), opts.out_dir);
-      return kNotConverged;
-    }
-    return kOk;
-  } catch (const InputError& e) {
-    print_errors(e);
-    return kInputError;
-  } catch (const std::runtime_error& e) {
-    fmt::print(stderr, "chladni: {}\n", e.what());
-    return kOutputError;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "chladni: internal error: {}\n", e.what());
-    return kInternalError;
-  }
+    return run_exit(out, opts.out_dir);
+  });
 }
 
 int check_command(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
-  try {
-    const Scenario scenario = load(registry, plugins, args);
-    const auto backend = registry.backend(scenario.solver.backend).factory();
-    const auto memory = available_memory_bytes();
-    const BackendInUse in_use{*backend, scenario.solver.backend, scenario.solver.request};
-    check_resources(scenario_size(scenario, registry), in_use, scenario, registry, memory);
-    const Model model = build_model(scenario, registry, node_limit());
-    check_resources(model_size(model), in_use, scenario, registry, memory);
-    const AssembledSystem system = assemble_scenario(scenario, model);
-    const auto n = system.problem.unknowns();
-    if (scenario.solver.request.modes > n)
-      throw InputError(SourceMark{scenario.file, 0, 0}, "solver.modes",
-                       fmt::format("{} modes asked, but the problem has only {} unknowns",
-                                   scenario.solver.request.modes, n));
+  return exit_code_of([&]() -> int {
+    const CheckOutcome c = check_scenario(read_scenario(registry, plugins, args), registry);
     if (!args.quiet)
       fmt::print("{}: OK: {}, {}, {}, {} with backend '{}'\n", args.scenario,
-                 count_of(static_cast<long long>(scenario.components.size()), "component"),
-                 count_of(static_cast<long long>(model.nodes.size()), "node"),
-                 count_of(n, "unknown"), count_of(scenario.solver.request.modes, "mode"),
-                 scenario.solver.backend);
+                 count_of(c.components, "component"), count_of(c.nodes, "node"),
+                 count_of(c.unknowns, "unknown"), count_of(c.modes, "mode"), c.backend);
     return kOk;
-  } catch (const InputError& e) {
-    print_errors(e);
-    return kInputError;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "chladni: internal error: {}\n", e.what());
-    return kInternalError;
-  }
+  });
 }
 
 namespace {

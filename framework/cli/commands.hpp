@@ -1,5 +1,6 @@
 #pragma once
 // The chladni command-line commands. Each returns the process exit code.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "chladni/plugin_loader.hpp"
 #include "chladni/registry.hpp"
 #include "chladni/scenario_loader.hpp"
+#include "chladni/scenario_request.hpp"
 
 namespace chladni::cli {
 
@@ -19,24 +21,31 @@ enum ExitCode : int {
   kOutputError = 4,
 };
 
-struct ScenarioArgs {
-  std::string scenario;
-  std::vector<std::string> set;  ///< NAME=VALUE
-  std::optional<std::string> backend;
-  std::optional<int> modes;
-  std::optional<double> max_frequency_hz;  ///< --max-frequency-hz: every mode below it
-  std::optional<std::string> basis;        ///< --basis canonical|solver
-  bool quiet = false;                      ///< -q: print nothing but errors
+/// The options every scenario command takes: the request a study reads (scenario_request.hpp)
+/// and how much to print.
+struct ScenarioArgs : ScenarioRequest {
+  bool quiet = false;  ///< -q: print nothing but errors
 };
 
 struct RunArgs : ScenarioArgs {
-  std::string out;  ///< empty: out/<scenario name>
-  std::optional<std::string> figures;
-  std::optional<int> figure_size;
+  std::string out;           ///< empty: out/<scenario name>
   std::vector<int> animate;  ///< modes superposed in an extra animation
   bool progress = false;     ///< --progress: a status line also when stderr is not a terminal
-  std::vector<std::string> backend_arguments;  ///< PETSc-style options (-eps_tol 1e-12)
 };
+
+/// How a command's failure is reported besides its exit code.
+struct FailureReport {
+  bool print_input_errors = true;  ///< false: another process of the launch prints them
+  /// Called with the exit code of a failure other than bad input (an MPI launch aborts the
+  /// other processes, which may be waiting for this one); optional.
+  std::function<void(int code)> on_failure;
+};
+
+/// The one place where what a command throws becomes its exit code: InputError is bad input
+/// (every diagnostic is printed, kInputError), any other std::runtime_error is an output that
+/// could not be written (kOutputError), anything else a bug (kInternalError). What a command
+/// returns (kOk, kNotConverged) passes through.
+int exit_code_of(const std::function<int()>& command, const FailureReport& report = {});
 
 /// The values `--figures` and `output.figures` accept, each with what it draws.
 const std::vector<std::pair<std::string, std::string>>& figure_choices();
@@ -46,12 +55,6 @@ std::string count_of(long long n, const std::string& noun, const std::string& ma
 
 /// Prints every diagnostic and "N errors; nothing was run." to stderr.
 void print_errors(const InputError& e);
-
-/// Loads the scenario's `plugins:` into the registry (before its components are checked against
-/// it), opens the run-time module of the backend that --backend or the scenario's
-/// `solver.backend` chooses, if a module provides it, and returns the load options of the command
-/// line (--set, --backend, --modes, --basis).
-LoadOptions prepare_load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args);
 
 // run and check first load the scenario's `plugins:` into the registry.
 int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args);

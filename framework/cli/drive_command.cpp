@@ -5,14 +5,7 @@
 #include <cmath>
 #include <iostream>
 
-#include "chladni/assembler.hpp"
-#include "chladni/drive_outputs.hpp"
-#include "chladni/drive_run.hpp"
-#include "chladni/frequency_band.hpp"
-#include "chladni/model.hpp"
-#include "chladni/run_pipeline.hpp"
-#include "chladni/scenario_loader.hpp"
-#include "chladni/study_sections.hpp"
+#include "chladni/drive_study.hpp"
 #include "terminal_progress.hpp"
 
 namespace chladni::cli {
@@ -52,40 +45,35 @@ std::pair<double, double> fractions(const std::string& text, const std::string& 
   return {v[0], v[1]};
 }
 
-// Command-line choices replace the matching part of the scenario's `drive:` section.
-DriveSpec merged(const Scenario& sc, const DriveArgs& a) {
-  const DriveSpec* written = drive_section(sc);
-  DriveSpec d = written ? *written : DriveSpec{};
-  if (a.at || a.node) d.at.reset(), d.node.clear(), d.over.reset();
-  if (a.at) d.at = fractions(*a.at, "--at");
-  if (a.node) d.node = *a.node;
-  if (a.lattice) d.lattice = *a.lattice;
-  if (!a.probes.empty()) d.probes.clear();
-  for (const auto& p : a.probes) d.probes.push_back(fractions(p, "--probe"));
-  if (!a.frequency_hz.empty() || a.mode || a.frequency_range)
-    d.frequencies_hz.clear(), d.mode.reset(), d.range.reset();
+// The command line's drive options, read and checked, as the study's overrides.
+DriveOverrides overrides(const DriveArgs& a) {
+  DriveOverrides o;
+  if (a.at) o.at = fractions(*a.at, "--at");
+  o.node = a.node;
+  o.lattice = a.lattice;
+  for (const auto& p : a.probes) o.probes.push_back(fractions(p, "--probe"));
   for (double f : a.frequency_hz)
     if (f <= 0)
       throw InputError(kCommandLine, "--frequency-hz", fmt::format("must be > 0 (got {})", f));
-  d.frequencies_hz = a.frequency_hz.empty() ? d.frequencies_hz : a.frequency_hz;
-  if (a.mode) d.mode = *a.mode;
+  o.frequencies_hz = a.frequency_hz;
+  o.mode = a.mode;
   if (a.frequency_range) {
     const auto r = numbers(*a.frequency_range, ':', 3, "--frequency-range");
     if (r[0] < 0 || r[1] <= r[0] || r[2] < 2 || r[2] != std::floor(r[2]))
       throw InputError(kCommandLine, "--frequency-range",
                        "expected FMIN:FMAX:COUNT with 0 <= FMIN < FMAX, COUNT >= 2");
-    d.range = FrequencyRange{r[0], r[1], static_cast<int>(r[2])};
+    o.range = FrequencyRange{r[0], r[1], static_cast<int>(r[2])};
   }
-  if (a.zeta) d.damping = {*a.zeta, std::nullopt};
+  o.zeta = a.zeta;
   if (a.rayleigh) {
     const auto r = numbers(*a.rayleigh, ',', 2, "--rayleigh");
-    d.damping.rayleigh = std::pair{r[0], r[1]};
+    o.rayleigh = std::pair{r[0], r[1]};
   }
-  if (a.method) d.method = *a.method;
-  if (a.force) d.force = *a.force;
-  if (a.no_residual_correction) d.residual_correction = false;
-  if (a.residual_terms) d.residual_terms = *a.residual_terms;
-  return d;
+  o.method = a.method;
+  o.force = a.force;
+  o.no_residual_correction = a.no_residual_correction;
+  o.residual_terms = a.residual_terms;
+  return o;
 }
 
 void print_outcome(const DriveOutcome& o, double force, const std::string& dir) {
@@ -105,35 +93,16 @@ void print_outcome(const DriveOutcome& o, double force, const std::string& dir) 
 }  // namespace
 
 int drive_command(Registry& registry, PluginLoader& plugins, const DriveArgs& args) {
-  try {
-    Scenario sc = load_scenario(args.scenario, registry, prepare_load(registry, plugins, args));
-    if (args.figures) sc.output.figures = *args.figures;
-    if (args.figure_size) sc.output.figure_size = *args.figure_size;
-    const DriveSpec drive = merged(sc, args);
-    const DriveWriters writers = make_drive_writers(sc, registry);
-    const Model model = build_model(sc, registry);
+  return exit_code_of([&]() -> int {
+    const Scenario scenario = read_scenario(registry, plugins, args);
     const auto progress = make_progress(args.progress, args.quiet);
-    const AssembledSystem system = assemble(model, {}, progress.get());
-    auto backend = registry.backend(sc.solver.backend).factory();
-    resolve_frequency_band(sc, model, system, *backend, registry, std::cout);
-    if (drive.mode) sc.solver.request.modes = std::max(sc.solver.request.modes, *drive.mode);
-    const ModalResult modal = solve_system(model, system, sc, *backend, progress.get());
-    const DriveOutcome outcome = compute_drive(drive, model.nodes, system.problem, modal);
-    const std::string dir = args.out.empty() ? "out/" + sc.name + "_drive" : args.out;
-    write_drive_outputs({sc, model, system, modal, drive, outcome, &writers}, dir);
-    if (!args.quiet) print_outcome(outcome, drive.force, dir);
-    return modal.solver.status == SolveStatus::Converged ? kOk : kNotConverged;
-  } catch (const InputError& e) {
-    fmt::print(stderr, "{}", e.diagnostics().format());
-    fmt::print(stderr, "nothing was run.\n");
-    return kInputError;
-  } catch (const std::runtime_error& e) {
-    fmt::print(stderr, "chladni: {}\n", e.what());
-    return kOutputError;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "chladni: internal error: {}\n", e.what());
-    return kInternalError;
-  }
+    const DriveRequest request{args.out, overrides(args), progress.get()};
+    std::ostream silent(nullptr);
+    const DriveStudyOutcome d =
+        run_drive(scenario, registry, request, args.quiet ? silent : std::cout);
+    if (!args.quiet) print_outcome(d.outcome, d.drive.force, d.out_dir);
+    return d.status == SolveStatus::Converged ? kOk : kNotConverged;
+  });
 }
 
 }  // namespace chladni::cli

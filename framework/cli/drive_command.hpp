@@ -17,8 +17,6 @@ struct DriveArgs : ScenarioArgs {
   std::vector<double> frequency_hz;
   std::optional<int> mode, residual_terms;
   std::optional<double> zeta, force;
-  std::optional<std::string> figures;
-  std::optional<int> figure_size;
   bool no_residual_correction = false;  ///< --no-residual-correction
   bool progress = false;                ///< --progress: a status line also on a pipe
 };

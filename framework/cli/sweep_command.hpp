@@ -15,8 +15,6 @@ struct SweepArgs : ScenarioArgs {
   std::vector<std::string> over;       ///< NAME=VALUES, replacing the scenario's sweep.over
   std::optional<std::string> combine;  ///< grid | zip
   std::optional<int> jobs;
-  std::optional<std::string> figures;
-  std::optional<int> figure_size;
   bool no_reuse = false;
   bool dry_run = false;
 };

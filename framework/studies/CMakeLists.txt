@@ -2,6 +2,8 @@
 # Each study registers the scenario section it owns (study_sections.cpp).
 add_library(chladni_studies STATIC
   src/study_sections.cpp
+  src/run/scenario_request.cpp
+  src/run/prepared_model.cpp
   src/run/run_pipeline.cpp
   src/run/frequency_band.cpp
   src/sweep/sweep_section.cpp
@@ -11,6 +13,7 @@ add_library(chladni_studies STATIC
   src/sweep/sweep_tracks.cpp
   src/sweep/sweep_outputs.cpp
   src/sweep/sweep_figures.cpp
+  src/sweep/sweep_study.cpp
   src/drive/drive_section.cpp
   src/drive/harmonic_damping.cpp
   src/drive/modal_response.cpp
@@ -18,7 +21,8 @@ add_library(chladni_studies STATIC
   src/drive/response_fields.cpp
   src/drive/drive_load.cpp
   src/drive/drive_run.cpp
-  src/drive/drive_outputs.cpp)
+  src/drive/drive_outputs.cpp
+  src/drive/drive_study.cpp)
 add_library(chladni::studies ALIAS chladni_studies)
 target_include_directories(chladni_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

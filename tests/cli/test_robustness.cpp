@@ -17,6 +17,7 @@
 
 #include "backend_cholmod_lanczos/cholmod_lanczos_backend.hpp"
 #include "chladni/finite_check.hpp"
+#include "harness.hpp"
 #include "support.hpp"
 
 extern char** environ;
@@ -26,21 +27,12 @@ namespace {
 
 using chladni::test::read_text;
 
-struct ChladniExit {
-  int code;
-  std::string err;
-};
-
-// `env` is a shell prefix such as "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1".
-ChladniExit run_chladni(const std::string& args, const std::string& env = "") {
-  const fs::path err = fs::temp_directory_path() / "chladni_robust.err";
-  const std::string cmd = env + " " + CHLADNI_BINARY + " " + args + " >/dev/null 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(err)};
-}
+using chladni::test::CliRun;
+using chladni::test::run_chladni;
+using chladni::test::test_dir;
 
 fs::path write_scenario(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / (name + ".yaml");
+  const fs::path p = test_dir() / (name + ".yaml");
   std::ofstream(p) << text;
   return p;
 }
@@ -70,9 +62,9 @@ TEST_CASE("a solve that does not converge says so and exits 3", "[robust]") {
       robust_sheet(
           40,
           "{modes: 12, max_iterations: 1, tolerance: 1e-15, options: {method: lanczos, ncv: 14}}"));
-  const fs::path out = fs::temp_directory_path() / "chladni_noconv_out";
+  const fs::path out = test_dir() / "noconv_out";
   fs::remove_all(out);
-  const ChladniExit r = run_chladni("run " + sc.string() + " --out " + out.string() + " -q");
+  const CliRun r = run_chladni("run " + sc.string() + " --out " + out.string() + " -q");
   INFO(r.err);
   CHECK(r.code == 3);
   CHECK(r.err.find("did not converge") != std::string::npos);
@@ -87,7 +79,7 @@ TEST_CASE("a solve that does not converge says so and exits 3", "[robust]") {
 TEST_CASE("a run killed while writing leaves no result that looks finished", "[robust]") {
   const fs::path sc =
       write_scenario("chladni_kill", robust_sheet(300, "{modes: 40}", "{figures: none}"));
-  const fs::path parent = fs::temp_directory_path() / "chladni_kill";
+  const fs::path parent = test_dir("kill");
   fs::remove_all(parent);
   fs::create_directories(parent);
   const fs::path out = parent / "result";
@@ -114,13 +106,12 @@ TEST_CASE("a run killed while writing leaves no result that looks finished", "[r
 
 TEST_CASE("the same input gives the same eigenvalues, run after run and thread count", "[robust]") {
   const fs::path sc = write_scenario("chladni_determinism", robust_sheet(120, "{modes: 12}"));
-  const fs::path base = fs::temp_directory_path() / "chladni_determinism";
+  const fs::path base = test_dir() / "determinism";
   fs::remove_all(base);
   auto run_with = [&](int threads, const std::string& tag) {
     const std::string n = std::to_string(threads);
-    const ChladniExit r =
-        run_chladni("run " + sc.string() + " --out " + (base / tag).string() + " -q",
-                    "OMP_NUM_THREADS=" + n + " OPENBLAS_NUM_THREADS=" + n);
+    const CliRun r = run_chladni("run " + sc.string() + " --out " + (base / tag).string() + " -q",
+                                 "OMP_NUM_THREADS=" + n + " OPENBLAS_NUM_THREADS=" + n);
     REQUIRE(r.code == 0);
     return base / tag / "eigenvalues.csv";
   };
@@ -135,13 +126,38 @@ TEST_CASE("the same input gives the same eigenvalues, run after run and thread c
 
 TEST_CASE("a problem too large for the memory is refused before assembly", "[robust]") {
   const fs::path sc = write_scenario("chladni_too_large", robust_sheet(1000, "{modes: 20}"));
-  const ChladniExit r = run_chladni("check " + sc.string(), "CHLADNI_MEMORY_AVAILABLE=500M");
+  const CliRun r = run_chladni("check " + sc.string(), "CHLADNI_MEMORY_AVAILABLE=500M");
   INFO(r.err);
   CHECK(r.code == 2);
   CHECK(r.err.find("too large for this machine: about 1e+06 unknowns") != std::string::npos);
   CHECK(r.err.find("nnz(L) ≈ 5e+07") != std::string::npos);
   CHECK(r.err.find("a backend that needs no factorization") != std::string::npos);
   CHECK(run_chladni("check " + sc.string(), "CHLADNI_MEMORY_AVAILABLE=8G").code == 0);
+}
+
+// Issue 25: `drive` built a 200 000 × 200 000 lattice until it was stopped, where `run` refused
+// it at once. Every command goes through one preparation (prepared_model.hpp), so each refuses
+// it with run's very message and exit code, before anything large is allocated.
+TEST_CASE("drive, sweep and check refuse a model too large for the memory exactly as run does",
+          "[robust][guard]") {
+  const fs::path sc =
+      write_scenario("too_large", "parameters: {Fs: 1}\n" + robust_sheet(200000, "{modes: 20}"));
+  const std::string file = sc.string(), out = (test_dir() / "never").string();
+  const std::string budget = "CHLADNI_MEMORY_AVAILABLE=4G";
+  const CliRun run = run_chladni("run " + file + " --out " + out, budget);
+  INFO(run.err);
+  REQUIRE(run.code == 2);
+  REQUIRE(run.err.find("too large for this machine: about 4e+10 unknowns") != std::string::npos);
+  for (const std::string& command :
+       {"check " + file, "drive " + file + " --at 0.5,0.5 --frequency-hz 1 --out " + out,
+        "sweep " + file + " --over Fs=1,2 --out " + out}) {
+    INFO(command);
+    const CliRun r = run_chladni(command, budget);
+    CHECK(r.code == run.code);
+    CHECK(r.err == run.err);
+    CHECK(r.out.empty());
+  }
+  CHECK_FALSE(fs::exists(out));
 }
 
 TEST_CASE("the Cholesky fill estimate matches CHOLMOD's measured nnz(L)", "[robust]") {
@@ -168,9 +184,9 @@ TEST_CASE("non-finite eigenvalues or vectors fail the solve", "[robust]") {
 }
 
 TEST_CASE("summary.json records what is needed to reproduce the run", "[robust]") {
-  const fs::path out = fs::temp_directory_path() / "chladni_summary";
+  const fs::path out = test_dir() / "summary";
   fs::remove_all(out);
-  const ChladniExit r =
+  const CliRun r =
       run_chladni("run " + chladni::test::source_path("scenarios/seed/membrane_fixed_50.yaml") +
                   " --set Fs=2 --modes 4 --figures none --out " + out.string() + " -q");
   REQUIRE(r.code == 0);

@@ -1,5 +1,6 @@
 #pragma once
-// One run: build the model, assemble, solve, analyse, write results into one directory.
+// One run: prepare the model (prepared_model.hpp), solve, analyse, write results into one
+// directory; and `check`, which stops before the solve.
 #include <functional>
 #include <map>
 #include <optional>
@@ -59,9 +60,25 @@ struct RunOutcome {
   std::vector<std::pair<std::string, std::vector<std::string>>> writer_files;
 };
 
-/// Throws InputError for input problems found on the way (e.g. more modes than unknowns).
+/// The preparation (prepared_model.hpp: both memory guards, the model, assembly), the solve, the
+/// analysis and the result directory. Throws InputError for input problems found on the way (a
+/// model too large for the memory, more modes than unknowns).
 RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
                         const RunOptions& options, std::ostream& log);
+
+/// What `chladni check` reports of a scenario that passed.
+struct CheckOutcome {
+  long long components = 0, nodes = 0, unknowns = 0;
+  int modes = 0;
+  std::string backend;
+};
+
+/// Everything `run` does before the solve (prepared_model.hpp), with the same errors, and
+/// nothing after it. Throws InputError for every problem found.
+CheckOutcome check_scenario(const Scenario& scenario, const Registry& registry);
+
+/// Throws InputError at `solver.modes` when the scenario asks for more modes than `unknowns`.
+void require_modes_fit(const Scenario& scenario, long long unknowns);
 
 /// Solves an already assembled system with the scenario's backend and request.
 ModalResult solve_system(const Model& model, const AssembledSystem& system,

@@ -15,7 +15,7 @@
 #include "chladni/frequency_band.hpp"
 #include "chladni/lattice_mirrors.hpp"
 #include "chladni/output_directory.hpp"
-#include "chladni/resource_guard.hpp"
+#include "chladni/prepared_model.hpp"
 #include "chladni/result_writers.hpp"
 
 namespace chladni {
@@ -253,6 +253,24 @@ std::string unverified_note(const std::string& verify, Eigen::Index unknowns) {
 
 }  // namespace
 
+void require_modes_fit(const Scenario& scenario, long long unknowns) {
+  const int modes = scenario.solver.request.modes;
+  if (modes > unknowns)
+    throw InputError(
+        SourceMark{scenario.file, 0, 0}, "solver.modes",
+        fmt::format("{} modes asked, but the problem has only {} unknowns", modes, unknowns));
+}
+
+CheckOutcome check_scenario(const Scenario& scenario, const Registry& registry) {
+  const auto backend = registry.backend(scenario.solver.backend).factory();
+  const PreparedModel prepared = prepare_model(scenario, registry, *backend, {false});
+  const long long unknowns = prepared.system.problem.unknowns();
+  require_modes_fit(scenario, unknowns);
+  return {static_cast<long long>(scenario.components.size()),
+          static_cast<long long>(prepared.model.nodes.size()), unknowns,
+          scenario.solver.request.modes, scenario.solver.backend};
+}
+
 ModalResult solve_system(const Model& model, const AssembledSystem& system,
                          const Scenario& scenario, const Registry& registry) {
   auto backend = registry.backend(scenario.solver.backend).factory();
@@ -266,10 +284,7 @@ ModalResult solve_system(const Model& model, const AssembledSystem& system,
   const auto n = problem.unknowns();
   SolverRequest request = scenario.solver.request;
   request.progress = progress;
-  if (request.modes > n)
-    throw InputError(
-        SourceMark{scenario.file, 0, 0}, "solver.modes",
-        fmt::format("{} modes asked, but the problem has only {} unknowns", request.modes, n));
+  require_modes_fit(scenario, n);
   const int wanted = request.modes;
   // Two extra modes tell whether the last reported cluster of repeated eigenvalues is complete.
   request.modes = static_cast<int>(std::min<Eigen::Index>(wanted + 2, n));
@@ -301,19 +316,13 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
   std::unique_ptr<SolverBackend> own_backend;
   SolverBackend* backend = options.backend;
   if (!backend) backend = (own_backend = registry.backend(scenario.solver.backend).factory()).get();
-  const auto memory = available_memory_bytes();
-  const BackendInUse in_use{*backend, scenario.solver.backend, scenario.solver.request};
-  check_resources(scenario_size(scenario, registry), in_use, scenario, registry, memory);
   out.origins = origins(scenario, registry);
   const Writers writers = make_writers(scenario, registry);
-  Model model = build_model(scenario, registry, node_limit());
-  check_resources(model_size(model), in_use, scenario, registry, memory);
-  out.times.build = since(start);
-  const auto t_asm = Clock::now();
-  AssembledSystem system = assemble_scenario(
-      scenario, model, [&](long long unknowns) { return backend->owned_rows(unknowns); },
-      options.progress);
-  out.times.assembly = since(t_asm);
+  PreparedModel prepared = prepare_model(scenario, registry, *backend, {true, options.progress});
+  const Model& model = prepared.model;
+  const AssembledSystem& system = prepared.system;
+  out.times.build = since(start) - prepared.assembly_seconds;
+  out.times.assembly = prepared.assembly_seconds;
   out.unknowns = system.problem.unknowns();
   out.nodes = static_cast<long long>(model.nodes.size());
   out.nonzeros = system.problem.K.nonZeros();

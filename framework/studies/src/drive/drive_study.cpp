@@ -1,0 +1,71 @@
+#include "chladni/drive_study.hpp"
+
+#include <algorithm>
+
+#include "chladni/drive_outputs.hpp"
+#include "chladni/frequency_band.hpp"
+#include "chladni/prepared_model.hpp"
+#include "chladni/run_pipeline.hpp"
+#include "chladni/scenario_request.hpp"
+#include "chladni/study_sections.hpp"
+
+namespace chladni {
+namespace {
+
+// A new place to drive replaces every way the section gave one.
+void merge_where(DriveSpec& d, const DriveOverrides& o) {
+  if (o.at || o.node) d.at.reset(), d.node.clear(), d.over.reset();
+  if (o.at) d.at = *o.at;
+  if (o.node) d.node = *o.node;
+  if (o.lattice) d.lattice = *o.lattice;
+  if (!o.probes.empty()) d.probes = o.probes;
+}
+
+// Frequencies, a mode or a range: one given replaces all three.
+void merge_when(DriveSpec& d, const DriveOverrides& o) {
+  if (o.frequencies_hz.empty() && !o.mode && !o.range) return;
+  d.frequencies_hz = o.frequencies_hz;
+  d.mode = o.mode;
+  d.range = o.range;
+}
+
+}  // namespace
+
+DriveSpec merge_drive(const Scenario& scenario, const DriveOverrides& o) {
+  const DriveSpec* written = drive_section(scenario);
+  DriveSpec d = written ? *written : DriveSpec{};
+  merge_where(d, o);
+  merge_when(d, o);
+  if (o.zeta) d.damping = {*o.zeta, std::nullopt};
+  if (o.rayleigh) d.damping.rayleigh = *o.rayleigh;
+  if (o.method) d.method = *o.method;
+  if (o.force) d.force = *o.force;
+  if (o.no_residual_correction) d.residual_correction = false;
+  if (o.residual_terms) d.residual_terms = *o.residual_terms;
+  return d;
+}
+
+DriveStudyOutcome run_drive(Scenario scenario, const Registry& registry,
+                            const DriveRequest& request, std::ostream& log) {
+  DriveStudyOutcome result;
+  result.drive = merge_drive(scenario, request.overrides);
+  const DriveWriters writers = make_drive_writers(scenario, registry);
+  auto backend = registry.backend(scenario.solver.backend).factory();
+  // The response is computed on the whole pencil, so every row is assembled here.
+  const PreparedModel prepared =
+      prepare_model(scenario, registry, *backend, {false, request.progress});
+  const Model& model = prepared.model;
+  const AssembledSystem& system = prepared.system;
+  resolve_frequency_band(scenario, model, system, *backend, registry, log);
+  if (result.drive.mode)
+    scenario.solver.request.modes = std::max(scenario.solver.request.modes, *result.drive.mode);
+  const ModalResult modal = solve_system(model, system, scenario, *backend, request.progress);
+  result.outcome = compute_drive(result.drive, model.nodes, system.problem, modal);
+  result.out_dir = result_dir(request.out_dir, scenario.name, "_drive");
+  write_drive_outputs({scenario, model, system, modal, result.drive, result.outcome, &writers},
+                      result.out_dir);
+  result.status = modal.solver.status;
+  return result;
+}
+
+}  // namespace chladni

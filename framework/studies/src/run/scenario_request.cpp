@@ -1,0 +1,58 @@
+#include "chladni/scenario_request.hpp"
+
+#include "chladni/study_sections.hpp"
+
+namespace chladni {
+namespace {
+
+const SourceMark kCommandLine{"<command line>", 0, 0};
+
+// The backend's module, if one provides it, is opened before the scenario is loaded, which checks
+// `solver.options` against the backend's schema. An unknown name is left to the loader, whose
+// message lists every backend, those of modules not opened included.
+void open_chosen_backend(Registry& registry, PluginLoader& plugins,
+                         const ScenarioRequest& request) {
+  std::optional<BackendChoice> choice;
+  if (request.backend)
+    choice = BackendChoice{*request.backend, kCommandLine};
+  else
+    choice = scenario_backend(request.scenario);
+  if (!choice) return;
+  try {
+    plugins.open_backend_module(choice->name, registry);
+  } catch (const PluginError& e) {
+    throw InputError(choice->mark, request.backend ? "--backend" : "solver.backend", e.what());
+  }
+}
+
+}  // namespace
+
+LoadOptions prepare_load(Registry& registry, PluginLoader& plugins,
+                         const ScenarioRequest& request) {
+  plugins.load_references(scenario_plugins(request.scenario), registry);
+  open_chosen_backend(registry, plugins, request);
+  LoadOptions opts = with_study_sections();
+  for (const auto& s : request.set) opts.set.push_back(parse_set_option(s));
+  opts.backend = request.backend;
+  opts.modes = request.modes;
+  opts.max_frequency_hz = request.max_frequency_hz;
+  opts.basis = request.basis;
+  return opts;
+}
+
+Scenario read_scenario(Registry& registry, PluginLoader& plugins, const ScenarioRequest& request) {
+  Scenario scenario =
+      load_scenario(request.scenario, registry, prepare_load(registry, plugins, request));
+  if (request.figures) scenario.output.figures = *request.figures;
+  if (request.figure_size) scenario.output.figure_size = *request.figure_size;
+  if (!request.backend_arguments.empty())
+    scenario.solver.request.backend_arguments = request.backend_arguments;
+  return scenario;
+}
+
+std::string result_dir(const std::string& chosen, const std::string& scenario_name,
+                       const std::string& suffix) {
+  return chosen.empty() ? "out/" + scenario_name + suffix : chosen;
+}
+
+}  // namespace chladni
