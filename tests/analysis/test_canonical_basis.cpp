@@ -8,6 +8,7 @@
 
 #include "chladni/canonical_basis.hpp"
 #include "chladni/study_sections.hpp"
+#include "harness.hpp"
 #include "modal_match.hpp"
 #include "support.hpp"
 
@@ -146,12 +147,11 @@ TEST_CASE("mirrors are symmetries only where the pencil is", "[canonical]") {
 
 TEST_CASE("summary.json records the basis", "[canonical][cli]") {
   namespace fs = std::filesystem;
-  const fs::path out = fs::temp_directory_path() / "chladni_basis_cli";
-  fs::remove_all(out);
-  const std::string cmd =
-      std::string(CHLADNI_BINARY) + " run " + source_path("scenarios/seed/membrane_fixed_50.yaml") +
-      " --basis solver --figures none --modes 4 -q --out " + out.string() + " > /dev/null 2>&1";
-  REQUIRE(std::system(cmd.c_str()) == 0);
+  const fs::path out = chladni::test::test_dir() / "basis_cli";
+  REQUIRE(chladni::test::run_chladni("run " + source_path("scenarios/seed/membrane_fixed_50.yaml") +
+                                     " --basis solver --figures none --modes 4 -q --out " +
+                                     out.string())
+              .code == 0);
   std::stringstream summary;
   summary << std::ifstream(out / "summary.json").rdbuf();
   CHECK(summary.str().find("\"requested\": \"solver\"") != std::string::npos);

@@ -5,37 +5,27 @@
 #include <fstream>
 #include <sstream>
 
+#include "harness.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Ran {
-  int code;
-  std::string output;
-};
-
-Ran run(const std::string& args) {
-  const std::string log = (fs::temp_directory_path() / "chladni_cli_test.log").string();
-  const std::string cmd = std::string(CHLADNI_BINARY) + " " + args + " > " + log + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  return {WEXITSTATUS(status), text.str()};
-}
-
+using chladni::test::CliRun;
 using chladni::test::read_text;
+using chladni::test::run_chladni;
+using chladni::test::test_dir;
 
 }  // namespace
 
 TEST_CASE("chladni run writes the result directory", "[cli]") {
-  const fs::path out = fs::temp_directory_path() / "chladni_cli_run";
+  const fs::path out = test_dir() / "run";
   fs::remove_all(out);
-  const Ran r = run("run " + chladni::test::source_path("scenarios/seed/membrane_fixed_50.yaml") +
-                    " --out " + out.string() + " --modes 6 -q");
-  INFO(r.output);
+  const CliRun r =
+      run_chladni("run " + chladni::test::source_path("scenarios/seed/membrane_fixed_50.yaml") +
+                  " --out " + out.string() + " --modes 6 -q");
+  INFO(r.output());
   REQUIRE(r.code == 0);
   const std::string csv = read_text(out / "eigenvalues.csv");
   CHECK(csv.rfind("mode,eigenvalue,omega,frequency_hz,cluster,multiplicity,residual\n", 0) == 0);
@@ -50,32 +40,33 @@ TEST_CASE("chladni run writes the result directory", "[cli]") {
 }
 
 TEST_CASE("chladni check and run fail clearly on bad input", "[cli]") {
-  const fs::path bad = fs::temp_directory_path() / "chladni_cli_bad.yaml";
+  const fs::path bad = test_dir() / "bad.yaml";
   std::ofstream(bad) << "components:\n  - type: membrane_pach\n";
-  Ran r = run("check " + bad.string());
+  CliRun r = run_chladni("check " + bad.string());
   CHECK(r.code == 2);
-  CHECK(r.output.find(bad.string() + ":2:11: error: components[0].type: unknown component "
-                                     "'membrane_pach'; did you mean 'membrane_patch'?") !=
+  CHECK(r.output().find(bad.string() + ":2:11: error: components[0].type: unknown component "
+                                       "'membrane_pach'; did you mean 'membrane_patch'?") !=
         std::string::npos);
-  CHECK(r.output.find("nothing was run") != std::string::npos);
-  r = run("run " + chladni::test::source_path("scenarios/seed/membrane_fixed_50.yaml") +
-          " --set Fz=1 --out " + (fs::temp_directory_path() / "never").string());
+  CHECK(r.output().find("nothing was run") != std::string::npos);
+  r = run_chladni("run " + chladni::test::source_path("scenarios/seed/membrane_fixed_50.yaml") +
+                  " --set Fz=1 --out " + (test_dir() / "never").string());
   CHECK(r.code == 2);
-  CHECK(r.output.find("--set Fz: unknown parameter 'Fz'; did you mean 'Fs'?") != std::string::npos);
-  CHECK_FALSE(fs::exists(fs::temp_directory_path() / "never"));
-  r = run("check /nonexistent.yaml");
+  CHECK(r.output().find("--set Fz: unknown parameter 'Fz'; did you mean 'Fs'?") !=
+        std::string::npos);
+  CHECK_FALSE(fs::exists(test_dir() / "never"));
+  r = run_chladni("check /nonexistent.yaml");
   CHECK(r.code == 2);
-  CHECK(r.output.find("/nonexistent.yaml: error: scenario file not found") != std::string::npos);
+  CHECK(r.output().find("/nonexistent.yaml: error: scenario file not found") != std::string::npos);
 }
 
 TEST_CASE("chladni list shows components, backends and their parameters", "[cli]") {
-  const Ran r = run("list");
+  const CliRun r = run_chladni("list");
   CHECK(r.code == 0);
   for (const char* s : {"membrane_patch", "anchor_spring", "eigen", "dense", "corner_ties",
                         "default 1", "cholmod_lanczos [built-in] (default; alias: eigen)"})
-    CHECK(r.output.find(s) != std::string::npos);
-  const Ran j = run("list --json");
+    CHECK(r.output().find(s) != std::string::npos);
+  const CliRun j = run_chladni("list --json");
   CHECK(j.code == 0);
-  CHECK(j.output.find("\"components\"") != std::string::npos);
-  CHECK(j.output.find("\"aliases\"") != std::string::npos);
+  CHECK(j.output().find("\"components\"") != std::string::npos);
+  CHECK(j.output().find("\"aliases\"") != std::string::npos);
 }

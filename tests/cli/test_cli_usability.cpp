@@ -9,27 +9,16 @@
 #include <set>
 #include <sstream>
 
+#include "harness.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Streams {
-  int code;
-  std::string out, err;
-};
-
-// stdout and stderr apart, so that -q can be shown to leave both empty.
-Streams usability_run(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path();
-  const std::string out = (dir / "chladni_usability.out").string(),
-                    err = (dir / "chladni_usability.err").string();
-  const std::string cmd =
-      std::string(CHLADNI_BINARY) + " " + args + " > " + out + " 2> " + err + " < /dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WEXITSTATUS(status), chladni::test::read_text(out), chladni::test::read_text(err)};
-}
+using chladni::test::CliRun;
+using chladni::test::run_chladni;
+using chladni::test::test_dir;
 
 std::string usability_scenario(const std::string& name) {
   return chladni::test::source_path("scenarios/seed/" + name + ".yaml");
@@ -37,7 +26,7 @@ std::string usability_scenario(const std::string& name) {
 
 // A bash session that loads the completion script and asks it to complete `words`.
 std::string complete_in_bash(const fs::path& script, const std::string& words) {
-  const fs::path out = fs::temp_directory_path() / "chladni_completion.out";
+  const fs::path out = test_dir("completion") / "reply.out";
   const std::string cmd = "cd " + chladni::test::source_path("scenarios/seed") +
                           " && bash -c 'source " + script.string() + "; COMP_WORDS=(" + words +
                           "); COMP_CWORD=$((${#COMP_WORDS[@]}-1)); _chladni; "
@@ -50,25 +39,25 @@ std::string complete_in_bash(const fs::path& script, const std::string& words) {
 }  // namespace
 
 TEST_CASE("a mistyped subcommand gets a suggestion, a bare chladni the usage", "[cli]") {
-  Streams r = usability_run("runn " + usability_scenario("string_fixed"));
+  CliRun r = run_chladni("runn " + usability_scenario("string_fixed"));
   CHECK(r.code == 2);
   CHECK(r.err.find("chladni: unknown command 'runn'; did you mean 'run'?") != std::string::npos);
-  r = usability_run("lst");
+  r = run_chladni("lst");
   CHECK(r.code == 2);
   CHECK(r.err.find("unknown command 'lst'; did you mean 'list'?") != std::string::npos);
-  r = usability_run("");
+  r = run_chladni("");
   CHECK(r.code == 2);
   CHECK(r.out.find("Usage:") != std::string::npos);
   for (const char* command : {"run", "drive", "sweep", "check", "list", "completion"})
     CHECK(r.out.find(std::string("  ") + command) != std::string::npos);
-  const Streams version = usability_run("-V");
+  const CliRun version = run_chladni("-V");
   CHECK(version.code == 0);
   CHECK(version.out.rfind("chladni ", 0) == 0);
-  CHECK(usability_run("--version").out == version.out);
+  CHECK(run_chladni("--version").out == version.out);
 }
 
 TEST_CASE("quiet runs (-q) print nothing but errors", "[cli]") {
-  const fs::path out = fs::temp_directory_path() / "chladni_usability_quiet";
+  const fs::path out = test_dir() / "quiet";
   fs::remove_all(out);
   const std::string string_fixed = usability_scenario("string_fixed");
   for (const std::string& args :
@@ -77,50 +66,50 @@ TEST_CASE("quiet runs (-q) print nothing but errors", "[cli]") {
         "drive " + string_fixed + " --mode 1 --node 3 --out " + (out / "drive").string(),
         "sweep " + string_fixed + " --over Fs=1,2 --modes 2 --out " + (out / "sweep").string()}) {
     INFO(args);
-    const Streams loud = usability_run(args);
+    const CliRun loud = run_chladni(args);
     CHECK(loud.code == 0);
     CHECK_FALSE(loud.out.empty());
-    const Streams quiet = usability_run(args + " -q");
+    const CliRun quiet = run_chladni(args + " -q");
     CHECK(quiet.code == 0);
     CHECK(quiet.out.empty());
     CHECK(quiet.err.empty());
   }
-  const Streams bad = usability_run("run " + string_fixed + " --set Fz=1 -q");
+  const CliRun bad = run_chladni("run " + string_fixed + " --set Fz=1 -q");
   CHECK(bad.code == 2);
   CHECK(bad.err.find("unknown parameter 'Fz'") != std::string::npos);
   fs::remove_all(out);
 }
 
 TEST_CASE("counts of one are singular", "[cli]") {
-  const fs::path out = fs::temp_directory_path() / "chladni_usability_one";
+  const fs::path out = test_dir() / "one";
   fs::remove_all(out);
   const std::string string_fixed = usability_scenario("string_fixed");
-  const Streams sweep = usability_run("sweep " + string_fixed + " --over Fs=1 --modes 1 --out " +
-                                      out.string() + " --figures none");
+  const CliRun sweep = run_chladni("sweep " + string_fixed + " --over Fs=1 --modes 1 --out " +
+                                   out.string() + " --figures none");
   INFO(sweep.out + sweep.err);
   CHECK(sweep.code == 0);
   CHECK(sweep.out.find("1 point (") != std::string::npos);
   CHECK(sweep.out.find("1 track,") != std::string::npos);
   const std::regex plural_after_one(R"(\b1 (modes|points|tracks|components|unknowns)\b)");
   CHECK_FALSE(std::regex_search(sweep.out, plural_after_one));
-  const Streams check = usability_run("check " + string_fixed + " --modes 1");
+  const CliRun check = run_chladni("check " + string_fixed + " --modes 1");
   CHECK(check.out.find("1 component, ") != std::string::npos);
   CHECK(check.out.find("1 mode with") != std::string::npos);
   fs::remove_all(out);
 }
 
 TEST_CASE("run --out names the other scenario's result it replaces", "[cli]") {
-  const fs::path out = fs::temp_directory_path() / "chladni_usability_replace";
+  const fs::path out = test_dir() / "replace";
   fs::remove_all(out);
   const std::string first = usability_scenario("string_fixed"),
                     second = usability_scenario("string_free_end");
   const std::string tail = " --modes 2 --figures none --out " + out.string();
-  Streams r = usability_run("run " + first + tail);
+  CliRun r = run_chladni("run " + first + tail);
   CHECK(r.code == 0);
   CHECK(r.out.find("replaced") == std::string::npos);  // nothing was there
-  r = usability_run("run " + first + tail);
+  r = run_chladni("run " + first + tail);
   CHECK(r.out.find("replaced") == std::string::npos);  // the same scenario again
-  r = usability_run("run " + second + tail);
+  r = run_chladni("run " + second + tail);
   CHECK(r.code == 0);
   CHECK(r.out.find("note: replaced " + out.string() +
                    ", which held the result of scenario 'string_fixed' (" + first + ")\n") !=
@@ -128,7 +117,7 @@ TEST_CASE("run --out names the other scenario's result it replaces", "[cli]") {
   fs::remove_all(out);
   fs::create_directories(out);
   std::ofstream(out / "thesis.tex") << "mine\n";
-  r = usability_run("run " + second + tail);  // not a chladni result: still refused
+  r = run_chladni("run " + second + tail);  // not a chladni result: still refused
   CHECK(r.code == 4);
   CHECK(fs::exists(out / "thesis.tex"));
   fs::remove_all(out);
@@ -137,20 +126,20 @@ TEST_CASE("run --out names the other scenario's result it replaces", "[cli]") {
 TEST_CASE("every command's help lists every --figures value", "[cli]") {
   for (const char* command : {"run", "drive", "sweep"}) {
     INFO(command);
-    const Streams help = usability_run(std::string(command) + " --help");
+    const CliRun help = run_chladni(std::string(command) + " --help");
     CHECK(help.code == 0);
     for (const char* value : {"none (", "chladni (", "all ("})
       CHECK(help.out.find(value) != std::string::npos);
   }
   // ... and those are exactly what the scenario's output.figures accepts.
-  const Streams bad = usability_run("drive " + usability_scenario("string_fixed") +
-                                    " --figures surfaces --mode 1 --node 2");
+  const CliRun bad = run_chladni("drive " + usability_scenario("string_fixed") +
+                                 " --figures surfaces --mode 1 --node 2");
   CHECK(bad.code == 2);
 }
 
 TEST_CASE("shell completion comes from the command table", "[cli]") {
-  const fs::path script = fs::temp_directory_path() / "chladni_completion.bash";
-  const Streams bash = usability_run("completion bash");
+  const fs::path script = test_dir() / "completion.bash";
+  const CliRun bash = run_chladni("completion bash");
   REQUIRE(bash.code == 0);
   std::ofstream(script) << bash.out;
   CHECK(complete_in_bash(script, "chladni ru") == "run\n");
@@ -164,13 +153,13 @@ TEST_CASE("shell completion comes from the command table", "[cli]") {
   CHECK(offered == std::set<std::string>{"string_fixed.yaml", "string_free_end.yaml"});
   CHECK(complete_in_bash(script, "chladni run -").find("--quiet") != std::string::npos);
 
-  const Streams zsh = usability_run("completion zsh");
+  const CliRun zsh = run_chladni("completion zsh");
   REQUIRE(zsh.code == 0);
   CHECK(zsh.out.rfind("#compdef chladni\n", 0) == 0);
   for (const char* s :
        {"'run:Solve a scenario", "'--figures[", "'--dry-run[",
         "'-q[Print nothing but errors]' \\\n", "*.(yaml|yml)", "'1:shell:(bash zsh)'"})
     CHECK(zsh.out.find(s) != std::string::npos);
-  const Streams fish = usability_run("completion fish");
+  const CliRun fish = run_chladni("completion fish");
   CHECK(fish.code == 2);
 }

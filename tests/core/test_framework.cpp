@@ -6,6 +6,7 @@
 #include "chladni/expression.hpp"
 #include "chladni/output_directory.hpp"
 #include "chladni/suggest.hpp"
+#include "harness.hpp"
 #include "register_builtin.hpp"
 #include "support.hpp"
 
@@ -121,7 +122,7 @@ TEST_CASE("edge placements: the seed's formula and the mirror-symmetric one", "[
 
 TEST_CASE("an output directory appears only when complete", "[outputs]") {
   namespace fs = std::filesystem;
-  const fs::path base = fs::temp_directory_path() / "chladni_outdir_test";
+  const fs::path base = chladni::test::test_dir() / "outdir";
   fs::remove_all(base);
   fs::create_directories(base);
   const fs::path target = base / "run";

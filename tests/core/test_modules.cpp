@@ -11,11 +11,14 @@
 
 #include "chladni/plugin_loader.hpp"
 #include "chladni/study_sections.hpp"
+#include "harness.hpp"
 #include "register_builtin.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
 using namespace chladni;
+using chladni::test::CliRun;
+using chladni::test::run_chladni;
 
 namespace {
 
@@ -30,9 +33,9 @@ Registry builtins() {
 }
 
 // Per process, so that test runs of several build trees at once do not share files.
+// A fresh folder inside the test case's own (harness.hpp).
 fs::path module_scratch_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("chladni_module_test_" + std::to_string(getpid()) + "_" + name);
+  const fs::path dir = chladni::test::test_dir() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -56,20 +59,6 @@ components:
   - type: membrane_patch
     on: sheet
 )";
-
-struct ModuleRan {
-  int code;
-  std::string output;
-};
-
-ModuleRan run_cli(const std::string& env, const std::string& args) {
-  const std::string log = (module_scratch_dir("cli_log") / "chladni.log").string();
-  const std::string cmd = env + " " + CHLADNI_BINARY + " " + args + " > " + log + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::stringstream text;
-  text << std::ifstream(log).rdbuf();
-  return {WEXITSTATUS(status), text.str()};
-}
 
 }  // namespace
 
@@ -182,48 +171,49 @@ TEST_CASE("chladni opens the module of the chosen backend, and lists every modul
 
   // The broken module is never opened on eigen, nor on another module's backend.
   const std::string out = " --figures none --out " + (work / "out").string();
-  const ModuleRan eigen = run_cli(env, "run " + (work / "eigen.yaml").string() + out + "_eigen");
+  const CliRun eigen = run_chladni("run " + (work / "eigen.yaml").string() + out + "_eigen", env);
   CHECK(eigen.code == 0);
-  const ModuleRan fixture_dense =
-      run_cli(env, "run " + (work / "dense.yaml").string() + out + "_dense");
+  const CliRun fixture_dense =
+      run_chladni("run " + (work / "dense.yaml").string() + out + "_dense", env);
   CHECK(fixture_dense.code == 0);
-  CHECK_THAT(fixture_dense.output, Catch::Contains("results:"));
-  const ModuleRan by_option =
-      run_cli(env, "check " + (work / "eigen.yaml").string() + " --backend fixture_dense");
+  CHECK_THAT(fixture_dense.output(), Catch::Contains("results:"));
+  const CliRun by_option =
+      run_chladni("check " + (work / "eigen.yaml").string() + " --backend fixture_dense", env);
   CHECK(by_option.code == 0);
-  CHECK_THAT(by_option.output, Catch::Contains("with backend 'fixture_dense'"));
+  CHECK_THAT(by_option.output(), Catch::Contains("with backend 'fixture_dense'"));
 
   // A module that fails is an input error where the backend was chosen.
-  const ModuleRan broken = run_cli(env, "check " + (work / "broken.yaml").string());
+  const CliRun broken = run_chladni("check " + (work / "broken.yaml").string(), env);
   CHECK(broken.code == 2);
-  CHECK_THAT(broken.output, Catch::StartsWith((work / "broken.yaml").string() +
-                                              ":6:29: error: solver.backend: plugin '" +
-                                              (dir / "libchladni_backend_broken.so").string() +
-                                              "' failed while registering"));
-  const ModuleRan broken_option =
-      run_cli(env, "check " + (work / "eigen.yaml").string() + " --backend broken");
+  CHECK_THAT(broken.output(), Catch::StartsWith((work / "broken.yaml").string() +
+                                                ":6:29: error: solver.backend: plugin '" +
+                                                (dir / "libchladni_backend_broken.so").string() +
+                                                "' failed while registering"));
+  const CliRun broken_option =
+      run_chladni("check " + (work / "eigen.yaml").string() + " --backend broken", env);
   CHECK(broken_option.code == 2);
-  CHECK_THAT(broken_option.output, Catch::StartsWith("<command line>: error: --backend: plugin '"));
-  const ModuleRan typo =
-      run_cli(env, "check " + (work / "eigen.yaml").string() + " --backend brokn");
+  CHECK_THAT(broken_option.output(),
+             Catch::StartsWith("<command line>: error: --backend: plugin '"));
+  const CliRun typo =
+      run_chladni("check " + (work / "eigen.yaml").string() + " --backend brokn", env);
   CHECK(typo.code == 2);
-  CHECK_THAT(typo.output,
+  CHECK_THAT(typo.output(),
              Catch::Contains("did you mean 'broken'? (valid: cholmod_lanczos, eigen, dense, "));
 
   // list opens every module, shows where each backend comes from, and names the one that fails.
-  const ModuleRan list = run_cli(env, "list");
+  const CliRun list = run_chladni("list", env);
   CHECK(list.code == 0);
   const std::string module = (dir / "libchladni_backend_fixture_dense.so").string();
-  CHECK_THAT(list.output, Catch::Contains("fixture_dense [module " + module + "]"));
-  CHECK_THAT(list.output, Catch::Contains("fixture_good 1.2.3 [module " + module + "]"));
-  CHECK_THAT(list.output,
+  CHECK_THAT(list.output(), Catch::Contains("fixture_dense [module " + module + "]"));
+  CHECK_THAT(list.output(), Catch::Contains("fixture_good 1.2.3 [module " + module + "]"));
+  CHECK_THAT(list.output(),
              Catch::Contains("libchladni_backend_broken.so' failed while registering"));
-  CHECK_THAT(list.output, Catch::Contains("its backend is not listed"));
-  const ModuleRan json = run_cli(env + " CHLADNI_MODULE_PATH=" + module, "list --json");
+  CHECK_THAT(list.output(), Catch::Contains("its backend is not listed"));
+  const CliRun json = run_chladni("list --json", env + " CHLADNI_MODULE_PATH=" + module);
   CHECK(json.code == 0);
-  CHECK_THAT(json.output, Catch::Contains("\"origin\": \"" + module + "\""));
+  CHECK_THAT(json.output(), Catch::Contains("\"origin\": \"" + module + "\""));
 
-  const ModuleRan none = run_cli("CHLADNI_MODULE_PATH=/nonexistent", "list");
+  const CliRun none = run_chladni("list", "CHLADNI_MODULE_PATH=/nonexistent");
   CHECK(none.code == 2);
-  CHECK(none.output == "chladni: plugin '/nonexistent' not found (from CHLADNI_MODULE_PATH)\n");
+  CHECK(none.output() == "chladni: plugin '/nonexistent' not found (from CHLADNI_MODULE_PATH)\n");
 }

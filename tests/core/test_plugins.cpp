@@ -10,11 +10,14 @@
 #include "chladni/plugin_api.hpp"
 #include "chladni/plugin_loader.hpp"
 #include "chladni/study_sections.hpp"
+#include "harness.hpp"
 #include "register_builtin.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
 using namespace chladni;
+using chladni::test::CliRun;
+using chladni::test::run_chladni;
 
 namespace {
 
@@ -46,9 +49,9 @@ std::string load_error(const std::string& file) {
 }
 
 // Per process, so that test runs of several build trees at once do not share files.
+// A fresh folder inside the test case's own (harness.hpp).
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("chladni_plugin_test_" + std::to_string(getpid()) + "_" + name);
+  const fs::path dir = chladni::test::test_dir() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -65,20 +68,6 @@ components:
     m: 4
 solver: {backend: fixture_dense, modes: 6}
 )";
-
-struct PluginCliRun {
-  int code;
-  std::string output;
-};
-
-PluginCliRun run_plugin_cli(const std::string& env, const std::string& args) {
-  const std::string log = (fresh_dir("cli_log") / "chladni.log").string();
-  const std::string cmd = env + " " + CHLADNI_BINARY + " " + args + " > " + log + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::stringstream text;
-  text << std::ifstream(log).rdbuf();
-  return {WEXITSTATUS(status), text.str()};
-}
 
 }  // namespace
 
@@ -248,26 +237,25 @@ TEST_CASE("chladni list and run with plugins from the environment and the scenar
   const fs::path dir = fresh_dir("cli");
   fs::copy_file(plugin_fixture("good"), dir / "libgood.so");
   const std::string env = "CHLADNI_PLUGIN_PATH=" + dir.string();
-  const PluginCliRun list = run_plugin_cli(env, "list");
+  const CliRun list = run_chladni("list", env);
   CHECK(list.code == 0);
-  CHECK_THAT(list.output,
+  CHECK_THAT(list.output(),
              Catch::Contains("fixture_ground_springs [" + (dir / "libgood.so").string() + "]"));
-  CHECK_THAT(list.output, Catch::Contains("fixture_dense [" + (dir / "libgood.so").string() + "]"));
-  CHECK_THAT(list.output, Catch::Contains("fixture_good 1.2.3"));
+  CHECK_THAT(list.output(),
+             Catch::Contains("fixture_dense [" + (dir / "libgood.so").string() + "]"));
+  CHECK_THAT(list.output(), Catch::Contains("fixture_good 1.2.3"));
 
-  const PluginCliRun bad =
-      run_plugin_cli("CHLADNI_PLUGIN_PATH=" + plugin_fixture("throws"), "list");
+  const CliRun bad = run_chladni("list", "CHLADNI_PLUGIN_PATH=" + plugin_fixture("throws"));
   CHECK(bad.code == 2);
-  CHECK(bad.output == "chladni: plugin '" + plugin_fixture("throws") +
-                          "' failed while registering: the fixture's configuration file is "
-                          "missing (from CHLADNI_PLUGIN_PATH)\n");
+  CHECK(bad.output() == "chladni: plugin '" + plugin_fixture("throws") +
+                            "' failed while registering: the fixture's configuration file is "
+                            "missing (from CHLADNI_PLUGIN_PATH)\n");
 
   write_plugin_text(dir / "springs.yaml", std::string("plugins: [libgood.so]\n") + kSpringScenario);
-  const PluginCliRun ran =
-      run_plugin_cli("", "run " + (dir / "springs.yaml").string() + " --figures none --out " +
-                             (dir / "out").string());
+  const CliRun ran = run_chladni("run " + (dir / "springs.yaml").string() +
+                                 " --figures none --out " + (dir / "out").string());
   CHECK(ran.code == 0);
-  CHECK_THAT(ran.output, Catch::Contains("2.25"));
+  CHECK_THAT(ran.output(), Catch::Contains("2.25"));
   CHECK(fs::exists(dir / "out" / "eigenvalues.csv"));
 }
 

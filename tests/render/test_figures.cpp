@@ -16,13 +16,15 @@
 #include <string>
 #include <vector>
 
+#include "harness.hpp"
+
 namespace fs = std::filesystem;
 namespace fig = chladni::figures;
 
 namespace {
 
 fs::path figure_scratch_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "chladni_test_figures" / name;
+  const fs::path dir = chladni::test::test_dir() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "harness.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
@@ -18,12 +19,12 @@ namespace {
 
 fs::path run_gallery(const std::string& scenario, const std::string& name,
                      const std::string& extra) {
-  const fs::path out = fs::temp_directory_path() / name;
+  const fs::path out = chladni::test::test_dir() / name;
   fs::remove_all(out);
-  const std::string cmd = std::string(CHLADNI_BINARY) + " run " +
-                          chladni::test::source_path(scenario) + " --out " + out.string() + " -q " +
-                          extra + " > /dev/null";
-  REQUIRE(std::system(cmd.c_str()) == 0);
+  const auto r = chladni::test::run_chladni("run " + chladni::test::source_path(scenario) +
+                                            " --out " + out.string() + " -q " + extra);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
   return out;
 }
 
@@ -89,7 +90,7 @@ TEST_CASE("headless Chromium renders the gallery", "[gallery][browser]") {
   const fs::path out =
       run_gallery("scenarios/seed/membrane_fixed_50.yaml", "chladni_gallery_browser", "--modes 4");
   const fs::path shot = out / "screenshot.png";
-  const fs::path profile = fs::temp_directory_path() / "chladni_chromium_profile";
+  const fs::path profile = chladni::test::test_dir() / "chromium_profile";
   fs::remove_all(profile);
   const std::string cmd =
       std::string(browser) +

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "harness.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
@@ -48,21 +49,9 @@ Case read_case(const fs::path& yaml) {
   return c;
 }
 
-struct Outcome {
-  int code;
-  std::string err;
-};
-
 // Run from the corpus directory so that messages name files relative to it.
-Outcome run_case(const fs::path& dir, const Case& c) {
-  const fs::path err = fs::temp_directory_path() / ("chladni_bad_" + c.name + ".err");
-  const std::string cmd = "cd '" + dir.string() + "' && CHLADNI_MEMORY_AVAILABLE=16G " +
-                          std::string(CHLADNI_BINARY) + " " + c.arguments + " >/dev/null 2>'" +
-                          err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  Outcome o{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), read_text(err)};
-  fs::remove(err);
-  return o;
+chladni::test::CliRun run_case(const fs::path& dir, const Case& c) {
+  return chladni::test::run_chladni(c.arguments, "CHLADNI_MEMORY_AVAILABLE=16G", dir);
 }
 
 std::vector<fs::path> corpus(const fs::path& dir) {
@@ -86,7 +75,7 @@ TEST_CASE("every bad input gives its pinned message and a nonzero exit", "[bad_i
     if (!c.requires_backend.empty() && !known.find_backend(c.requires_backend) &&
         !known.module_backend(c.requires_backend))
       continue;  // e.g. the ASan build, which leaves the slepc backend out
-    const Outcome o = run_case(dir, c);
+    const chladni::test::CliRun o = run_case(dir, c);
     if (update) std::ofstream(dir / (c.name + ".expected"), std::ios::binary) << o.err;
     INFO(c.name << ": chladni " << c.arguments);
     CHECK(o.code == c.expected_code);

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "chladni/study_sections.hpp"
+#include "harness.hpp"
 #include "support.hpp"
 
 using namespace chladni;
@@ -176,7 +177,7 @@ TEST_CASE("an unknown backend gets a did-you-mean", "[errors]") {
 }
 
 TEST_CASE("a directory given as the scenario is named as one", "[scenario]") {
-  const auto dir = std::filesystem::temp_directory_path() / "chladni_scenario_is_a_dir";
+  const auto dir = chladni::test::test_dir("scenario_is_a_dir");
   std::filesystem::create_directories(dir);
   try {
     load_scenario(dir.string(), builtin_registry(), with_study_sections());

@@ -13,6 +13,7 @@
 #include "chladni/drive_load.hpp"
 #include "chladni/drive_run.hpp"
 #include "chladni/study_sections.hpp"
+#include "harness.hpp"
 #include "support.hpp"
 
 using namespace chladni;
@@ -188,9 +189,7 @@ TEST_CASE("modal and direct agree within 1 % and 1° over the seed sheet's reson
 
 TEST_CASE("chladni drive honours the scenario's output: section", "[drive][cli][output]") {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "chladni_drive_output";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = chladni::test::test_dir("drive_output");
   auto run = [&](const std::string& output) {
     std::ofstream(dir / "s.yaml") << "plugins: [" << CHLADNI_FIXTURE_PLUGIN_DIR
                                   << "/libchladni_fixture_good.so]\n"
@@ -200,9 +199,9 @@ TEST_CASE("chladni drive honours the scenario's output: section", "[drive][cli][
                                      "drive: {at: [0.3, 0.7], mode: 1}\n"
                                   << output;
     fs::remove_all(dir / "out");
-    const std::string cmd = std::string(CHLADNI_BINARY) + " drive " + (dir / "s.yaml").string() +
-                            " --out " + (dir / "out").string() + " > /dev/null 2>&1";
-    return WEXITSTATUS(std::system(cmd.c_str()));
+    return chladni::test::run_chladni("drive " + (dir / "s.yaml").string() + " --out " +
+                                      (dir / "out").string())
+        .code;
   };
   REQUIRE(run("output: {figures: none, vtk: false, mode_csv: false, "
               "writers: [fixture_eigenvalue_list]}\n") == 0);

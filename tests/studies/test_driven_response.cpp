@@ -14,6 +14,7 @@
 #include "chladni/modal_response.hpp"
 #include "chladni/response_fields.hpp"
 #include "chladni/study_sections.hpp"
+#include "harness.hpp"
 #include "modal_match.hpp"
 #include "support.hpp"
 
@@ -205,12 +206,10 @@ components: [{type: membrane_patch, on: sheet}]
 
 TEST_CASE("chladni drive writes fields, figures, frf.csv and the gallery", "[drive][cli]") {
   namespace fs = std::filesystem;
-  const fs::path out = fs::temp_directory_path() / "chladni_drive_cli";
+  const fs::path out = chladni::test::test_dir() / "drive";
   auto run = [&](const std::string& args) {
     fs::remove_all(out);
-    const std::string cmd = std::string(CHLADNI_BINARY) + " drive " + args + " --out " +
-                            out.string() + " > /dev/null 2>&1";
-    return WEXITSTATUS(std::system(cmd.c_str()));
+    return chladni::test::run_chladni("drive " + args + " --out " + out.string()).code;
   };
   REQUIRE(run(source_path("scenarios/seed/membrane_fixed_50.yaml") + " --at 0.3,0.7 --mode 3") ==
           0);

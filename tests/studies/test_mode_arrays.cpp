@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "chladni/npy_matrix.hpp"
+#include "harness.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
@@ -35,7 +36,7 @@ RunOutcome run_membrane_into(const fs::path& out, long long nx, long long ny,
 
 TEST_CASE("modes.npy holds the solved modes row by row as unknowns.npy numbers them",
           "[outputs][npy]") {
-  const fs::path out = fs::temp_directory_path() / "chladni_mode_arrays";
+  const fs::path out = chladni::test::test_dir() / "mode_arrays";
   const RunOutcome ran = run_membrane_into(out, 9, 7, "", 4);
   REQUIRE(ran.written);
   const Eigen::MatrixXd modes = read_npy((out / "modes.npy").string());
@@ -71,7 +72,7 @@ TEST_CASE("modes.npy holds the solved modes row by row as unknowns.npy numbers t
 TEST_CASE("mode CSVs by size: up to 10⁵ nodes, beyond only when asked", "[outputs][npy]") {
   CHECK(OutputSpec{}.writes_mode_csv(OutputSpec::kModeCsvNodeLimit));
   CHECK_FALSE(OutputSpec{}.writes_mode_csv(OutputSpec::kModeCsvNodeLimit + 1));
-  const fs::path out = fs::temp_directory_path() / "chladni_mode_csv_rule";
+  const fs::path out = chladni::test::test_dir() / "mode_csv_rule";
 
   SECTION("exactly 10⁵ nodes: written") {
     REQUIRE(run_membrane_into(out, 400, 250, "").written);

@@ -19,6 +19,7 @@
 #include "chladni/sweep_plan.hpp"
 #include "chladni/sweep_runner.hpp"
 #include "chladni/sweep_tracks.hpp"
+#include "harness.hpp"
 #include "modal_match.hpp"
 #include "support.hpp"
 
@@ -32,8 +33,7 @@ namespace {
 
 // Per process, so that test runs of several build trees at once do not share files.
 fs::path scratch(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("chladni_sweep_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path p = chladni::test::test_dir() / name;
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
@@ -189,9 +189,7 @@ TEST_CASE("bad sweep specifications are refused before anything runs", "[sweep][
       Contains(
           "s.yaml:12:3: error: sweep.combien: unknown key 'combien'; did you mean 'combine'?"));
   // Through the command line: exit code 2 and nothing written.
-  const std::string cmd = std::string(CHLADNI_BINARY) + " sweep " + file + " --out " +
-                          (dir / "out").string() + " > /dev/null 2>&1";
-  CHECK(WEXITSTATUS(std::system(cmd.c_str())) == 2);
+  CHECK(chladni::test::run_chladni("sweep " + file + " --out " + (dir / "out").string()).code == 2);
   CHECK(!fs::exists(dir / "out"));
 }
 
@@ -345,10 +343,11 @@ TEST_CASE("npy files round-trip and are refused when cut short", "[sweep]") {
 TEST_CASE("chladni sweep killed with SIGKILL resumes with the same command",
           "[sweep][resume][cli]") {
   const fs::path dir = scratch("kill");
-  const std::string sweep = std::string(CHLADNI_BINARY) + " sweep " +
-                            source_path("scenarios/seed/membrane_fixed_150.yaml") +
-                            " --over Fs=1:8:1 --jobs 1 --figures none --out " +
-                            (dir / "out").string();
+  const std::string args = "sweep " + source_path("scenarios/seed/membrane_fixed_150.yaml") +
+                           " --over Fs=1:8:1 --jobs 1 --figures none --out " +
+                           (dir / "out").string();
+  // The first run is killed from a shell of its own; the harness runs only to the end.
+  const std::string sweep = std::string(CHLADNI_BINARY) + " " + args;
   // Start the sweep, wait for its second point to be committed, then kill it outright. The
   // script records whether the point appeared and how the sweep ended, so that the test fails
   // (rather than passing untested) when the sweep was not killed in the middle.
@@ -378,11 +377,9 @@ TEST_CASE("chladni sweep killed with SIGKILL resumes with the same command",
     if (e.path().filename().string().rfind("point_", 0) == 0) done.insert(e.path().filename());
   REQUIRE(done.size() >= 2);
   REQUIRE(done.size() < 8);
-  const std::string again = sweep + " > " + (dir / "second.log").string() + " 2>&1";
-  REQUIRE(WEXITSTATUS(std::system(again.c_str())) == 0);
-  std::ifstream log(dir / "second.log");
-  const std::string text{std::istreambuf_iterator<char>(log), {}};
-  CHECK_THAT(text,
+  const chladni::test::CliRun again = chladni::test::run_chladni(args);
+  REQUIRE(again.code == 0);
+  CHECK_THAT(again.output(),
              Contains(fmt::format("({} computed, {} resumed)", 8 - done.size(), done.size())));
   std::ifstream csv(dir / "out/sweep.csv");
   int rows = -1;
