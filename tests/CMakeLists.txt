@@ -1,44 +1,86 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
-
-# One folder per layer of framework/ (core, scenario, analysis, render, studies, cli) and per kind
-# of plugin (components, backends); the helpers they share stay here.
-set(CHLADNI_TEST_FOLDERS core scenario analysis render studies cli components backends)
-set(CHLADNI_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp)
-foreach(folder IN LISTS CHLADNI_TEST_FOLDERS)
-  file(GLOB folder_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
-  list(APPEND CHLADNI_TEST_SOURCES ${folder_sources})
-endforeach()
-add_executable(chladni_tests ${CHLADNI_TEST_SOURCES})
-# Plugin-level tests include plugin headers directly (e.g. backend_dense/dense_backend.hpp).
-target_include_directories(chladni_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins ${CMAKE_CURRENT_SOURCE_DIR})
 # The tests read PNG and GIF figures back with the libraries that wrote them.
 find_package(GIF REQUIRED)
-# tests/backends reach into the cholmod_lanczos backend's internals (its own target).
-target_link_libraries(chladni_tests PRIVATE chladni::studies chladni::builtin
-  chladni::backend_cholmod_lanczos Catch2::Catch2 Spectra::Spectra chladni_cholmod
-  nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::PNG GIF::GIF)
-target_compile_definitions(chladni_tests PRIVATE
-  CHLADNI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  CHLADNI_BINARY="$<TARGET_FILE:chladni>"
-  CHLADNI_MODULE_DIR="${CHLADNI_MODULE_DIR}")
-add_dependencies(chladni_tests chladni)
-# The slepc backend is a run-time module (plugins/backend_slepc); its tests open it from the
-# build's modules folder (support.hpp, module_registry()), so this binary links no PETSc either.
-if(CHLADNI_WITH_SLEPC)
-  target_compile_definitions(chladni_tests PRIVATE CHLADNI_HAVE_SLEPC)
-endif()
-# The test files are compiled in batches of 8 (a unity build): each one includes Catch2, Eigen
-# and the framework's headers and instantiates the same Eigen kernels, and compiling those once
-# per batch rather than once per file halves the suite's build time in both CI trees. Helpers
-# local to a test file (anonymous namespace) therefore need names no other test file uses;
-# -DCHLADNI_UNITY_TESTS=OFF compiles the files one by one. test_main.cpp defines
-# CATCH_CONFIG_MAIN before it includes Catch2, so it stays on its own.
+
+# Catch2's main, compiled once for every test executable.
+add_library(chladni_test_main OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp)
+target_link_libraries(chladni_test_main PRIVATE Catch2::Catch2)
+
+# One test executable per layer: the tests in tests/<layer>/ link that layer and the ones below,
+# nothing else, so a test (or a header it includes) that reaches a higher layer fails to compile or
+# link. tests/components and tests/backends test plugins, which link chladni::core.
+#
+# The files below go through the whole pipeline (a scenario loaded with the study sections, solved
+# by solve_file or run by the chladni program) although they sit in a lower layer's folder; they
+# are built into chladni_tests, which links everything, until they are rewritten against their own
+# layer. A new test file lands in its folder's executable.
+set(CHLADNI_PIPELINE_TESTS
+  core/test_framework.cpp core/test_modules.cpp core/test_node_sources.cpp core/test_plugins.cpp
+  scenario/test_bad_inputs.cpp scenario/test_fuzz_regressions.cpp scenario/test_scenario_errors.cpp
+  analysis/test_canonical_basis.cpp analysis/test_completeness.cpp
+  render/test_gallery.cpp)
+
+# chladni_test_executable(NAME FOLDERS … LIBRARIES …): the test_*.cpp of FOLDERS not listed above
+# (or, with PIPELINE, those listed), linked with LIBRARIES only.
+function(chladni_test_executable name)
+  cmake_parse_arguments(T "PIPELINE" "" "FOLDERS;LIBRARIES" ${ARGN})
+  set(sources)
+  foreach(folder IN LISTS T_FOLDERS)
+    file(GLOB found CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+      ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
+    list(APPEND sources ${found})
+  endforeach()
+  if(T_PIPELINE)
+    list(APPEND sources ${CHLADNI_PIPELINE_TESTS})
+  else()
+    list(REMOVE_ITEM sources ${CHLADNI_PIPELINE_TESTS})
+  endif()
+  if(NOT sources)  # every test of these folders still goes through the pipeline
+    return()
+  endif()
+  list(TRANSFORM sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  add_executable(${name} ${sources} $<TARGET_OBJECTS:chladni_test_main>)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${T_LIBRARIES} Catch2::Catch2)
+  target_compile_definitions(${name} PRIVATE
+    CHLADNI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CHLADNI_BINARY="$<TARGET_FILE:chladni>"
+    CHLADNI_MODULE_DIR="${CHLADNI_MODULE_DIR}"
+    CHLADNI_FIXTURE_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins")
+  if(CHLADNI_WITH_SLEPC)
+    target_compile_definitions(${name} PRIVATE CHLADNI_HAVE_SLEPC)
+  endif()
+  add_dependencies(${name} chladni)
+  # The test files are compiled in batches of 8 (a unity build): each one includes Catch2, Eigen
+  # and the framework's headers and instantiates the same Eigen kernels, and compiling those once
+  # per batch rather than once per file halves the suite's build time. Helpers local to a test
+  # file (anonymous namespace) therefore need names no other test file of the same executable
+  # uses; -DCHLADNI_UNITY_TESTS=OFF compiles the files one by one.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${CHLADNI_UNITY_TESTS}
+    UNITY_BUILD_BATCH_SIZE 8)
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set(CHLADNI_TEST_EXECUTABLES ${CHLADNI_TEST_EXECUTABLES} ${name} PARENT_SCOPE)
+endfunction()
+
 option(CHLADNI_UNITY_TESTS "Compile the test files in batches (unity build)" ON)
-set_target_properties(chladni_tests PROPERTIES UNITY_BUILD ${CHLADNI_UNITY_TESTS}
-  UNITY_BUILD_BATCH_SIZE 8)
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-catch_discover_tests(chladni_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+set(figure_libraries PkgConfig::CAIRO PkgConfig::PNG GIF::GIF)
+chladni_test_executable(chladni_tests_core FOLDERS core LIBRARIES chladni::core)
+# (tests/scenario and tests/analysis hold only pipeline tests so far: no executable of their own.)
+chladni_test_executable(chladni_tests_scenario FOLDERS scenario LIBRARIES chladni::scenario)
+chladni_test_executable(chladni_tests_analysis FOLDERS analysis LIBRARIES chladni::analysis)
+chladni_test_executable(chladni_tests_render FOLDERS render
+  LIBRARIES chladni::render ${figure_libraries})
+# Plugins link chladni::core only; their tests solve through the pipeline (solve_file).
+chladni_test_executable(chladni_tests_studies FOLDERS studies components
+  LIBRARIES chladni::studies chladni::builtin)
+# tests/backends reach into the cholmod_lanczos backend's internals (its own target), and the
+# pipeline tests and tests/cli run or link everything.
+chladni_test_executable(chladni_tests PIPELINE FOLDERS cli backends
+  LIBRARIES chladni::studies chladni::builtin chladni::backend_cholmod_lanczos Spectra::Spectra
+  chladni_cholmod nlohmann_json::nlohmann_json ${figure_libraries})
+# Plugin-level tests include plugin headers directly (e.g. backend_dense/dense_backend.hpp).
+target_include_directories(chladni_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
 
 # framework/cli parses and prints; reading, the memory guard, building, assembling and solving live
 # in framework/studies (issue 25). A grep over the sources, which also shows it finds the flows
@@ -117,10 +159,10 @@ foreach(fixture good wrong_api no_entry registers_nothing duplicate throws)
   chladni_add_plugin(chladni_fixture_${fixture} ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${fixture}.cpp)
   set_target_properties(chladni_fixture_${fixture} PROPERTIES
     LIBRARY_OUTPUT_DIRECTORY ${CHLADNI_FIXTURE_PLUGIN_DIR})
-  add_dependencies(chladni_tests chladni_fixture_${fixture})
+  foreach(tests IN LISTS CHLADNI_TEST_EXECUTABLES)
+    add_dependencies(${tests} chladni_fixture_${fixture})
+  endforeach()
 endforeach()
-target_compile_definitions(chladni_tests PRIVATE
-  CHLADNI_FIXTURE_PLUGIN_DIR="${CHLADNI_FIXTURE_PLUGIN_DIR}")
 
 # The example plugins built against an installed chladni (docs/writing-a-plugin.md): a component
 # (the Kirchhoff plate) and a node source (the circular drum).

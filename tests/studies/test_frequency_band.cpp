@@ -1,5 +1,7 @@
 // solver.max_frequency_hz / --max-frequency-hz: every mode below F, counted by inertia before
 // the solve, checked against the fixed membrane's closed form (pairs included).
+#include <fmt/format.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
