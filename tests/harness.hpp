@@ -1,7 +1,7 @@
 #pragma once
-// The one way a test runs the chladni program, and the one place its files go: a folder of its
-// own per test case and process, so that tests run side by side (ctest -j) never share a file.
-// It links no chladni library: a test of any layer may use it.
+// The one way a test runs the chladni program; its files, and every other file a test writes, go
+// into the test case's own folder (test_dirs.hpp). It links no chladni library: a test of any
+// layer may use it.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,33 +14,9 @@
 #include <sstream>
 #include <string>
 
+#include "test_dirs.hpp"
+
 namespace chladni::test {
-
-/// `name` with every character that is not a letter, digit, '-' or '.' made '_'.
-inline std::string file_safe(const std::string& name) {
-  std::string s = name.substr(0, 80);
-  for (char& c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.') c = '_';
-  return s;
-}
-
-/// A folder for the running test case alone, emptied when the test case first asks for it:
-/// <tmp>/chladni_tests/<test case>_<pid>/<name>. Two test cases, or two processes running the
-/// same one, never get the same folder.
-inline std::filesystem::path test_dir(const std::string& name = "") {
-  namespace fs = std::filesystem;
-  static std::string prepared;  // the test case whose folder was last emptied
-  const std::string test = Catch::getResultCapture().getCurrentTestName();
-  const fs::path root = fs::temp_directory_path() / "chladni_tests" /
-                        (file_safe(test) + "_" + std::to_string(::getpid()));
-  if (prepared != test) {
-    fs::remove_all(root);
-    prepared = test;
-  }
-  const fs::path dir = name.empty() ? root : root / name;
-  fs::create_directories(dir);
-  return dir;
-}
 
 /// What one run of the program gave.
 struct CliRun {
