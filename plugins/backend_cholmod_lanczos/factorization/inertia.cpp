@@ -30,8 +30,10 @@ struct FactorDeleter {
   void operator()(cholmod_factor* f) const { cholmod_free_factor(&f, c); }
 };
 
-/// Counts D's negative entries; D sits on L's diagonal, the first entry of each column.
-InertiaCount count_pivots(const cholmod_factor& L, const SparseMatrix& A) {
+}  // namespace
+
+// D sits on L's diagonal, the first entry of each column.
+InertiaCount count_negative_pivots(const cholmod_factor& L, const SparseMatrix& A) {
   InertiaCount out;
   const auto* p = static_cast<const int*>(L.p);
   const auto* perm = static_cast<const int*>(L.Perm);
@@ -47,8 +49,6 @@ InertiaCount count_pivots(const cholmod_factor& L, const SparseMatrix& A) {
   }
   return out;
 }
-
-}  // namespace
 
 InertiaCount cholmod_inertia(const GeneralizedProblem& problem, double sigma) {
   const auto start = std::chrono::steady_clock::now();
@@ -70,7 +70,7 @@ InertiaCount cholmod_inertia(const GeneralizedProblem& problem, double sigma) {
     out.singular = true;
   } else {
     const double lnz = c.lnz;
-    out = count_pivots(*L, A);
+    out = count_negative_pivots(*L, A);
     out.method = fmt::format("CHOLMOD simplicial LDLᵀ, nnz(L) = {:.3g}", lnz);
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -5,7 +5,14 @@
 // the count uses CHOLMOD's simplicial LDLᵀ, with the same fill-reducing orderings.
 #include "chladni/solver_backend.hpp"
 
+struct cholmod_factor_struct;
+
 namespace chladni::cholmod_lanczos {
+
+/// The negative entries of D in a simplicial LDLᵀ factor L of A (CHOLMOD keeps D on L's diagonal);
+/// a zero, tiny or non-finite pivot sets `singular`. Shared with the slicing's factorizations
+/// (ldlt_shift_invert.hpp).
+InertiaCount count_negative_pivots(const cholmod_factor_struct& L, const SparseMatrix& A);
 
 /// The inertia of K − σM from CHOLMOD's simplicial LDLᵀ (no pivoting: a zero, tiny or non-finite
 /// pivot is reported as `singular`, and the caller moves σ).
