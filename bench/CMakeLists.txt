@@ -9,6 +9,11 @@ add_executable(chladni_bench_indefinite indefinite_factor.cpp)
 target_link_libraries(chladni_bench_indefinite PRIVATE chladni::core chladni_cholmod)
 set_target_properties(chladni_bench_indefinite PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
+# The backend's solve alone, spectrum slicing against one block Lanczos run (issue 28).
+add_executable(chladni_bench_slicing slicing_modes.cpp)
+target_link_libraries(chladni_bench_slicing PRIVATE chladni::backend_cholmod_lanczos)
+set_target_properties(chladni_bench_slicing PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
 # The other candidate measured for slicing: sequential MUMPS (Debian's libmumps-seq-dev), when
 # installed; a benchmark only, the backend does not link it (docs/performance.md says why).
 find_library(CHLADNI_DMUMPS_SEQ dmumps_seq)

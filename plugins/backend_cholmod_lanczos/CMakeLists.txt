@@ -4,6 +4,7 @@
 #                   block triangular solves and their worker team, the inertia count
 #   block/          block Lanczos (Krylov–Schur) and its Gram–Schmidt and BLAS products
 #   spectra/        Spectra's single-vector Lanczos on the same operator
+#   slicing/        spectrum slicing: block Lanczos at many shifts, each on its own LDLᵀ
 #   (top)           the registry entry: options, which method runs, the memory estimate
 # The block method calls the BLAS directly (block/dense_kernels.hpp); CHOLMOD links it too.
 find_package(BLAS REQUIRED)
@@ -24,7 +25,8 @@ add_library(chladni_backend_cholmod_lanczos STATIC
   block/block_orthogonalizer.cpp
   block/block_lanczos.cpp
   block/block_shift_invert.cpp
-  spectra/spectra_lanczos.cpp)
+  spectra/spectra_lanczos.cpp
+  slicing/spectrum_slicing.cpp)
 add_library(chladni::backend_cholmod_lanczos ALIAS chladni_backend_cholmod_lanczos)
 # Its headers are included as backend_cholmod_lanczos/<folder>/<file>.hpp (the entry by
 # register_builtin.cpp; the internals by tests/backends and bench/).

@@ -10,6 +10,7 @@
 #include "backend_cholmod_lanczos/block/block_shift_invert.hpp"
 #include "backend_cholmod_lanczos/factorization/cholesky_shift_invert.hpp"
 #include "backend_cholmod_lanczos/factorization/inertia.hpp"
+#include "backend_cholmod_lanczos/slicing/spectrum_slicing.hpp"
 #include "backend_cholmod_lanczos/spectra/spectra_lanczos.hpp"
 #include "chladni/dense_solve.hpp"
 
@@ -27,13 +28,19 @@ constexpr Eigen::Index kMinLanczosUnknowns = 16;
 /// backend").
 constexpr Eigen::Index kBlockUnknowns = 2500;
 
-enum class Method { Auto, Lanczos, Block };
+/// From this many modes on, "method: auto" slices the spectrum (slicing/spectrum_slicing.hpp):
+/// one Lanczos run's cost grows about as k³ with the modes k, the slices' linearly (measurements:
+/// docs/performance.md, "Spectrum slicing").
+constexpr int kSlicingModes = 100;
+
+enum class Method { Auto, Lanczos, Block, Slicing };
 
 struct Options {
   FactorSettings factor;
   long long ncv = 0;
   Method solver = Method::Auto;
   long long block_size = 0;
+  long long slice_modes = 0;
 };
 
 // The loader fills defaults from the schema; these fallbacks only serve callers that build a
@@ -55,7 +62,9 @@ Options read_options(const ParamSet& o) {
   const std::string method = option(o, "method", "auto");
   if (method == "lanczos") opt.solver = Method::Lanczos;
   if (method == "block") opt.solver = Method::Block;
+  if (method == "slicing") opt.solver = Method::Slicing;
   opt.block_size = o.has("block_size") ? o.integer("block_size") : 0;
+  opt.slice_modes = o.has("slice_modes") ? o.integer("slice_modes") : 0;
   return opt;
 }
 
@@ -89,6 +98,22 @@ SolverResult solve_small(const GeneralizedProblem& problem, const SolverRequest&
   return r;
 }
 
+/// A band on a problem too small for Lanczos: every eigenvalue densely, then those in the band,
+/// numbered from the count below it.
+SolverResult solve_small_interval(const GeneralizedProblem& problem, SolverRequest request) {
+  const EigenvalueInterval band = *request.interval;
+  request.modes = static_cast<int>(problem.unknowns());
+  SolverResult all = solve_small(problem, request);
+  const Eigen::Index first = (all.eigenvalues.array() < band.lower).count();
+  const Eigen::Index count = (all.eigenvalues.array() < band.upper).count() - first;
+  all.eigenvalues = all.eigenvalues.segment(first, count).eval();
+  all.vectors = all.vectors.middleCols(first, count).eval();
+  all.converged = static_cast<int>(count);
+  all.first_index = first;
+  all.interval_solved = true;
+  return all;
+}
+
 bool use_block(const Options& opt, Eigen::Index n, Eigen::Index nev) {
   if (n < nev + 3) return false;  // no room for even a one-column block next to the wanted
   return opt.solver == Method::Block || (opt.solver == Method::Auto && n >= kBlockUnknowns);
@@ -104,8 +129,20 @@ Options recovery_options(Options opt, int recovery) {
   return opt;
 }
 
+/// Slicing when asked for, and by default for a band or many modes on a problem large enough for
+/// the block method; never for a recovery solve, which widens the block method instead.
+bool use_slicing(const Options& opt, const SolverRequest& request, Eigen::Index n) {
+  if (request.interval) return true;  // the only method that leaves out the modes below
+  if (request.recovery > 0) return false;
+  if (opt.solver == Method::Slicing) return true;
+  return opt.solver == Method::Auto && n >= kBlockUnknowns &&
+         (request.interval || request.modes > kSlicingModes);
+}
+
 SolverResult solve_sparse(const GeneralizedProblem& problem, const SolverRequest& request,
                           const Options& asked, SymbolicCache& cache) {
+  if (use_slicing(asked, request, problem.unknowns()))
+    return solve_slicing(problem, request, {asked.slice_modes, asked.block_size, asked.ncv});
   const Options opt = recovery_options(asked, request.recovery);
   if (!use_block(opt, problem.unknowns(), request.modes))
     return solve_spectra_lanczos(problem, request, {opt.factor, opt.ncv, &cache});
@@ -120,7 +157,10 @@ class CholmodLanczosBackend : public SolverBackend {
     if (request.modes < 1)
       return failed(fmt::format("modes must be >= 1 (got {})", request.modes), 0);
     try {
-      if (n < kMinLanczosUnknowns || request.modes > n - 1) return solve_small(problem, request);
+      if (request.interval && n < kMinLanczosUnknowns)
+        return solve_small_interval(problem, request);
+      if (!request.interval && (n < kMinLanczosUnknowns || request.modes > n - 1))
+        return solve_small(problem, request);
       return solve_sparse(problem, request, read_options(request.options), cache_);
     } catch (const std::bad_alloc&) {
       return failed(
@@ -131,6 +171,8 @@ class CholmodLanczosBackend : public SolverBackend {
       return failed(library_failure(e.what()), request.shift.value_or(0));
     }
   }
+
+  bool solves_intervals() const override { return true; }
 
   std::optional<InertiaCount> count_below(const GeneralizedProblem& problem,
                                           const SolverRequest& request, double sigma) override {
@@ -200,9 +242,14 @@ BackendEntry cholmod_lanczos_backend_entry() {
       .non_negative()
       .otherwise(0LL);
   e.schema
-      .choice("method", {"auto", "lanczos", "block"},
-              "eigensolver: Spectra's Lanczos, block Lanczos, or auto (block from 2500 unknowns)")
+      .choice("method", {"auto", "lanczos", "block", "slicing"},
+              "eigensolver: Spectra's Lanczos, block Lanczos, spectrum slicing (block Lanczos at "
+              "many shifts, each with its own LDLᵀ and Sturm count), or auto (block from 2500 "
+              "unknowns, slicing for a band or more than 100 modes)")
       .otherwise(std::string("auto"));
+  e.schema.integer("slice_modes", "spectrum slicing: eigenvalues per slice; 0 = automatic (40)")
+      .non_negative()
+      .otherwise(0LL);
   e.schema.integer("block_size", "block Lanczos block width; 0 = automatic")
       .non_negative()
       .otherwise(0LL);

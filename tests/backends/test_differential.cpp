@@ -5,6 +5,7 @@
 //   - Sylvester counts from an independent dense LDLᵀ bracketing every reported eigenvalue,
 //   - the zero modes the scenario must have, known from how it is held (not computed),
 //   - the completeness check's verdict.
+// The same scenarios once more with spectrum slicing (solver.options.method: slicing).
 // CHLADNI_DIFFERENTIAL_SEED=S replays one scenario; CHLADNI_DIFFERENTIAL_CASES=N sets the count.
 #include <fmt/format.h>
 
@@ -151,10 +152,18 @@ std::uint64_t env_or(const char* name, std::uint64_t fallback) {
   return v ? std::strtoull(v, nullptr, 10) : fallback;
 }
 
-void check_scenario(std::uint64_t seed) {
+/// The scenario with spectrum slicing in slices of a few modes (the generator's models ask for
+/// at most 25), so that each solve crosses several slice ends.
+std::string with_slicing(std::string yaml) {
+  const auto at = yaml.rfind("}\n");
+  return yaml.insert(at, ", options: {method: slicing, slice_modes: 4}");
+}
+
+void check_scenario(std::uint64_t seed, bool slicing = false) {
   const Generated g = ScenarioGenerator(seed).make();
-  INFO("replay with CHLADNI_DIFFERENTIAL_SEED=" << seed << "\n" << g.yaml);
-  const Solved s = solve_text(g.yaml);
+  const std::string yaml = slicing ? with_slicing(g.yaml) : g.yaml;
+  INFO("replay with CHLADNI_DIFFERENTIAL_SEED=" << seed << "\n" << yaml);
+  const Solved s = solve_text(yaml);
   const GeneralizedProblem& p = s.system.problem;
   const ModalResult& m = s.modal;
   REQUIRE(m.solver.status == SolveStatus::Converged);
@@ -187,4 +196,14 @@ TEST_CASE("differential: random scenarios agree with dense, inertia and their su
   }
   const std::uint64_t cases = env_or("CHLADNI_DIFFERENTIAL_CASES", 300);
   for (std::uint64_t seed = 1; seed <= cases; ++seed) check_scenario(seed);
+}
+
+TEST_CASE("differential: random scenarios solved by spectrum slicing agree too",
+          "[differential][slicing]") {
+  if (const char* one = std::getenv("CHLADNI_DIFFERENTIAL_SEED")) {
+    check_scenario(std::strtoull(one, nullptr, 10), true);
+    return;
+  }
+  const std::uint64_t cases = env_or("CHLADNI_DIFFERENTIAL_CASES", 100);
+  for (std::uint64_t seed = 1; seed <= cases; ++seed) check_scenario(seed, true);
 }

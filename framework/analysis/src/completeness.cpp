@@ -56,10 +56,26 @@ std::string missing_message(long long counted, long long found, double sigma) {
       counted, sigma, hz(sigma), found, found - counted);
 }
 
+/// The solve's own count (spectrum slicing), when it reaches above the wanted modes: then no
+/// count of the check's own is needed.
+bool take_own_count(const SolverResult& solved, int wanted, CompletenessReport& report) {
+  if (!solved.own_count) return false;
+  const SolverResult::OwnCount& own = *solved.own_count;
+  const long long found = count_below(solved.eigenvalues, own.shift);
+  if (found < wanted) return false;
+  report.method = "inertia";
+  report.shift = own.shift;
+  report.counter = own.count.method;
+  report.count_below_shift = own.count.below;
+  report.reported_below_shift = solved.first_index + found;
+  return true;
+}
+
 /// One count at the σ the eigenvalues call for; false when the backend cannot count.
 bool check_once(const GeneralizedProblem& problem, const SolverRequest& request, int wanted,
                 const SolverResult& solved, SolverBackend& backend, const CheckSettings& settings,
                 CompletenessReport& report) {
+  if (take_own_count(solved, wanted, report)) return true;
   const Eigen::VectorXd& lambda = solved.eigenvalues;
   const double level = zero_level(problem, solved);
   double sigma = completeness_shift(lambda, wanted, settings.cluster_tolerance, level);
@@ -72,7 +88,7 @@ bool check_once(const GeneralizedProblem& problem, const SolverRequest& request,
   report.counter = count->method;
   report.seconds += count->seconds;
   report.count_below_shift = count->below;
-  report.reported_below_shift = count_below(lambda, sigma);
+  report.reported_below_shift = solved.first_index + count_below(lambda, sigma);
   if (count->singular)
     report.note = fmt::format(
         "no reliable count at σ = {:.6g}: it lies on an eigenvalue however it is moved, or the "

@@ -30,11 +30,12 @@ BlockLanczosResult BlockLanczos::run(Eigen::MatrixXd start) {
   cur_ = 0;
   local_first_ = 0;
   restarted_ = false;
+  enough_ = false;
   result_.cycles = 1;
   while (true) {
     step();
     if (s_.on_step) s_.on_step(converged_, result_.block_steps);
-    if (converged_ >= s_.wanted) return finish(true);
+    if (converged_ >= s_.wanted || enough_) return finish(true);
     if (result_.cycles > s_.max_restarts) return finish(false);
   }
 }
@@ -82,7 +83,8 @@ bool BlockLanczos::rayleigh_ritz() {
     if (residual > s_.tolerance * std::abs(theta_[converged_])) break;
     ++converged_;
   }
-  return converged_ >= s_.wanted;
+  enough_ = s_.enough && s_.enough(theta_.head(converged_));
+  return enough_ || converged_ >= s_.wanted;
 }
 
 void BlockLanczos::append(Eigen::MatrixXd& Y) {
@@ -129,7 +131,7 @@ void BlockLanczos::rotate_leading(const Eigen::Ref<const Eigen::MatrixXd>& S, Ei
 }
 
 BlockLanczosResult BlockLanczos::finish(bool converged) {
-  const Eigen::Index count = converged ? s_.wanted : converged_;
+  const Eigen::Index count = converged_;  // s_.wanted when all converged; fewer when enough_
   result_.converged = converged;
   result_.values = theta_.head(count);
   // S_ holds the Ritz vectors of the last Rayleigh–Ritz step, in the basis it had then (its

@@ -24,6 +24,10 @@ struct BlockLanczosSettings {
   /// Called after every block step with the pairs converged so far and the steps taken (the
   /// "iteration" phase's status); optional.
   std::function<void(Eigen::Index converged, int block_steps)> on_step;
+  /// Optional: the run also ends as soon as the converged leading Ritz values ν (largest |ν|
+  /// first, at most `wanted`) satisfy it. Spectrum slicing asks for the eigenvalues on either side
+  /// of its shift this way, `wanted` leaving room for the ones beyond, which need not converge.
+  std::function<bool(const Eigen::Ref<const Eigen::VectorXd>& converged)> enough;
 };
 
 struct BlockLanczosResult {
@@ -70,6 +74,7 @@ class BlockLanczos {
   Eigen::VectorXd theta_;         ///< Ritz values, ordered by decreasing magnitude
   Eigen::MatrixXd S_;             ///< their eigenvectors of H, same order
   Eigen::Index converged_ = 0;    ///< leading Ritz pairs that have converged
+  bool enough_ = false;           ///< settings.enough accepted the converged pairs
   bool restarted_ = false;        ///< a thick restart since the last Rayleigh–Ritz (S_ applied)
   BlockLanczosResult result_;
 };

@@ -14,9 +14,20 @@
 
 namespace chladni {
 
+/// Eigenvalues λ in [lower, upper): a band of the spectrum (solver.min_frequency_hz and
+/// max_frequency_hz), every eigenvalue in it and none below it.
+struct EigenvalueInterval {
+  double lower = 0;
+  double upper = 0;
+};
+
 /// What a run asks of a backend.
 struct SolverRequest {
-  int modes = 20;               ///< number of lowest modes wanted
+  int modes = 20;  ///< number of lowest modes wanted
+  /// A band instead of the lowest `modes`: a backend that can solve for one returns exactly its
+  /// eigenvalues (`modes` is then their count) and sets SolverResult::interval_solved; the
+  /// others return the lowest `modes` as usual.
+  std::optional<EigenvalueInterval> interval;
   std::optional<double> shift;  ///< σ for shift-invert; nullopt = chosen below the spectrum
   double tolerance = 1e-10;     ///< relative tolerance on the Ritz values
   int max_iterations = 1000;    ///< restarts (Krylov) or sweeps
@@ -43,6 +54,16 @@ struct SolverRequest {
   ProgressReporter* progress = nullptr;
 };
 
+/// The inertia of K − σM: by Sylvester's law (M positive definite) the number of eigenvalues of
+/// (K, M) below σ, the negative pivots of an LDLᵀ factorization. It proves that a solve missed no
+/// mode below σ (completeness.hpp).
+struct InertiaCount {
+  long long below = 0;    ///< eigenvalues of (K, M) below σ
+  bool singular = false;  ///< a zero or tiny pivot: σ is (numerically) an eigenvalue; move it
+  std::string method;     ///< e.g. "CHOLMOD simplicial LDLᵀ, nnz(L) = 1.2e6"
+  double seconds = 0;
+};
+
 /// How a solve ended; a backend reports non-convergence here, never by throwing.
 enum class SolveStatus { Converged, NotConverged, Failed };
 
@@ -61,6 +82,18 @@ struct SolverResult {
   /// What the backend reused from its previous solve (e.g. "symbolic factorization"); empty:
   /// nothing.
   std::string reused;
+  /// Eigenvalues of the pencil below the first one returned: mode k of this result (from 0) is
+  /// mode first_index + k + 1 of the pencil. 0 unless a band was solved for (interval).
+  long long first_index = 0;
+  bool interval_solved = false;  ///< SolverRequest::interval was solved for, not ignored
+  /// A count of the solve's own factorization (spectrum slicing): `below` eigenvalues of the
+  /// pencil lie below `shift`, and every one of them from first_index on is in `eigenvalues`.
+  /// The completeness check takes it instead of a count of its own (completeness.hpp).
+  struct OwnCount {
+    double shift = 0;
+    InertiaCount count;
+  };
+  std::optional<OwnCount> own_count;
   /// How the modes were found, e.g. "block Lanczos, block 4, basis 120; CHOLMOD supernodal LLᵀ,
   /// AMD ordering": what the options chose, so that summary.json shows each option's effect.
   std::string method;
@@ -72,16 +105,6 @@ struct SolverResult {
   std::optional<double> k_one_norm;  ///< ‖K‖₁ of the whole K
   std::optional<double> m_one_norm;  ///< ‖M‖₁ of the whole M
   bool write_outputs = true;         ///< false on every process but the one that writes results
-};
-
-/// The inertia of K − σM: by Sylvester's law (M positive definite) the number of eigenvalues of
-/// (K, M) below σ, the negative pivots of an LDLᵀ factorization. It proves that a solve missed no
-/// mode below σ (completeness.hpp).
-struct InertiaCount {
-  long long below = 0;    ///< eigenvalues of (K, M) below σ
-  bool singular = false;  ///< a zero or tiny pivot: σ is (numerically) an eigenvalue; move it
-  std::string method;     ///< e.g. "CHOLMOD simplicial LDLᵀ, nnz(L) = 1.2e6"
-  double seconds = 0;
 };
 
 /// A solver backend; created per run by the registry from its options.
@@ -106,6 +129,10 @@ class SolverBackend {
     (void)size, (void)request;
     return std::nullopt;
   }
+
+  /// Whether solve() honours SolverRequest::interval (a band [λ₁, λ₂) without the eigenvalues
+  /// below it); false (the default): a band with a lower end is refused before the solve.
+  virtual bool solves_intervals() const { return false; }
 
   /// The inertia of K − σM, counted independently of the eigensolver (an LDLᵀ factorization).
   /// nullopt (the default): this backend cannot count, and its results are reported as not
