@@ -136,6 +136,7 @@ LoadOptions prepare_load(Registry& registry, PluginLoader& plugins, const Scenar
   opts.backend = args.backend;
   opts.modes = args.modes;
   opts.max_frequency_hz = args.max_frequency_hz;
+  opts.min_frequency_hz = args.min_frequency_hz;
   opts.basis = args.basis;
   return opts;
 }

@@ -25,6 +25,7 @@ struct ScenarioArgs {
   std::optional<std::string> backend;
   std::optional<int> modes;
   std::optional<double> max_frequency_hz;  ///< --max-frequency-hz: every mode below it
+  std::optional<double> min_frequency_hz;  ///< --min-frequency-hz: the band's lower end
   std::optional<std::string> basis;        ///< --basis canonical|solver
   bool quiet = false;                      ///< -q: print nothing but errors
 };

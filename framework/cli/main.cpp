@@ -27,6 +27,9 @@ void add_scenario_options(CLI::App* cmd, chladni::cli::ScenarioArgs& a) {
   cmd->add_option("--modes", a.modes, "Number of lowest modes to compute");
   cmd->add_option("--max-frequency-hz", a.max_frequency_hz,
                   "Compute every mode below this frequency [Hz] (counted by inertia first)");
+  cmd->add_option("--min-frequency-hz", a.min_frequency_hz,
+                  "With --max-frequency-hz: only the modes from this frequency [Hz] on, keeping "
+                  "their numbers, without computing the ones below");
   cmd->add_option("--basis", a.basis,
                   "Basis within clusters of repeated eigenvalues: canonical (default) or solver")
       ->check(CLI::IsMember({"canonical", "solver"}));

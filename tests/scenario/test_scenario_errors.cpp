@@ -39,7 +39,8 @@ TEST_CASE("a mistyped key is named with a did-you-mean", "[errors]") {
         "missing)\n");
   CHECK(errors_of(kGood + "solver: {tolerence: 1e-9}\n") ==
         "bad.yaml:8:10: error: solver.tolerence: unknown key 'tolerence'; did you mean "
-        "'tolerance'? (valid: backend, modes, max_frequency_hz, tolerance, max_iterations, shift, "
+        "'tolerance'? (valid: backend, modes, max_frequency_hz, min_frequency_hz, tolerance, "
+        "max_iterations, shift, "
         "seed, start_vector, start_scale, cluster_tolerance, zero_tolerance, basis, verify, "
         "options)\n");
   CHECK(errors_of(kGood + "solvr: {modes: 3}\n") ==
@@ -101,7 +102,8 @@ TEST_CASE("every error of a file is reported at once, in file order", "[errors]"
         "bad.yaml:9:8: error: components[0].m: must be > 0 (got -1)\n"
         "bad.yaml:11:10: error: solver.modes: expected a number, got 'many'\n"
         "bad.yaml:12:3: error: solver.tolerence: unknown key 'tolerence'; did you mean "
-        "'tolerance'? (valid: backend, modes, max_frequency_hz, tolerance, max_iterations, shift, "
+        "'tolerance'? (valid: backend, modes, max_frequency_hz, min_frequency_hz, tolerance, "
+        "max_iterations, shift, "
         "seed, start_vector, start_scale, cluster_tolerance, zero_tolerance, basis, verify, "
         "options)\n");
 }

@@ -87,3 +87,60 @@ TEST_CASE("modes and a band contradict each other; the command line replaces the
   count.modes = 2;
   CHECK(solve_band("{max_frequency_hz: 1}", count).modes.size() == 2);
 }
+
+namespace {
+
+// F between closed-form eigenvalues `below` − 1 and `below` (0-based), moved off any pair.
+double cut_before(const std::vector<double>& exact, std::size_t& below) {
+  while (exact[below] - exact[below - 1] < 1e-6) ++below;
+  return hz(0.5 * (exact[below - 1] + exact[below]));
+}
+
+}  // namespace
+
+TEST_CASE("a band [F1, F2): exactly its modes, numbered in the whole spectrum", "[band]") {
+  const auto exact = band_closed_form();
+  std::size_t first = 150, end = 190;
+  const double f1 = cut_before(exact, first), f2 = cut_before(exact, end);
+  const ModalResult m =
+      solve_band(fmt::format("{{min_frequency_hz: {:.17g}, max_frequency_hz: {:.17g}}}", f1, f2));
+  INFO("band [" << f1 << ", " << f2 << ") Hz: closed-form modes " << first + 1 << " to " << end);
+  REQUIRE(m.solver.status == SolveStatus::Converged);
+  CHECK(m.solver.first_index == static_cast<long long>(first));
+  REQUIRE(m.modes.size() == end - first);
+  for (std::size_t k = 0; k < m.modes.size(); ++k)
+    CHECK(m.modes[k].eigenvalue == Approx(exact[first + k]).epsilon(1e-9));
+  CHECK(m.completeness.status == "verified");
+  CHECK(m.completeness.count_below_shift == static_cast<long long>(end));
+}
+
+TEST_CASE("--min-frequency-hz gives the band's lower end on the command line", "[band]") {
+  const auto exact = band_closed_form();
+  std::size_t first = 40, end = 60;
+  LoadOptions opts;
+  opts.min_frequency_hz = cut_before(exact, first);
+  opts.max_frequency_hz = cut_before(exact, end);
+  const ModalResult m = solve_band("{modes: 5}", opts);
+  CHECK(m.solver.first_index == static_cast<long long>(first));
+  CHECK(m.modes.size() == end - first);
+  LoadOptions alone;
+  alone.min_frequency_hz = 0.01;
+  CHECK_THROWS_WITH(solve_band("{modes: 5}", alone),
+                    Catch::Contains("--min-frequency-hz: a band needs its upper end"));
+}
+
+TEST_CASE("a band [F1, F2) without a mode is an input error at its lower end", "[band]") {
+  const auto exact = band_closed_form();
+  std::size_t gap = 30;
+  while (exact[gap] - exact[gap - 1] < 1e-6) ++gap;
+  const double a = exact[gap - 1], b = exact[gap];
+  const std::string band = fmt::format("{{min_frequency_hz: {:.17g}, max_frequency_hz: {:.17g}}}",
+                                       hz(a + 0.25 * (b - a)), hz(a + 0.75 * (b - a)));
+  CHECK_THROWS_WITH(
+      solve_band(band),
+      Catch::Contains("band.yaml:5:28: error: solver.min_frequency_hz: no mode lies in"));
+  CHECK_THROWS_WITH(solve_band("{min_frequency_hz: 0.2, max_frequency_hz: 0.1}"),
+                    Catch::Contains("solver.min_frequency_hz: must be >= 0 and below"));
+  CHECK_THROWS_WITH(solve_band("{modes: 3, min_frequency_hz: 0.1}"),
+                    Catch::Contains("a band needs its upper end too"));
+}

@@ -19,7 +19,10 @@ std::ofstream open_file(const std::string& path, std::ios::openmode mode = std::
   return f;
 }
 
-std::string mode_name(int k) { return fmt::format("mode_{:03d}", k + 1); }
+// A band's modes keep their numbers in the whole spectrum (the count below the band).
+std::string mode_name(const ModalResult& result, int k) {
+  return fmt::format("mode_{:03d}", result.solver.first_index + k + 1);
+}
 
 // RFC 4648 base64 with padding, as VTK's vtkBase64OutputStream writes it. The text is sized
 // once and filled three bytes at a time: appending a character at a time made the VTU of 10⁶
@@ -140,8 +143,9 @@ void write_eigenvalues_csv(const ModalResult& result, const std::string& path) {
   f << "mode,eigenvalue,omega,frequency_hz,cluster,multiplicity,residual\n";
   for (std::size_t k = 0; k < result.modes.size(); ++k) {
     const ModeInfo& m = result.modes[k];
-    f << fmt::format("{},{:.17g},{:.17g},{:.17g},{},{},{:.3e}\n", k + 1, m.eigenvalue, m.omega,
-                     m.frequency_hz, m.cluster, m.multiplicity, m.residual);
+    f << fmt::format("{},{:.17g},{:.17g},{:.17g},{},{},{:.3e}\n",
+                     result.solver.first_index + static_cast<long long>(k) + 1, m.eigenvalue,
+                     m.omega, m.frequency_hz, m.cluster, m.multiplicity, m.residual);
   }
 }
 
@@ -163,7 +167,8 @@ void write_modes_vtu(const NodeModel& nodes, const GeneralizedProblem& problem,
   std::vector<NamedField> fields;
   NamedField eigenvalue{"eigenvalue", {}}, frequency{"frequency_hz", {}};
   for (int k = 0; k < static_cast<int>(result.modes.size()); ++k) {
-    fields.emplace_back(mode_name(k), node_field(problem, result.vectors.col(k), nodes.size()));
+    fields.emplace_back(mode_name(result, k),
+                        node_field(problem, result.vectors.col(k), nodes.size()));
     eigenvalue.second.push_back(result.modes[static_cast<std::size_t>(k)].eigenvalue);
     frequency.second.push_back(result.modes[static_cast<std::size_t>(k)].frequency_hz);
   }
@@ -256,7 +261,8 @@ void write_mode_csvs(const NodeModel& nodes, const GeneralizedProblem& problem,
   for (int k = 0; k < static_cast<int>(result.modes.size()); ++k) {
     const auto field = node_field(problem, result.vectors.col(k), nodes.size());
     for (const auto& g : nodes.groups())
-      write_group_csv(nodes, g, field, fmt::format("{}/{}_{}.csv", dir, mode_name(k), g.name));
+      write_group_csv(nodes, g, field,
+                      fmt::format("{}/{}_{}.csv", dir, mode_name(result, k), g.name));
   }
 }
 

@@ -27,10 +27,21 @@ const std::vector<std::string>& reader_section_keys() {
 
 namespace {
 
-const std::vector<std::string> kSolverKeys = {
-    "backend",        "modes", "max_frequency_hz", "tolerance",   "max_iterations",
-    "shift",          "seed",  "start_vector",     "start_scale", "cluster_tolerance",
-    "zero_tolerance", "basis", "verify",           "options"};
+const std::vector<std::string> kSolverKeys = {"backend",
+                                              "modes",
+                                              "max_frequency_hz",
+                                              "min_frequency_hz",
+                                              "tolerance",
+                                              "max_iterations",
+                                              "shift",
+                                              "seed",
+                                              "start_vector",
+                                              "start_scale",
+                                              "cluster_tolerance",
+                                              "zero_tolerance",
+                                              "basis",
+                                              "verify",
+                                              "options"};
 const std::vector<std::string> kOutputKeys = {"figures", "figure_size", "vtk", "mode_csv",
                                               "writers"};
 
@@ -354,7 +365,12 @@ class Loader {
   // nothing to say, so giving both is a contradiction.
   void read_band(const YAML::Node& node) {
     auto v = node["max_frequency_hz"];
-    if (!v) return;
+    if (!v) {
+      if (auto lower = node["min_frequency_hz"])
+        reader_.error(lower, "solver.min_frequency_hz",
+                      "a band needs its upper end too: give solver.max_frequency_hz");
+      return;
+    }
     SolverSpec& s = scenario_.solver;
     const auto f = reader_.real(v, "solver.max_frequency_hz");
     if (!f) return;
@@ -369,6 +385,24 @@ class Loader {
                     "mode below F Hz), not both");
     s.max_frequency_hz = *f;
     s.max_frequency_mark = reader_.mark(v);
+    read_band_start(node);
+  }
+
+  // `min_frequency_hz: F1` with max_frequency_hz F2: the band [F1, F2).
+  void read_band_start(const YAML::Node& node) {
+    auto v = node["min_frequency_hz"];
+    if (!v) return;
+    SolverSpec& s = scenario_.solver;
+    const auto f = reader_.real(v, "solver.min_frequency_hz");
+    if (!f) return;
+    if (!(*f >= 0 && *f < *s.max_frequency_hz)) {
+      reader_.error(v, "solver.min_frequency_hz",
+                    fmt::format("must be >= 0 and below solver.max_frequency_hz = {:g} Hz (got {})",
+                                *s.max_frequency_hz, *f));
+      return;
+    }
+    s.min_frequency_hz = *f;
+    s.min_frequency_mark = reader_.mark(v);
   }
 
   void read_solver_numbers(const YAML::Node& node) {
@@ -509,8 +543,10 @@ class Loader {
       else
         scenario_.solver.request.modes = *options_.modes;
       scenario_.solver.max_frequency_hz.reset();  // the command line asks for a count instead
+      scenario_.solver.min_frequency_hz.reset();
     }
     apply_band_option();
+    apply_band_start_option();
   }
 
   // --max-frequency-hz F replaces the file's `modes` or `max_frequency_hz`.
@@ -528,6 +564,27 @@ class Loader {
       s.max_frequency_hz = *f;
       s.max_frequency_mark = kCommandLine;
       s.max_frequency_key = "--max-frequency-hz";
+    }
+  }
+
+  // --min-frequency-hz F1 replaces the file's `min_frequency_hz`; the band's upper end comes from
+  // --max-frequency-hz or the file.
+  void apply_band_start_option() {
+    const auto& f = options_.min_frequency_hz;
+    if (!f) return;
+    SolverSpec& s = scenario_.solver;
+    if (options_.modes || !s.max_frequency_hz)
+      diagnostics_.error(kCommandLine, "--min-frequency-hz",
+                         "a band needs its upper end: give --max-frequency-hz (or "
+                         "solver.max_frequency_hz), and not --modes");
+    else if (!(*f >= 0 && *f < *s.max_frequency_hz))
+      diagnostics_.error(kCommandLine, "--min-frequency-hz",
+                         fmt::format("must be >= 0 and below the band's upper end {:g} Hz (got {})",
+                                     *s.max_frequency_hz, *f));
+    else {
+      s.min_frequency_hz = *f;
+      s.min_frequency_mark = kCommandLine;
+      s.min_frequency_key = "--min-frequency-hz";
     }
   }
 

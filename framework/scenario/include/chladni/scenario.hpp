@@ -32,6 +32,11 @@ struct SolverSpec {
   std::optional<double> max_frequency_hz;
   SourceMark max_frequency_mark;  ///< where it was given, for messages about the band
   std::string max_frequency_key = "solver.max_frequency_hz";
+  /// `min_frequency_hz` (with max_frequency_hz): the band is [min, max), its modes keeping their
+  /// numbers in the whole spectrum; the ones below are not computed.
+  std::optional<double> min_frequency_hz;
+  SourceMark min_frequency_mark;
+  std::string min_frequency_key = "solver.min_frequency_hz";
   double cluster_tolerance = 1e-8;  ///< relative gap below which eigenvalues form one cluster
   /// A zero (rigid-body) mode is within rounding of 0 and below this times the first nonzero
   /// eigenvalue, and the inertia of K − τM confirms it (completeness.hpp).

@@ -19,6 +19,7 @@ struct LoadOptions {
   std::optional<std::string> backend;                    ///< --backend
   std::optional<int> modes;                              ///< --modes
   std::optional<double> max_frequency_hz;                ///< --max-frequency-hz
+  std::optional<double> min_frequency_hz;                ///< --min-frequency-hz
   std::optional<std::string> basis;                      ///< --basis canonical|solver
   /// Sections registered by studies (`sweep:`, `drive:`); nullptr: none, and such a key is an
   /// unknown section. Must outlive the load.

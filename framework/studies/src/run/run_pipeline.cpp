@@ -86,7 +86,11 @@ nlohmann::json solver_request_json(const SolverSpec& spec) {
           {"zero_tolerance", spec.zero_tolerance},
           {"basis", spec.basis},
           {"verify", spec.verify},
-          {"backend_arguments", r.backend_arguments}};
+          {"backend_arguments", r.backend_arguments},
+          {"max_frequency_hz", spec.max_frequency_hz ? nlohmann::json(*spec.max_frequency_hz)
+                                                     : nlohmann::json(nullptr)},
+          {"min_frequency_hz", spec.min_frequency_hz ? nlohmann::json(*spec.min_frequency_hz)
+                                                     : nlohmann::json(nullptr)}};
 }
 
 nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
@@ -104,7 +108,8 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
   for (std::size_t k = 0; k < m.modes.size(); ++k) {
     const ModeInfo& i = m.modes[k];
     max_res = std::max(max_res, i.residual);
-    modes.push_back({{"mode", k + 1},
+    // A band's modes keep their numbers in the whole spectrum (the count below the band).
+    modes.push_back({{"mode", m.solver.first_index + static_cast<long long>(k) + 1},
                      {"eigenvalue", i.eigenvalue},
                      {"frequency_hz", i.frequency_hz},
                      {"cluster", i.cluster},
@@ -131,6 +136,7 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
               {"nodes", out.nodes},
               {"stiffness_nonzeros", out.nonzeros},
               {"modes_requested", sc.solver.request.modes},
+              {"first_mode", m.solver.first_index + 1},
               {"times_seconds",
                {{"build", t.build},
                 {"assembly", t.assembly},

@@ -26,6 +26,8 @@ std::string point_key(const Scenario& sc, const std::string& model_hash) {
   for (const auto& [k, v] : s.request.options.as_strings()) text += fmt::format("{}={}\n", k, v);
   if (s.max_frequency_hz)
     text += fmt::format("max_frequency_hz={}\n", exact_text(*s.max_frequency_hz));
+  if (s.min_frequency_hz)
+    text += fmt::format("min_frequency_hz={}\n", exact_text(*s.min_frequency_hz));
   const auto& csv = sc.output.mode_csv;
   text += fmt::format("{} {} {} {}\n", sc.output.figures, sc.output.figure_size, sc.output.vtk,
                       csv ? fmt::format("{}", *csv) : "by_size");
