@@ -129,14 +129,28 @@ Options recovery_options(Options opt, int recovery) {
   return opt;
 }
 
-/// Slicing when asked for, and by default for a band or many modes on a problem large enough for
-/// the block method; never for a recovery solve, which widens the block method instead.
+/// Slicing for a band, when asked for, and by default for many modes on a problem large enough
+/// for the block method; never for a recovery solve, which widens the block method instead.
 bool use_slicing(const Options& opt, const SolverRequest& request, Eigen::Index n) {
   if (request.interval) return true;  // the only method that leaves out the modes below
   if (request.recovery > 0) return false;
   if (opt.solver == Method::Slicing) return true;
-  return opt.solver == Method::Auto && n >= kBlockUnknowns &&
-         (request.interval || request.modes > kSlicingModes);
+  // A shift of the scenario's asks for the modes nearest it, which slicing does not look for.
+  return opt.solver == Method::Auto && n >= kBlockUnknowns && !request.shift &&
+         request.modes > kSlicingModes;
+}
+
+/// Spectrum slicing holds three LDLᵀ factors at once (the band's last shift, the shift being
+/// solved and the next one, each about as large as CHOLMOD's LLᵀ), one slice's Krylov basis, and
+/// the modes found so far with the two runs' whose numbers are not split yet.
+MemoryEstimate slicing_memory(const ProblemSize& size, const SolverRequest& request, double nnz_l) {
+  const double vectors = 1.2 * (request.modes + 2) + 2 * 2.5 * kSliceModes + 64;
+  const double bytes = 3 * 12 * nnz_l + 12 * size.nonzeros + 8 * vectors * size.unknowns;
+  return MemoryEstimate{bytes,
+                        fmt::format("spectrum slicing: three LDLᵀ factors with nnz(L) ≈ {:.2g} "
+                                    "and {:.0f} vectors (the modes, a slice's basis)",
+                                    nnz_l, vectors),
+                        "ask for fewer modes or a narrower band, or use a coarser lattice"};
 }
 
 SolverResult solve_sparse(const GeneralizedProblem& problem, const SolverRequest& request,
@@ -185,6 +199,9 @@ class CholmodLanczosBackend : public SolverBackend {
   std::optional<MemoryEstimate> estimate_memory(const ProblemSize& size,
                                                 const SolverRequest& request) const override {
     const double nnz_l = lattice_cholesky_nonzeros(size.unknowns);
+    if (use_slicing(read_options(request.options), request,
+                    static_cast<Eigen::Index>(size.unknowns)))
+      return slicing_memory(size, request, nnz_l);
     const double ncv = std::max(2.0 * (request.modes + 2) + 1, 20.0);
     const double bytes = 12 * nnz_l + 12 * size.nonzeros + 8 * ncv * size.unknowns;
     return MemoryEstimate{bytes,

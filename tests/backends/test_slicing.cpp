@@ -250,4 +250,8 @@ TEST_CASE("slicing: method auto slices for many modes, not for few", "[slicing]"
   const auto p = unit_mass(grid_laplacian(60, 50, false));
   CHECK_THAT(solve(p, slicing_request(150, 0, "auto")).method, Catch::Contains("slicing"));
   CHECK_THAT(solve(p, slicing_request(20, 0, "auto")).method, !Catch::Contains("slicing"));
+  // A scenario's shift asks for the modes nearest it: the single run, not slicing.
+  SolverRequest shifted = slicing_request(120, 0, "auto");
+  shifted.shift = 1.0;
+  CHECK_THAT(solve(p, shifted).method, !Catch::Contains("slicing"));
 }
