@@ -105,7 +105,8 @@ class Slicer {
  private:
   bool start_bottom();
   std::optional<Shift> factor_at(LdltShiftInvert& f, double sigma, double step);
-  std::unique_ptr<LdltShiftInvert> plan_next(const Shift& cur, Shift& next);
+  std::unique_ptr<LdltShiftInvert> plan_next(const Shift& cur, Shift& next, long long share);
+  SolverResult stopped(const Shift& cur);
   double guess(const Shift& cur, long long target) const;
   bool run_at(LdltShiftInvert& f, const Shift& s, long long need_below, long long need_above,
               const Run* previous, Run& out, long long& split);
@@ -212,8 +213,8 @@ double Slicer::guess(const Shift& cur, long long target) const {
 
 /// The next shift above `cur`, factored, its slice holding between 1 and 2·slice eigenvalues
 /// where the spectrum allows.
-std::unique_ptr<LdltShiftInvert> Slicer::plan_next(const Shift& cur, Shift& next) {
-  if (top_ && top_->below - cur.below <= slice_ + slice_ / 2) {
+std::unique_ptr<LdltShiftInvert> Slicer::plan_next(const Shift& cur, Shift& next, long long share) {
+  if (top_ && top_->below - cur.below <= share) {
     next = *top_;
     return std::move(top_factor_);
   }
@@ -224,7 +225,7 @@ std::unique_ptr<LdltShiftInvert> Slicer::plan_next(const Shift& cur, Shift& next
   auto f = std::make_unique<LdltShiftInvert>(p_.K, p_.M, scale_);
   // The last slice takes up to half a slice more rather than leave a sliver.
   const long long target =
-      top_ || last_number_ - cur.below > slice_ + slice_ / 2 ? cur.below + slice_ : last_number_;
+      top_ || last_number_ - cur.below > share + share / 2 ? cur.below + share : last_number_;
   double sigma = guess(cur, target);
   for (int attempt = 0;; ++attempt) {
     if (top_ && sigma >= top_->sigma) return top_next();
@@ -232,14 +233,14 @@ std::unique_ptr<LdltShiftInvert> Slicer::plan_next(const Shift& cur, Shift& next
     const auto s = factor_at(*f, sigma, 1e-3 * step);
     if (!s) break;
     const long long got = s->below - cur.below;
-    const bool enough = top_ || s->below >= last_number_ || got >= slice_ / 2;
-    if ((got >= 1 && got <= 2 * slice_ && enough) || attempt + 1 >= kPlanAttempts) {
+    const bool enough = top_ || s->below >= last_number_ || got >= share / 2;
+    if ((got >= 1 && got <= 2 * share && enough) || attempt + 1 >= kPlanAttempts) {
       next = *s;
       return f;
     }
     // Too many: scale the step down by the count; too few: step on from there.
-    sigma = got > 2 * slice_ ? cur.sigma + step * static_cast<double>(slice_) / got
-                             : guess(*s, target > s->below ? target : s->below + slice_);
+    sigma = got > 2 * share ? cur.sigma + step * static_cast<double>(share) / got
+                            : guess(*s, target > s->below ? target : s->below + share);
   }
   problem_ = fmt::format("no shift above σ = {:.6g} could be factored", cur.sigma);
   return nullptr;
@@ -256,18 +257,34 @@ SolverResult Slicer::solve() {
   std::unique_ptr<LdltShiftInvert> cur_f = std::move(bottom_);
   Shift cur = *bottom_shift_;
   std::optional<Run> previous;
+  // The band's ends are counts only: a run there would find as many eigenvalues outside the band
+  // as in it. The first run, half a slice in, covers down to the lower end (from an empty run
+  // there), and the last one up to the upper end. A narrow band has one run, at its lower end.
+  if (top_ && top_->below - cur.below > slice_) {
+    Shift first{};
+    auto first_f = plan_next(cur, first, std::max<long long>(1, slice_ / 2));
+    if (!first_f) return stopped(cur);
+    if (last_shift(first)) {
+      top_factor_ = std::move(first_f);  // the plan reached the end: one run after all
+    } else {
+      previous = Run{cur, {}, {}, 0};
+      cur = first;
+      cur_f = std::move(first_f);
+    }
+  }
   while (true) {
-    const bool last = last_shift(cur);
     Shift next{};
-    std::unique_ptr<LdltShiftInvert> next_f;
-    if (!last && !(next_f = plan_next(cur, next))) break;
+    std::unique_ptr<LdltShiftInvert> next_f = plan_next(cur, next, slice_);
+    if (!next_f) break;
+    const bool next_is_last = last_shift(next);
     const long long below_share = previous ? cur.below - previous->shift.below : 0;
-    const long long above_share = last ? 0 : next.below - cur.below;
+    const long long above_share = next.below - cur.below;
     const long long covered = previous ? std::max<long long>(0, previous->above_found()) : 0;
     const long long need_below =
         previous ? std::min(below_share, std::max<long long>(0, below_share - covered) + kOverlap)
                  : 0;
-    const long long need_above = std::min(above_share, (above_share + 1) / 2 + kOverlap);
+    const long long need_above =
+        next_is_last ? above_share : std::min(above_share, (above_share + 1) / 2 + kOverlap);
     Run run;
     long long split = 0;
     if (!run_at(*cur_f, cur, need_below, need_above, previous ? &*previous : nullptr, run, split))
@@ -279,11 +296,19 @@ SolverResult Slicer::solve() {
     if (phase)
       phase.status(fmt::format("{} shifts, {} modes up to σ = {:.6g}", runs_,
                                next_number_ - 1 - bottom_shift_->below, cur.sigma));
-    if (last) return finish(cur);
+    if (next_is_last) {  // the last shift is a count only: this run covered up to it
+      keep_numbers(run, cur.below + 1, next.below);
+      return finish(next);
+    }
     previous = std::move(run);
     cur_f = std::move(next_f);
     cur = next;
   }
+  return stopped(cur);
+}
+
+/// The modes found so far, marked not converged, with why the slicing stopped.
+SolverResult Slicer::stopped(const Shift& cur) {
   SolverResult r = finish(cur);
   r.status = SolveStatus::NotConverged;
   r.message = "spectrum slicing stopped: " + problem_;

@@ -11,6 +11,8 @@
 // widest gap of the numbers both runs found, so a cluster is never split between two runs nor
 // found twice. The runs' common numbers must agree, and the two runs' vectors must be
 // M-orthogonal: otherwise a run missed an eigenvalue, and it is run again with more wanted.
+// The last shift, and a band's lower end, are counts only (a run there would find as many
+// eigenvalues outside the wanted range as in it): the run next to each covers up to it.
 // The result is complete by construction, and says so (SolverResult::own_count).
 //
 // Shifts are planned from the counts: N(λ) is modelled as c·λ^α (Weyl's law: α = 1 for a
