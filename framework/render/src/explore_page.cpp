@@ -147,7 +147,8 @@ class ExploreWriter {
     json list = json::array();
     for (std::size_t k = 0; k < run_.modal.modes.size(); ++k) {
       const ModeInfo& m = run_.modal.modes[k];
-      list.push_back({{"mode", k + 1},
+      // A band's modes keep their numbers in the whole spectrum.
+      list.push_back({{"mode", run_.modal.solver.first_index + static_cast<long long>(k) + 1},
                       {"eigenvalue", m.eigenvalue},
                       {"frequency_hz", m.frequency_hz},
                       {"cluster", m.cluster},

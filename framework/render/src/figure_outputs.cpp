@@ -41,10 +41,16 @@ struct ModeFigures {
   std::vector<std::pair<std::string, std::string>> images;  // caption, relative path
 };
 
+/// The number of the result's mode k in the whole spectrum (a band starts past the lowest).
+long long mode_number(const RunData& run, std::size_t k) {
+  return run.modal.solver.first_index + static_cast<long long>(k) + 1;
+}
+
 std::string mode_title(const RunData& run, int k) {
   const ModeInfo& m = run.modal.modes[k];
   std::string t =
-      fmt::format("mode {} · f = {:.4g} Hz · λ = {:.4g}", k + 1, m.frequency_hz, m.eigenvalue);
+      fmt::format("mode {} · f = {:.4g} Hz · λ = {:.4g}",
+                  mode_number(run, static_cast<std::size_t>(k)), m.frequency_hz, m.eigenvalue);
   if (m.multiplicity > 1) t += fmt::format(" · ×{}", m.multiplicity);
   if (m.zero_mode) t += " · zero mode";
   return t;
@@ -111,7 +117,8 @@ class FigureWriter {
   std::string path(const std::string& rel) const { return dir_ + "/" + rel; }
 
   void draw_mode(const NodeGroup& g, int k, const std::vector<double>& field, ModeFigures& out) {
-    const std::string stem = fmt::format("mode_{:03d}_{}", k + 1, g.name);
+    const std::string stem =
+        fmt::format("mode_{:03d}_{}", mode_number(run_, static_cast<std::size_t>(k)), g.name);
     if (g.kind == GroupKind::Lattice) {
       fig::LatticeField f = lattice_field(run_, g, field, springs_);
       f.title = mode_title(run_, k);
@@ -180,7 +187,8 @@ class FigureWriter {
       for (int k = 0; k < shown; ++k) {
         const auto field =
             node_field(run_.system.problem, run_.modal.vectors.col(k), run_.model.nodes.size());
-        lf.series.push_back(line_series(g, field, fmt::format("mode {}", k + 1)));
+        lf.series.push_back(line_series(
+            g, field, fmt::format("mode {}", mode_number(run_, static_cast<std::size_t>(k)))));
       }
       const std::string name = file(fmt::format("modes_{}.png", g.name));
       fig::render_line_plot(lf, options_, path(name));
@@ -219,8 +227,8 @@ class FigureWriter {
     if (run_.scenario.output.vtk) page.links.emplace_back("modes.vtu (ParaView)", "modes.vtu");
     for (std::size_t k = 0; k < per_mode.size(); ++k) {
       const ModeInfo& m = run_.modal.modes[k];
-      page.modes.push_back({static_cast<int>(k + 1), m.eigenvalue, m.frequency_hz, m.cluster,
-                            m.multiplicity, per_mode[k].images});
+      page.modes.push_back({static_cast<int>(mode_number(run_, k)), m.eigenvalue, m.frequency_hz,
+                            m.cluster, m.multiplicity, per_mode[k].images});
     }
     fig::write_gallery_html(page, dir_ + "/index.html");
   }
