@@ -2,6 +2,8 @@
 // the solve, checked against the fixed membrane's closed form (pairs included).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 
@@ -143,4 +145,42 @@ TEST_CASE("a band [F1, F2) without a mode is an input error at its lower end", "
                     Catch::Contains("solver.min_frequency_hz: must be >= 0 and below"));
   CHECK_THROWS_WITH(solve_band("{modes: 3, min_frequency_hz: 0.1}"),
                     Catch::Contains("a band needs its upper end too"));
+}
+
+TEST_CASE("a band's modes keep their numbers in eigenvalues.csv, summary.json and the files",
+          "[band][outputs]") {
+  namespace fs = std::filesystem;
+  const auto exact = band_closed_form();
+  std::size_t first = 100, end = 130;
+  const double f1 = cut_before(exact, first), f2 = cut_before(exact, end);
+  const Registry& registry = test::builtin_registry();
+  const Scenario sc = load_scenario_text(
+      band_scenario(fmt::format("{{min_frequency_hz: {:.17g}, max_frequency_hz: {:.17g}}}\n"
+                                "output: {{figures: none, vtk: true, mode_csv: true}}",
+                                f1, f2)),
+      "band.yaml", registry, with_study_sections({}));
+  RunOptions options;
+  const fs::path out = fs::temp_directory_path() / "chladni_band_numbers";
+  fs::remove_all(out);
+  options.out_dir = out.string();
+  std::ostringstream log;
+  REQUIRE(run_scenario(sc, registry, options, log).written);
+  std::istringstream csv(test::read_text(out / "eigenvalues.csv"));
+  std::string line;
+  std::getline(csv, line);  // the header
+  std::vector<long long> numbers;
+  while (std::getline(csv, line)) numbers.push_back(std::stoll(line.substr(0, line.find(','))));
+  REQUIRE(numbers.size() == end - first);
+  for (std::size_t k = 0; k < numbers.size(); ++k)
+    CHECK(numbers[k] == static_cast<long long>(first + k + 1));
+  const auto summary = nlohmann::json::parse(test::read_text(out / "summary.json"));
+  CHECK(summary["first_mode"] == static_cast<long long>(first + 1));
+  CHECK(summary["modes"].front()["mode"] == static_cast<long long>(first + 1));
+  CHECK(summary["modes"].back()["mode"] == static_cast<long long>(end));
+  CHECK(summary["completeness"]["status"] == "verified");
+  const std::string first_name = fmt::format("mode_{:03d}", first + 1);
+  CHECK(fs::exists(out / "modes" / (first_name + "_sheet.csv")));
+  CHECK(!fs::exists(out / "modes" / "mode_001_sheet.csv"));
+  CHECK(test::read_text(out / "modes.vtu").find("Name=\"" + first_name + "\"") !=
+        std::string::npos);
 }
