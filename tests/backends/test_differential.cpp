@@ -12,6 +12,7 @@
 //   - the completeness check's verdict.
 // A few larger models (over 2500 unknowns, where the backend runs block Lanczos) are checked
 // against sparse Sylvester counts from Eigen's LDLᵀ instead, which share no code with CHOLMOD.
+// The same scenarios once more with spectrum slicing (solver.options.method: slicing).
 // CHLADNI_DIFFERENTIAL_SEED=S replays one scenario; CHLADNI_DIFFERENTIAL_CASES=N sets the count.
 #include <fmt/format.h>
 
@@ -165,6 +166,13 @@ std::uint64_t env_or(const char* name, std::uint64_t fallback) {
   return v ? std::strtoull(v, nullptr, 10) : fallback;
 }
 
+/// The scenario with spectrum slicing in slices of a few modes (the generator's models ask for
+/// at most 25), so that each solve crosses several slice ends.
+std::string with_slicing(std::string yaml) {
+  const auto at = yaml.rfind("}\n");
+  return yaml.insert(at, ", options: {method: slicing, slice_modes: 4}");
+}
+
 void check_common(const Generated& g, const Solved& s) {
   const ModalResult& m = s.modal;
   REQUIRE(m.solver.status == SolveStatus::Converged);
@@ -208,10 +216,11 @@ bool dense_resolves(const ModalResult& m, double dense_error) {
 }
 
 /// Returns whether the references resolved the scenario (and so were compared).
-bool check_scenario(std::uint64_t seed) {
+bool check_scenario(std::uint64_t seed, bool slicing = false) {
   const Generated g = ScenarioGenerator(seed).make();
-  INFO("replay with CHLADNI_DIFFERENTIAL_SEED=" << seed << "\n" << g.yaml);
-  const Solved s = solve_text(g.yaml);
+  const std::string yaml = slicing ? with_slicing(g.yaml) : g.yaml;
+  INFO("replay with CHLADNI_DIFFERENTIAL_SEED=" << seed << "\n" << yaml);
+  const Solved s = solve_text(yaml);
   const GeneralizedProblem& p = s.system.problem;
   const ModalResult& m = s.modal;
   check_common(g, s);
@@ -264,4 +273,17 @@ TEST_CASE("differential: random scenarios agree with dense, inertia and their su
 TEST_CASE("differential: models over 2500 unknowns agree with sparse Sylvester counts",
           "[differential]") {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) check_large_scenario(1000 + seed);
+}
+
+TEST_CASE("differential: random scenarios solved by spectrum slicing agree too",
+          "[differential][slicing]") {
+  if (const char* one = std::getenv("CHLADNI_DIFFERENTIAL_SEED")) {
+    CHECK(check_scenario(std::strtoull(one, nullptr, 10), true));
+    return;
+  }
+  const std::uint64_t cases = env_or("CHLADNI_DIFFERENTIAL_CASES", 100);
+  std::uint64_t compared = 0;
+  for (std::uint64_t seed = 1; seed <= cases; ++seed)
+    compared += check_scenario(seed, true) ? 1 : 0;
+  CHECK(compared >= cases * 3 / 5);
 }

@@ -58,10 +58,26 @@ std::string missing_message(long long counted, long long found, double sigma) {
       counted, sigma, hz(sigma), found, found - counted);
 }
 
+/// The solve's own count (spectrum slicing), when it reaches above the wanted modes: then no
+/// count of the check's own is needed.
+bool take_own_count(const SolverResult& solved, int wanted, CompletenessReport& report) {
+  if (!solved.own_count) return false;
+  const SolverResult::OwnCount& own = *solved.own_count;
+  const long long found = count_below(solved.eigenvalues, own.shift);
+  if (found < wanted) return false;
+  report.method = "inertia";
+  report.shift = own.shift;
+  report.counter = own.count.method;
+  report.count_below_shift = own.count.below;
+  report.reported_below_shift = solved.first_index + found;
+  return true;
+}
+
 /// One count at the σ the eigenvalues call for; false when the backend cannot count.
 bool check_once(const GeneralizedProblem& problem, const SolverRequest& request, int wanted,
                 const SolverResult& solved, SolverBackend& backend, const CheckSettings& settings,
                 CompletenessReport& report) {
+  if (take_own_count(solved, wanted, report)) return true;
   const Eigen::VectorXd& lambda = solved.eigenvalues;
   const double level = zero_level(problem, solved);
   double sigma = completeness_shift(lambda, wanted, settings.cluster_tolerance, level);
@@ -74,7 +90,7 @@ bool check_once(const GeneralizedProblem& problem, const SolverRequest& request,
   report.counter = count->method;
   report.seconds += count->seconds;
   report.count_below_shift = count->below;
-  report.reported_below_shift = count_below(lambda, sigma);
+  report.reported_below_shift = solved.first_index + count_below(lambda, sigma);
   if (count->singular)
     report.note = fmt::format(
         "no reliable count at σ = {:.6g}: it lies on an eigenvalue however it is moved, or the "
@@ -149,7 +165,8 @@ ZeroModes decide_zero_modes(const GeneralizedProblem& problem, const SolverResul
                             double k_norm, SolverBackend* backend, const SolverRequest& request) {
   ZeroModes out;
   const Eigen::Index n = solved.eigenvalues.size();
-  if (n == 0) return out;
+  // A band that leaves out the modes below it leaves out the zero modes, the lowest of all.
+  if (n == 0 || solved.first_index > 0) return out;
   if (k_norm == 0) {  // no stiffness at all: every mode is a zero mode
     out.count = static_cast<int>(n);
     return out;

@@ -19,6 +19,7 @@ struct ScenarioRequest {
   std::optional<std::string> backend;          ///< replaces solver.backend
   std::optional<int> modes;                    ///< replaces solver.modes
   std::optional<double> max_frequency_hz;      ///< every mode below it
+  std::optional<double> min_frequency_hz;      ///< the band's lower end (--min-frequency-hz)
   std::optional<std::string> basis;            ///< canonical | solver
   std::optional<std::string> figures;          ///< replaces output.figures
   std::optional<int> figure_size;              ///< replaces output.figure_size

@@ -36,6 +36,7 @@ LoadOptions prepare_load(Registry& registry, PluginLoader& plugins,
   opts.backend = request.backend;
   opts.modes = request.modes;
   opts.max_frequency_hz = request.max_frequency_hz;
+  opts.min_frequency_hz = request.min_frequency_hz;
   opts.basis = request.basis;
   return opts;
 }
