@@ -9,6 +9,7 @@ target_link_libraries(chladni_builtin PUBLIC chladni::core)
 set(CHLADNI_BUILTIN_PLUGINS
   node_sources
   membrane_patch
+  membrane_triangles
   anchor_spring
   string
   beam_segment
@@ -42,3 +43,22 @@ if(CHLADNI_WITH_SLEPC)
   endif()
   add_subdirectory(backend_slepc)
 endif()
+
+# Optional: the gmsh `mesh` node source, built when gmsh's C++ API is found (Debian
+# libgmsh-dev). gmsh is GPL-2+, so the source is a run-time module (mesh/CMakeLists.txt) that
+# only a scenario with `type: mesh` opens; the chladni program never links it.
+find_path(CHLADNI_GMSH_INCLUDE_DIR gmsh.h)
+find_library(CHLADNI_GMSH_LIBRARY gmsh)
+if(CHLADNI_GMSH_INCLUDE_DIR AND CHLADNI_GMSH_LIBRARY)
+  set(CHLADNI_GMSH_AVAILABLE ON)
+else()
+  set(CHLADNI_GMSH_AVAILABLE OFF)
+endif()
+option(CHLADNI_WITH_GMSH "Build the mesh node source (needs gmsh's C++ API)" ${CHLADNI_GMSH_AVAILABLE})
+if(CHLADNI_WITH_GMSH)
+  if(NOT CHLADNI_GMSH_AVAILABLE)
+    message(FATAL_ERROR "CHLADNI_WITH_GMSH is ON but gmsh.h or libgmsh was not found (Debian: libgmsh-dev)")
+  endif()
+  add_subdirectory(mesh)
+endif()
+set(CHLADNI_WITH_GMSH ${CHLADNI_WITH_GMSH} PARENT_SCOPE)

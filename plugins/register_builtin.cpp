@@ -11,6 +11,7 @@
 #include "chladni/registry.hpp"
 #include "closed_wire/closed_wire.hpp"
 #include "membrane_patch/membrane_patch.hpp"
+#include "membrane_triangles/membrane_triangles.hpp"
 #include "node_sources/node_sources.hpp"
 #include "string/string.hpp"
 
@@ -25,6 +26,7 @@ void register_builtin(Registry& registry) {
   registry.add_component(string_entry());
   registry.add_component(beam_segment_entry());
   registry.add_component(closed_wire_entry());
+  registry.add_component(membrane_triangles_entry());
   registry.add_backend(cholmod_lanczos_backend_entry());
   registry.add_backend(dense_backend_entry());
 }

@@ -28,6 +28,12 @@ add_dependencies(chladni_tests chladni)
 if(CHLADNI_WITH_SLEPC)
   target_compile_definitions(chladni_tests PRIVATE CHLADNI_HAVE_SLEPC)
 endif()
+# The gmsh `mesh` node source is a run-time module too (plugins/mesh); the mesh tests open it the
+# same way, so this binary does not link gmsh.
+if(CHLADNI_WITH_GMSH)
+  target_compile_definitions(chladni_tests PRIVATE CHLADNI_HAVE_GMSH)
+  add_dependencies(chladni_tests chladni_nodes_mesh)
+endif()
 # The test files are compiled in batches of 8 (a unity build): each one includes Catch2, Eigen
 # and the framework's headers and instantiates the same Eigen kernels, and compiling those once
 # per batch rather than once per file halves the suite's build time in both CI trees. Helpers

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""The chladni program keeps PETSc, SLEPc, MPI, HDF5 and ScaLAPACK out of every run that does not
-use them (ctest: no_heavy_libraries). They live in run-time modules (docs/architecture.md), opened
+"""The chladni program keeps PETSc, SLEPc, MPI, HDF5, ScaLAPACK and gmsh out of every run that does
+not use them (ctest: no_heavy_libraries). They live in run-time modules (docs/architecture.md), opened
 only when their backend is chosen or listed, or under an MPI launch of several processes.
 
 - `ldd chladni` lists none of them;
@@ -19,7 +19,7 @@ import subprocess
 import sys
 
 # Matched against file names only: the build's own path may contain any of these words.
-HEAVY = re.compile(r"petsc|slepc|mpi|hdf5|scalapack", re.IGNORECASE)
+HEAVY = re.compile(r"petsc|slepc|mpi|hdf5|scalapack|gmsh", re.IGNORECASE)
 
 
 def heavy(paths):

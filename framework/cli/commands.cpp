@@ -65,10 +65,11 @@ std::string residual_summary(const ModalResult& modal) {
 
 void print_times(const RunOutcome& out) {
   const auto& t = out.times;
+  const std::string meshing = t.meshing > 0 ? fmt::format(" (meshing {:.3f})", t.meshing) : "";
   fmt::print(
-      "time [s]: build {:.3f}, assembly {:.3f}, factorization {:.3f}, iteration {:.3f}, "
+      "time [s]: build {:.3f}{}, assembly {:.3f}, factorization {:.3f}, iteration {:.3f}, "
       "output {:.3f}, figures {:.3f}, total {:.3f}\n",
-      t.build, t.assembly, t.factorization, t.iteration, t.output, t.figures, t.total);
+      t.build, meshing, t.assembly, t.factorization, t.iteration, t.output, t.figures, t.total);
 }
 
 // One line on the proof that no mode is missing (completeness.hpp), or why there is none.
@@ -126,11 +127,24 @@ void open_chosen_backend(Registry& registry, PluginLoader& plugins, const Scenar
   }
 }
 
+// The same for node sources: a module's node source (the gmsh `mesh`) is opened only when a
+// scenario's `nodes:` name it, so a lattice run never loads gmsh.
+void open_chosen_node_sources(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
+  for (const auto& choice : scenario_node_source_types(args.scenario)) {
+    try {
+      plugins.open_node_source_module(choice.name, registry);
+    } catch (const PluginError& e) {
+      throw InputError(choice.mark, "nodes", e.what());
+    }
+  }
+}
+
 }  // namespace
 
 LoadOptions prepare_load(Registry& registry, PluginLoader& plugins, const ScenarioArgs& args) {
   plugins.load_references(scenario_plugins(args.scenario), registry);
   open_chosen_backend(registry, plugins, args);
+  open_chosen_node_sources(registry, plugins, args);
   LoadOptions opts = with_study_sections();
   for (const auto& s : args.set) opts.set.push_back(parse_set_option(s));
   opts.backend = args.backend;
@@ -311,7 +325,7 @@ int list_command(Registry& registry, PluginLoader& plugins, bool json) {
   }
   fmt::print("Node sources (nodes: {{NAME: {{type: ...}}}}):\n");
   for (const auto& n : registry.node_sources()) {
-    fmt::print("  {} [{}]\n    {}\n", n.name, n.origin, n.description);
+    fmt::print("  {} [{}]\n    {}\n", n.name, origin_label(n.origin, plugins), n.description);
     print_schema(n.schema);
   }
   fmt::print("\nComponents:\n");

@@ -44,11 +44,9 @@ std::vector<double> numbers(const std::string& text, char sep, std::size_t count
   return out;
 }
 
+// Fractions of a lattice (checked against [0, 1] where the lattice is found) or a mesh's x, y.
 std::pair<double, double> fractions(const std::string& text, const std::string& option) {
   const auto v = numbers(text, ',', 2, option);
-  if (v[0] < 0 || v[0] > 1 || v[1] < 0 || v[1] > 1)
-    throw InputError(kCommandLine, option,
-                     fmt::format("fractions must lie in [0, 1] (got {})", text));
   return {v[0], v[1]};
 }
 

@@ -217,6 +217,34 @@ def sweep(driver, scenario):
           f"sweep: the sliders load every point's figure ({sorted(seen)} of {len(points)})")
 
 
+def explore_mesh(driver, scenario):
+    """A gmsh mesh (skipped when the mesh module is not built): the page samples the linear field
+    of the triangles, lists every mode, the sand settles at a resonance, and the figure changes
+    across an eigenfrequency."""
+    run_dir = os.path.join(WORK, "mesh_run")
+    done = subprocess.run([CHLADNI, "run", scenario, "--out", run_dir, "--quiet"],
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if done.returncode != 0 and "node source 'mesh'" in done.stdout:
+        print("skip mesh: the mesh module is not built", flush=True)
+        return
+    check(done.returncode == 0, f"mesh: chladni run {scenario} ({done.stdout[-300:]})")
+    freqs = eigenfrequencies(run_dir)
+    k = 4
+    open_page(driver, os.path.join(run_dir, "explore.html"), f"?f={freqs[k]!r}")
+    check(js(driver, "CHLADNI_EXPLORE.header.lattice.kind") == "mesh", "mesh: the page knows a mesh")
+    check(len(js(driver, "chladni.modes()")) == len(freqs), "mesh: modes() lists every mode")
+    js(driver, f"chladni.setFrequency({freqs[k]!r})")
+    ratio, steps, fps = settle(driver)
+    check(ratio < 0.2, f"mesh: sandStats() = {ratio:.3f} < 0.2 after settling at mode {k + 1}")
+    shot(driver, f"mesh_sand_mode{k + 1}")
+    js(driver, "chladni.showAmplitude(true)")
+    below = js(driver, f"chladni.setFrequency({freqs[k - 2]!r}), chladni.field()")
+    above = js(driver, f"chladni.setFrequency({freqs[k + 2]!r}), chladni.field()")
+    shot(driver, "mesh_amplitude")
+    r = field_correlation(below, above)
+    check(r < 0.9, f"mesh: the figure changes across {freqs[k]:.5g} Hz (correlation {r:.3f} < 0.9)")
+
+
 def timed(what, step, *args, **kwargs):
     start = time.time()
     step(*args, **kwargs)
@@ -238,6 +266,7 @@ def main():
         timed("drive result", drive_page, driver,
               os.path.join(seed, "membrane_fixed_corners_50.yaml"), [], "corners50")
         timed("sweep", sweep, driver, os.path.join(seed, "fabric_reinforced.yaml"))
+        timed("mesh", explore_mesh, driver, os.path.join(SCENARIOS, "mesh", "annulus.yaml"))
     finally:
         driver.quit()
     print(f"{len(FAILURES)} failure(s) in {time.time() - start:.1f} s; screenshots in {SHOTS}")

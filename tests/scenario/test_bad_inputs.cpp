@@ -25,8 +25,8 @@ struct Case {
   std::string name;
   std::string arguments;  // after the binary
   int expected_code = 2;
-  std::string requires_backend{};  // the message lists the backends, so it depends
-                                   // on the build
+  std::string requires_backend{};  // a backend or node source: the message lists them, so it
+                                   // depends on the build
 };
 
 Case read_case(const fs::path& yaml) {
@@ -84,8 +84,9 @@ TEST_CASE("every bad input gives its pinned message and a nonzero exit", "[bad_i
     const Case c = read_case(yaml);
     const chladni::Registry& known = chladni::test::builtin_registry();
     if (!c.requires_backend.empty() && !known.find_backend(c.requires_backend) &&
-        !known.module_backend(c.requires_backend))
-      continue;  // e.g. the ASan build, which leaves the slepc backend out
+        !known.module_backend(c.requires_backend) && !known.find_node_source(c.requires_backend) &&
+        !known.module_node_source(c.requires_backend))
+      continue;  // e.g. the ASan build, which leaves the slepc backend (or gmsh's mesh) out
     const Outcome o = run_case(dir, c);
     if (update) std::ofstream(dir / (c.name + ".expected"), std::ios::binary) << o.err;
     INFO(c.name << ": chladni " << c.arguments);

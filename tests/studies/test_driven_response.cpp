@@ -192,8 +192,13 @@ components: [{type: membrane_patch, on: sheet}]
   CHECK_THROWS_AS(load_scenario_text(base + "drive: {at: [0.3, 0.7], moed: 3}\n", "t.yaml",
                                      builtin_registry(), with_study_sections()),
                   InputError);
-  CHECK_THROWS_AS(load_scenario_text(base + "drive: {at: [1.3, 0.7]}\n", "t.yaml",
-                                     builtin_registry(), with_study_sections()),
+  // Fractions of a lattice are checked where the lattice is known (on a mesh, `at` is x, y in
+  // metres and may be anything inside it).
+  const Scenario far = load_scenario_text(base + "drive: {at: [1.3, 0.7]}\n", "t.yaml",
+                                          builtin_registry(), with_study_sections());
+  const Model far_model = build_model(far, builtin_registry());
+  const AssembledSystem far_system = assemble(far_model);
+  CHECK_THROWS_AS(DriveLocator(far_model.nodes, far_system.problem).load(*drive_section(far)),
                   InputError);
   const Scenario bow = load_scenario_text(
       base + "drive: {over: sheet.bottom, frequency_range: {from: 0, to: 0.1, count: 5}}\n",

@@ -80,6 +80,12 @@ Model build_model(const ModelSpec& scenario, const Registry& registry, std::size
                                   model.nodes.groups()[g].name));
   }
   if (diags.empty()) check_selections(model, scenario, registry, diags);
+  if (diags.empty())
+    for (std::size_t k = 0; k < model.components.size(); ++k)
+      guarded(diags, scenario.components[k], [&] {
+        const auto ids = model.components[k]->fixed_nodes(model.nodes);
+        model.fixed.insert(model.fixed.end(), ids.begin(), ids.end());
+      });
   for (const auto& sel : scenario.fixed) {
     try {
       const auto ids = model.nodes.resolve(sel);

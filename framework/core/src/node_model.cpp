@@ -52,7 +52,7 @@ int NodeModel::add_group(NodeGroup g) {
 int NodeModel::add_lattice(const std::string& name, long long nx, long long ny, double spacing,
                            double x0, double y0) {
   admit(static_cast<double>(nx) * static_cast<double>(ny));
-  NodeGroup g{name, GroupKind::Lattice, nx, ny, spacing, {}, {}, {}};
+  NodeGroup g{name, GroupKind::Lattice, nx, ny, spacing, {}, {}, {}, {}};
   const int gi = static_cast<int>(groups_.size());
   auto id = [&](long long i, long long j) {
     return static_cast<NodeId>(nodes_.size() - static_cast<std::size_t>(nx * ny)) + (j - 1) * nx +
@@ -86,7 +86,7 @@ int NodeModel::add_grid_subset(const std::string& name, long long nx, long long 
                                double x0, double y0,
                                const std::function<bool(long long, long long)>& keep) {
   admit(static_cast<double>(nx) * static_cast<double>(ny));
-  NodeGroup g{name, GroupKind::Lattice, nx, ny, spacing, {}, {}, {}};
+  NodeGroup g{name, GroupKind::Lattice, nx, ny, spacing, {}, {}, {}, {}};
   g.grid.assign(static_cast<std::size_t>(nx * ny), -1);
   const int gi = static_cast<int>(groups_.size());
   for (long long j = 1; j <= ny; ++j)
@@ -113,7 +113,7 @@ void NodeModel::add_set(int group, const std::string& set, std::vector<NodeId> n
 
 int NodeModel::add_chain(const std::string& name, long long n, double spacing) {
   admit(static_cast<double>(n));
-  NodeGroup g{name, GroupKind::Chain, n, 1, spacing, {}, {}, {}};
+  NodeGroup g{name, GroupKind::Chain, n, 1, spacing, {}, {}, {}, {}};
   const int gi = static_cast<int>(groups_.size());
   for (long long i = 1; i <= n; ++i) {
     g.nodes.push_back(static_cast<NodeId>(nodes_.size()));
@@ -127,7 +127,7 @@ int NodeModel::add_chain(const std::string& name, long long n, double spacing) {
 
 int NodeModel::add_ring(const std::string& name, long long n, double circumference) {
   admit(static_cast<double>(n));
-  NodeGroup g{name, GroupKind::Ring, n, 1, circumference / static_cast<double>(n), {}, {}, {}};
+  NodeGroup g{name, GroupKind::Ring, n, 1, circumference / static_cast<double>(n), {}, {}, {}, {}};
   const int gi = static_cast<int>(groups_.size());
   const double radius = circumference / (2 * std::numbers::pi);
   for (long long i = 1; i <= n; ++i) {
@@ -136,6 +136,72 @@ int NodeModel::add_ring(const std::string& name, long long n, double circumferen
     nodes_.push_back({radius * std::cos(angle), radius * std::sin(angle), gi, i, 1});
   }
   g.sets["all"] = g.nodes;
+  return add_group(std::move(g));
+}
+
+namespace {
+
+// The nodes of a part's edges in the order the part runs, each once (a closed part does not
+// repeat its first node).
+std::vector<NodeId> part_nodes(const BoundaryPart& part) {
+  std::vector<NodeId> out;
+  std::set<NodeId> seen;
+  for (const auto& edge : part.edges)
+    for (NodeId id : edge)
+      if (seen.insert(id).second) out.push_back(id);
+  return out;
+}
+
+}  // namespace
+
+int NodeModel::add_surface(const std::string& name, const GroupKind& kind,
+                           const std::vector<std::array<double, 2>>& points,
+                           const std::vector<std::array<NodeId, 3>>& triangles,
+                           const std::vector<BoundaryPart>& boundary) {
+  admit(static_cast<double>(points.size()));
+  const int gi = static_cast<int>(groups_.size());
+  const auto first = static_cast<NodeId>(nodes_.size());
+  const auto n = static_cast<NodeId>(points.size());
+  const auto global = [&](NodeId local) {
+    if (local < 0 || local >= n)
+      throw std::invalid_argument(
+          fmt::format("surface '{}' refers to point {} of {}", name, local, n));
+    return first + local;
+  };
+  NodeGroup g{name, kind, n, 1, 0.0, {}, {}, {}, {}};
+  for (NodeId k = 0; k < n; ++k) {
+    g.nodes.push_back(first + k);
+    nodes_.push_back({points[static_cast<std::size_t>(k)][0],
+                      points[static_cast<std::size_t>(k)][1], gi, k + 1, 1});
+  }
+  auto surface = std::make_shared<Surface>();
+  for (const auto& t : triangles)
+    surface->triangles.push_back({global(t[0]), global(t[1]), global(t[2])});
+  std::set<NodeId> on_boundary;
+  std::map<std::string, BoundaryPart> loops;  // each loop as one part made of its parts' edges
+  for (const auto& part : boundary) {
+    BoundaryPart p{part.name, part.loop, {}};
+    for (const auto& e : part.edges) p.edges.push_back({global(e[0]), global(e[1])});
+    g.sets[p.name] = part_nodes(p);
+    on_boundary.insert(g.sets[p.name].begin(), g.sets[p.name].end());
+    auto& loop = loops[p.loop];
+    loop.edges.insert(loop.edges.end(), p.edges.begin(), p.edges.end());
+    surface->boundary.push_back(std::move(p));
+  }
+  for (const auto& [name, loop] : loops)
+    if (!name.empty() && !g.sets.count(name)) g.sets[name] = part_nodes(loop);
+  // The mean edge length stands in for a lattice's spacing (tolerances, marker sizes).
+  double length = 0;
+  for (const auto& t : surface->triangles)
+    for (int e = 0; e < 3; ++e) {
+      const Node& a = nodes_[static_cast<std::size_t>(t[e])];
+      const Node& b = nodes_[static_cast<std::size_t>(t[(e + 1) % 3])];
+      length += std::hypot(a.x - b.x, a.y - b.y);
+    }
+  g.spacing = triangles.empty() ? 1.0 : length / (3.0 * static_cast<double>(triangles.size()));
+  g.sets["all"] = g.nodes;
+  for (NodeId id : g.nodes) g.sets[on_boundary.count(id) ? "boundary" : "interior"].push_back(id);
+  g.surface = std::move(surface);
   return add_group(std::move(g));
 }
 
@@ -170,9 +236,9 @@ const std::vector<NodeId>& NodeModel::named_set(const NodeSelectionTerm& term) c
 std::vector<NodeId> NodeModel::per_edge(const NodeSelectionTerm& term) const {
   const NodeGroup* g = find_group(term.set);
   if (g && g->kind != GroupKind::Lattice)
-    throw InputError(term.mark, term.key_path,
-                     fmt::format("per_edge needs a lattice, but '{}' is a {}", term.set,
-                                 g->kind == GroupKind::Chain ? "chain" : "ring"));
+    throw InputError(
+        term.mark, term.key_path,
+        fmt::format("per_edge needs a lattice, but '{}' is a {}", term.set, g->kind.name()));
   if (!g) {
     std::vector<std::string> lattices;
     for (const auto& grp : groups_)

@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "chladni/suggest.hpp"
 
 namespace chladni {
 
@@ -23,6 +26,8 @@ std::string_view type_name(ParamType t) {
       return "node set";
     case ParamType::Point:
       return "point";
+    case ParamType::Tree:
+      return "map or list";
   }
   return "?";
 }
@@ -34,6 +39,14 @@ std::string format_value(const ParamValue& v) {
     std::string operator()(bool x) const { return x ? "true" : "false"; }
     std::string operator()(const std::string& x) const { return x; }
     std::string operator()(const Point2& p) const { return fmt::format("[{}, {}]", p.x, p.y); }
+    std::string operator()(const ParamTree& t) const {
+      std::vector<std::string> parts;
+      for (std::size_t k = 0; k < t.items.size(); ++k)
+        parts.push_back(t.is_map() ? t.keys[k] + ": " + (*this)(t.items[k]) : (*this)(t.items[k]));
+      if (t.is_map()) return fmt::format("{{{}}}", fmt::join(parts, ", "));
+      if (t.is_list()) return fmt::format("[{}]", fmt::join(parts, ", "));
+      return t.text;
+    }
     std::string operator()(const NodeSelection& s) const {
       std::vector<std::string> terms;
       for (const auto& t : s.terms) {
@@ -145,6 +158,9 @@ ParamSchema::Builder ParamSchema::node_set(std::string n, std::string d) {
 ParamSchema::Builder ParamSchema::point(std::string n, std::string d) {
   return add(std::move(n), ParamType::Point, std::move(d));
 }
+ParamSchema::Builder ParamSchema::tree(std::string n, std::string d) {
+  return add(std::move(n), ParamType::Tree, std::move(d));
+}
 
 const ParamSpec* ParamSchema::find(std::string_view name) const {
   for (const auto& s : specs_)
@@ -186,6 +202,52 @@ const NodeSelection& ParamSet::node_set(std::string_view n) const {
   return std::get<NodeSelection>(entry(n).value);
 }
 Point2 ParamSet::point(std::string_view n) const { return std::get<Point2>(entry(n).value); }
+const ParamTree& ParamSet::tree(std::string_view n) const {
+  return std::get<ParamTree>(entry(n).value);
+}
+
+const ParamTree* ParamTree::find(std::string_view key) const {
+  for (std::size_t k = 0; k < keys.size(); ++k)
+    if (keys[k] == key) return &items[k];
+  return nullptr;
+}
+
+const ParamTree& ParamTree::at(std::string_view key) const {
+  if (!is_map()) fail(fmt::format("expected a map with '{}', got {}", key, describe()));
+  if (const ParamTree* t = find(key)) return *t;
+  fail(fmt::format("missing '{}'", key));
+}
+
+double ParamTree::number() const {
+  if (is_scalar()) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(v)) return v;
+  }
+  fail(fmt::format("expected a number, got {}", describe()));
+}
+
+Point2 ParamTree::point() const {
+  if (!is_list() || items.size() != 2) fail(fmt::format("expected [x, y], got {}", describe()));
+  return {items[0].number(), items[1].number()};
+}
+
+void ParamTree::expect_keys(const std::vector<std::string>& known) const {
+  if (!is_map()) fail(fmt::format("expected a map, got {}", describe()));
+  for (std::size_t k = 0; k < keys.size(); ++k)
+    if (std::find(known.begin(), known.end(), keys[k]) == known.end())
+      items[k].fail(unknown_name_message("key", keys[k], known));
+}
+
+std::string ParamTree::describe() const {
+  if (is_map()) return "a map";
+  if (is_list()) return "a list";
+  return fmt::format("'{}'", text);
+}
+
+void ParamTree::fail(std::string message) const {
+  throw InputError(mark, key_path, std::move(message));
+}
 bool ParamSet::has(std::string_view n) const { return values_.find(n) != values_.end(); }
 bool ParamSet::given(std::string_view n) const {
   auto it = values_.find(n);

@@ -90,15 +90,26 @@ std::vector<std::string> shared_libraries_in(const fs::path& dir) {
 
 }  // namespace
 
-std::string module_backend_name(std::string_view file) {
+namespace {
+
+// What lies between `prefix` and ".so" in the file's name, or nothing.
+std::string name_after(std::string_view file, std::string_view prefix) {
   const std::string name = fs::path(file).filename().string();
   constexpr std::string_view suffix = ".so";
-  if (name.size() <= kBackendModulePrefix.size() + suffix.size() ||
-      name.compare(0, kBackendModulePrefix.size(), kBackendModulePrefix) != 0 ||
+  if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
       name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
     return {};
-  return name.substr(kBackendModulePrefix.size(),
-                     name.size() - kBackendModulePrefix.size() - suffix.size());
+  return name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+}
+
+}  // namespace
+
+std::string module_backend_name(std::string_view file) {
+  return name_after(file, kBackendModulePrefix);
+}
+
+std::string module_node_source_name(std::string_view file) {
+  return name_after(file, kNodeSourceModulePrefix);
 }
 
 std::vector<std::string> expand_plugin_path(std::string_view list) {
@@ -132,17 +143,20 @@ void PluginLoader::load(const std::string& file, Registry& registry) {
   load_file(file, registry, nullptr);
 }
 
-void PluginLoader::load_file(const std::string& file, Registry& registry,
-                             const std::string* module_backend) {
+void PluginLoader::load_file(const std::string& file, Registry& registry, const Promise* promise) {
   if (already_loaded(file)) return;  // e.g. on CHLADNI_PLUGIN_PATH and in the scenario
   check_file(file);
   void* handle = open_library(file);
   const chladni_plugin_info& info = plugin_info(handle, file);
   Registry scratch = register_into_scratch(info, file);
-  if (module_backend && !scratch.find_backend(*module_backend))
+  if (promise && !promise->node_source && !scratch.find_backend(promise->name))
     fail(file, fmt::format("is the module of backend '{}' by its name, but registers no such "
                            "backend",
-                           *module_backend));
+                           promise->name));
+  if (promise && promise->node_source && !scratch.find_node_source(promise->name))
+    fail(file, fmt::format("is the module of node source '{}' by its name, but registers no "
+                           "such node source",
+                           promise->name));
   LoadedPlugin record{file,
                       text_or(info.name, "(unnamed)"),
                       text_or(info.version, ""),
@@ -150,7 +164,7 @@ void PluginLoader::load_file(const std::string& file, Registry& registry,
                       scratch.backends().size(),
                       scratch.writers().size(),
                       scratch.node_sources().size(),
-                      module_backend != nullptr};
+                      promise != nullptr};
   try {
     registry.merge(std::move(scratch));
   } catch (const RegistryError& e) {
@@ -180,9 +194,12 @@ void PluginLoader::load_references(const std::vector<PluginReference>& reference
 
 void PluginLoader::add_modules(std::string_view list, Registry& registry) {
   for (const auto& file : expand_plugin_path(list)) {
-    std::string backend = module_backend_name(file);
-    if (backend.empty()) continue;  // another kind of module, or not a module
-    registry.add_module_backend(std::move(backend), fs::path(file).lexically_normal().string());
+    const std::string path = fs::path(file).lexically_normal().string();
+    if (std::string backend = module_backend_name(file); !backend.empty())
+      registry.add_module_backend(std::move(backend), path);
+    else if (std::string source = module_node_source_name(file); !source.empty())
+      registry.add_module_node_source(std::move(source), path);
+    // else another kind of module (MPI), or not a module
   }
 }
 
@@ -190,19 +207,32 @@ bool PluginLoader::open_backend_module(std::string_view name, Registry& registry
   const ModuleBackend* module = registry.module_backend(name);
   if (!module) return false;
   const ModuleBackend wanted = *module;  // opening it ends the registry's offer
-  load_file(wanted.file, registry, &wanted.name);
+  const Promise promise{wanted.name, false};
+  load_file(wanted.file, registry, &promise);
+  return true;
+}
+
+bool PluginLoader::open_node_source_module(std::string_view name, Registry& registry) {
+  const ModuleNodeSource* module = registry.module_node_source(name);
+  if (!module) return false;
+  const ModuleNodeSource wanted = *module;
+  const Promise promise{wanted.name, true};
+  load_file(wanted.file, registry, &promise);
   return true;
 }
 
 std::vector<std::string> PluginLoader::open_all_modules(Registry& registry) {
   std::vector<std::string> failures;
-  for (const auto& m : registry.unopened_module_backends()) {
+  const auto open = [&](const ModuleBackend& m, bool node_source) {
     try {
-      load_file(m.file, registry, &m.name);
+      const Promise promise{m.name, node_source};
+      load_file(m.file, registry, &promise);
     } catch (const PluginError& e) {
       failures.push_back(e.what());
     }
-  }
+  };
+  for (const auto& m : registry.unopened_module_backends()) open(m, false);
+  for (const auto& m : registry.unopened_module_node_sources()) open(m, true);
   return failures;
 }
 

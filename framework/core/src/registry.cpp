@@ -103,7 +103,27 @@ const NodeSourceEntry& Registry::node_source(std::string_view name) const {
   if (const auto* e = find_node_source(name)) return *e;
   throw RegistryError(unknown_name_message("node source", name, node_source_names()));
 }
-std::vector<std::string> Registry::node_source_names() const { return entry_names(node_sources_); }
+std::vector<std::string> Registry::node_source_names() const {
+  std::vector<std::string> names = entry_names(node_sources_);
+  for (const auto& m : unopened_module_node_sources()) names.push_back(m.name);
+  return names;
+}
+
+void Registry::add_module_node_source(std::string name, std::string file) {
+  if (name.empty() || find_node_source(name) || find_entry(module_node_sources_, name)) return;
+  module_node_sources_.push_back({std::move(name), std::move(file)});
+}
+
+const ModuleNodeSource* Registry::module_node_source(std::string_view name) const {
+  return find_node_source(name) ? nullptr : find_entry(module_node_sources_, name);
+}
+
+std::vector<ModuleNodeSource> Registry::unopened_module_node_sources() const {
+  std::vector<ModuleNodeSource> unopened;
+  for (const auto& m : module_node_sources_)
+    if (!find_node_source(m.name)) unopened.push_back(m);
+  return unopened;
+}
 
 const ComponentEntry* Registry::find_component(std::string_view name) const {
   return find_entry(components_, name);

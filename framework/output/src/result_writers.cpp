@@ -89,10 +89,14 @@ void add_polyline(Cells& cells, const std::vector<NodeId>& id, bool closed) {
 }
 
 Cells make_cells(const NodeModel& nodes) {
-  constexpr std::uint8_t kQuad = 9;
+  constexpr std::uint8_t kQuad = 9, kTriangle = 5;
   Cells cells;
   for (const auto& g : nodes.groups()) {
     const auto& id = g.nodes;
+    if (g.surface) {  // a mesh: its own triangles
+      for (const auto& t : g.surface->triangles) cells.add({t[0], t[1], t[2]}, kTriangle);
+      continue;
+    }
     if (g.kind == GroupKind::Lattice) {
       // A quad wherever all four corners exist (every grid cell of a full lattice).
       for (long long j = 1; j < g.ny; ++j)

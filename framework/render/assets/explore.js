@@ -421,7 +421,9 @@
     if (time - since > 1000) { fps = (frames * 1000) / (time - since); frames = 0; since = time; describeDrive(); }
     requestAnimationFrame(loop);
   }
-  const sampling = STRIDE === 1 ? `every node of the ${NX} × ${NY} lattice '${H.lattice.name}'`
+  const sampling = H.lattice.kind === "mesh"
+    ? `${SX} × ${SY} points of the mesh '${H.lattice.name}' (its linear field on each triangle)`
+    : STRIDE === 1 ? `every node of the ${NX} × ${NY} lattice '${H.lattice.name}'`
     : `every ${STRIDE}th node of the ${NX} × ${NY} lattice '${H.lattice.name}' (${SX} × ${SY} samples, for display)`;
   $("about").textContent = `${H.kind === "drive" ? "Driven response" : "Modes"} of ${H.scenario}: ` +
     `${MODES.length} modes, mass-normalised, sampled at ${sampling}. Damping: structural, loss factor 2ζ, ` +

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -35,10 +37,64 @@ Sampling sampling_of(const NodeGroup& g) {
   return s;
 }
 
-const NodeGroup* find_lattice(const NodeModel& nodes, const std::string& name) {
+// The lattice or the mesh the page shows: the named one, or the first of either.
+const NodeGroup* find_sheet(const NodeModel& nodes, const std::string& name) {
   for (const auto& g : nodes.groups())
-    if (g.kind == GroupKind::Lattice && (name.empty() || g.name == name)) return &g;
+    if ((g.kind == GroupKind::Lattice || g.surface) && (name.empty() || g.name == name)) return &g;
   return nullptr;
+}
+
+// A mesh seen through a square grid of kExploreSamples points on its longer side: each sample
+// lies in one triangle (or none) and takes the linear field there, so a click drives the point
+// with the load shared over that triangle's corners, as `chladni drive --at x,y` does.
+struct MeshSamples {
+  struct At {
+    std::array<NodeId, 3> corners{-1, -1, -1};
+    std::array<double, 3> weights{};
+  };
+  double x0 = 0, y0 = 0, step = 1;
+  long long sx = 1, sy = 1;
+  std::vector<At> at;  // [b * sx + a]; corners[0] < 0 outside the mesh
+};
+
+MeshSamples mesh_samples(const NodeModel& nodes, const NodeGroup& g) {
+  MeshSamples m;
+  double x1 = -INFINITY, y1 = -INFINITY;
+  m.x0 = m.y0 = INFINITY;
+  for (NodeId id : g.nodes) {
+    const Node& n = nodes.node(id);
+    m.x0 = std::min(m.x0, n.x), m.y0 = std::min(m.y0, n.y);
+    x1 = std::max(x1, n.x), y1 = std::max(y1, n.y);
+  }
+  m.step = std::max(x1 - m.x0, y1 - m.y0) / static_cast<double>(kExploreSamples - 1);
+  if (!(m.step > 0)) m.step = 1;
+  m.sx = static_cast<long long>(std::ceil((x1 - m.x0) / m.step)) + 1;
+  m.sy = static_cast<long long>(std::ceil((y1 - m.y0) / m.step)) + 1;
+  m.at.assign(static_cast<std::size_t>(m.sx * m.sy), {});
+  for (const auto& t : g.surface->triangles) {
+    const Node &a = nodes.node(t[0]), &b = nodes.node(t[1]), &c = nodes.node(t[2]);
+    const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+    if (det == 0) continue;
+    const auto lo = [&](double v, double o) {
+      return std::max(0LL, static_cast<long long>(std::floor((v - o) / m.step)));
+    };
+    const auto hi = [&](double v, double o, long long n) {
+      return std::min(n - 1, static_cast<long long>(std::ceil((v - o) / m.step)));
+    };
+    for (long long j = lo(std::min({a.y, b.y, c.y}), m.y0);
+         j <= hi(std::max({a.y, b.y, c.y}), m.y0, m.sy); ++j)
+      for (long long i = lo(std::min({a.x, b.x, c.x}), m.x0);
+           i <= hi(std::max({a.x, b.x, c.x}), m.x0, m.sx); ++i) {
+        const double x = m.x0 + static_cast<double>(i) * m.step;
+        const double y = m.y0 + static_cast<double>(j) * m.step;
+        const double wb = ((x - a.x) * (c.y - a.y) - (c.x - a.x) * (y - a.y)) / det;
+        const double wc = ((b.x - a.x) * (y - a.y) - (x - a.x) * (b.y - a.y)) / det;
+        const double wa = 1 - wb - wc;
+        if (wa < -1e-9 || wb < -1e-9 || wc < -1e-9) continue;
+        m.at[static_cast<std::size_t>(j * m.sx + i)] = {t, {wa, wb, wc}};
+      }
+  }
+  return m;
 }
 
 std::string base64(const std::vector<float>& values) {
@@ -63,7 +119,14 @@ std::string base64(const std::vector<float>& values) {
 class ExploreWriter {
  public:
   ExploreWriter(const RunData& run, const NodeGroup& g, const ExploreStart& start)
-      : run_(run), g_(g), start_(start), s_(sampling_of(g)) {}
+      : run_(run), g_(g), start_(start) {
+    if (g.surface) {
+      mesh_ = mesh_samples(run.model.nodes, g);
+      s_ = {1, mesh_.sx, mesh_.sy};
+    } else {
+      s_ = sampling_of(g);
+    }
+  }
 
   void write(const std::string& dir) const {
     std::vector<float> data = mask();
@@ -80,6 +143,9 @@ class ExploreWriter {
 
  private:
   NodeId node_at(long long a, long long b) const { return g_.at(s_.i(a), s_.j(b)); }
+  const MeshSamples::At& sample(long long a, long long b) const {
+    return mesh_.at[static_cast<std::size_t>(b * mesh_.sx + a)];
+  }
   bool fixed(NodeId id) const {
     return run_.system.problem.node_dof[static_cast<std::size_t>(id)] < 0;
   }
@@ -90,6 +156,15 @@ class ExploreWriter {
     m.reserve(static_cast<std::size_t>(s_.sx * s_.sy));
     for (long long b = 0; b < s_.sy; ++b)
       for (long long a = 0; a < s_.sx; ++a) {
+        if (g_.surface) {  // a sample is fixed where its nearest corner is
+          const auto& at = sample(a, b);
+          const auto k =
+              std::max_element(at.weights.begin(), at.weights.end()) - at.weights.begin();
+          m.push_back(at.corners[0] < 0                                ? 0.0f
+                      : fixed(at.corners[static_cast<std::size_t>(k)]) ? 2.0f
+                                                                       : 1.0f);
+          continue;
+        }
         const NodeId id = node_at(a, b);
         m.push_back(id < 0 ? 0.0f : fixed(id) ? 2.0f : 1.0f);
       }
@@ -107,6 +182,10 @@ class ExploreWriter {
         lumped = lumped && (it.row() == it.col() || it.value() == 0.0);
     for (long long b = 0; b < s_.sy; ++b)
       for (long long a = 0; a < s_.sx; ++a) {
+        if (g_.surface) {  // a sample is no node: no lumped mass of its own, so no bound
+          out.push_back(0.0f);
+          continue;
+        }
         const NodeId id = node_at(a, b);
         const long long dof =
             id < 0 ? -1 : run_.system.problem.node_dof[static_cast<std::size_t>(id)];
@@ -121,6 +200,14 @@ class ExploreWriter {
                    run_.model.nodes.size());
     for (long long b = 0; b < s_.sy; ++b)
       for (long long a = 0; a < s_.sx; ++a) {
+        if (g_.surface) {
+          const auto& at = sample(a, b);
+          double v = 0;
+          for (int c = 0; c < 3 && at.corners[0] >= 0; ++c)
+            v += at.weights[c] * field[static_cast<std::size_t>(at.corners[c])];
+          out.push_back(static_cast<float>(v));
+          continue;
+        }
         const NodeId id = node_at(a, b);
         out.push_back(id < 0 ? 0.0f : static_cast<float>(field[static_cast<std::size_t>(id)]));
       }
@@ -136,6 +223,10 @@ class ExploreWriter {
       for (NodeId id : ids) {
         const Node& n = run_.model.nodes.node(id);
         if (n.group != run_.model.nodes.node(g_.nodes.front()).group) continue;
+        if (g_.surface) {
+          list.push_back(fraction_of(n.x, n.y));
+          continue;
+        }
         list.push_back({static_cast<double>(n.i - 1) / w, static_cast<double>(n.j - 1) / h});
       }
       if (!list.empty()) out[tag] = list;
@@ -161,29 +252,48 @@ class ExploreWriter {
     return p ? json::array({p->first, p->second}) : json(nullptr);
   }
 
+  // The page works in fractions of its sample grid; on a mesh the drive point is x, y.
+  json drive_at() const {
+    if (!g_.surface || !start_.at) return pairs(start_.at);
+    return fraction_of(start_.at->first, start_.at->second);
+  }
+  json fraction_of(double x, double y) const {
+    const auto fraction = [](double v, double o, double step, long long n) {
+      return n > 1 ? std::clamp((v - o) / (step * static_cast<double>(n - 1)), 0.0, 1.0) : 0.0;
+    };
+    return json::array(
+        {fraction(x, mesh_.x0, mesh_.step, mesh_.sx), fraction(y, mesh_.y0, mesh_.step, mesh_.sy)});
+  }
+  // A mesh shows as the grid of its samples (the page's "lattice"), with kind "mesh".
+  json lattice_json() const {
+    if (!g_.surface)
+      return {{"name", g_.name}, {"nx", g_.nx}, {"ny", g_.ny}, {"spacing", g_.spacing}};
+    return {{"name", g_.name}, {"kind", "mesh"},        {"nx", mesh_.sx},
+            {"ny", mesh_.sy},  {"spacing", mesh_.step}, {"origin", {mesh_.x0, mesh_.y0}}};
+  }
+
   json header() const {
     json probes = json::array();
     for (const auto& p : start_.probes) probes.push_back({p.first, p.second});
-    return {
-        {"format", "chladni-explore-1"},
-        {"scenario", run_.scenario.name},
-        {"description", run_.scenario.description},
-        {"kind", start_.kind},
-        {"lattice", {{"name", g_.name}, {"nx", g_.nx}, {"ny", g_.ny}, {"spacing", g_.spacing}}},
-        {"sampling", {{"stride", s_.stride}, {"sx", s_.sx}, {"sy", s_.sy}}},
-        {"layout",
-         "float32 little-endian: mask[sy][sx] (0 none, 1 free, 2 fixed), mass[sy][sx] "
-         "(lumped, 0 if fixed), then per mode phi[sy][sx]; rows from the bottom; "
-         "phi mass-normalised"},
-        {"modes", modes()},
-        {"basis", run_.modal.basis},
-        {"damping",
-         {{"model", "structural"}, {"zeta", start_.zeta}, {"loss_factor", 2 * start_.zeta}}},
-        {"force", start_.force},
-        {"drive", {{"at", pairs(start_.at)}, {"frequency_hz", start_.frequency_hz.value_or(0)}}},
-        {"probes", probes},
-        {"marks", marks()},
-        {"note", start_.note}};
+    return {{"format", "chladni-explore-1"},
+            {"scenario", run_.scenario.name},
+            {"description", run_.scenario.description},
+            {"kind", start_.kind},
+            {"lattice", lattice_json()},
+            {"sampling", {{"stride", s_.stride}, {"sx", s_.sx}, {"sy", s_.sy}}},
+            {"layout",
+             "float32 little-endian: mask[sy][sx] (0 none, 1 free, 2 fixed), mass[sy][sx] "
+             "(lumped, 0 if fixed), then per mode phi[sy][sx]; rows from the bottom; "
+             "phi mass-normalised"},
+            {"modes", modes()},
+            {"basis", run_.modal.basis},
+            {"damping",
+             {{"model", "structural"}, {"zeta", start_.zeta}, {"loss_factor", 2 * start_.zeta}}},
+            {"force", start_.force},
+            {"drive", {{"at", drive_at()}, {"frequency_hz", start_.frequency_hz.value_or(0)}}},
+            {"probes", probes},
+            {"marks", marks()},
+            {"note", start_.note}};
   }
 
   std::string page() const {
@@ -211,12 +321,13 @@ class ExploreWriter {
   const NodeGroup& g_;
   const ExploreStart& start_;
   Sampling s_;
+  MeshSamples mesh_;  // a mesh's samples; empty for a lattice
 };
 
 }  // namespace
 
 bool write_explore_page(const RunData& run, const ExploreStart& start, const std::string& dir) {
-  const NodeGroup* g = find_lattice(run.model.nodes, start.lattice);
+  const NodeGroup* g = find_sheet(run.model.nodes, start.lattice);
   if (!g || g->nodes.empty() || run.modal.modes.empty()) return false;
   ExploreWriter(run, *g, start).write(dir);
   return true;

@@ -103,6 +103,27 @@ void draw_markers(cairo_t* cr, const LatticeField& f, const PlotArea& a, double 
   }
 }
 
+// A mesh's outline and holes, over the field: the raster's edge is only as fine as its samples.
+void draw_outline(cairo_t* cr, const LatticeField& f, const PlotArea& a, Rgb colour, double scale) {
+  if (f.outline.empty()) return;
+  cairo_save(cr);
+  cairo_new_path(cr);
+  for (const auto& line : f.outline)
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      const double x = node_x(a, f.nx, line[k].first), y = node_y(a, f.ny, line[k].second);
+      if (k == 0)
+        cairo_move_to(cr, x, y);
+      else
+        cairo_line_to(cr, x, y);
+    }
+  detail::set_colour(cr, colour);
+  cairo_set_line_width(cr, std::max(1.0, 1.5 * scale));
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
 // The zero contour as one Cairo path (one stroke = union coverage, so overlaps do not darken).
 void stroke_nodal_lines(cairo_t* cr, const LatticeField& f, const PlotArea& a, double scale) {
   const auto segments = detail::zero_contour(f);
@@ -166,6 +187,7 @@ void render_seed_gray(const LatticeField& field, const FigureOptions& options,
   paint_field(
       cr, field, a, [](double amp) { return gray_reversed(amp); }, Rgb{1, 1, 1});
   draw_frame(cr, a, kInk);
+  draw_outline(cr, field, a, kInk, s);
   draw_markers(cr, field, a, s);
   // The title follows the plot down when a wide lattice leaves room above it.
   detail::draw_title(cr, field.title, options.width / 2.0, a.y - 28 * s, 17 * s + 3, kInk);
@@ -200,6 +222,7 @@ void render_sand(const LatticeField& field, const FigureOptions& options,
       kSandBackground);
   stroke_nodal_lines(cr, field, a, s);
   draw_frame(cr, a, {0.42, 0.43, 0.46});
+  draw_outline(cr, field, a, {0.62, 0.63, 0.66}, s);
   draw_markers(cr, field, a, s);
   detail::draw_title(cr, field.title, options.width / 2.0, a.y - 28 * s, 17 * s + 3, kSandText);
   canvas.write_png(png_path);

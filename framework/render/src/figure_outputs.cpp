@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 #include <map>
@@ -16,9 +17,85 @@
 #include "chladni/result_writers.hpp"
 
 namespace chladni {
+namespace {
+
+// Samples on the longer side of a surface's raster: finer than any figure's plot area needs.
+constexpr double kSurfaceSamples = 400;
+
+struct Raster {
+  double x0 = 0, y0 = 0, step = 1;
+  long long nx = 1, ny = 1;
+  double i_of(double x) const { return 1 + (x - x0) / step; }
+  double j_of(double y) const { return 1 + (y - y0) / step; }
+};
+
+Raster raster_of(const NodeModel& nodes, const NodeGroup& g) {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (NodeId id : g.nodes) {
+    const Node& n = nodes.node(id);
+    x0 = std::min(x0, n.x), x1 = std::max(x1, n.x), y0 = std::min(y0, n.y), y1 = std::max(y1, n.y);
+  }
+  Raster r{x0, y0, std::max(x1 - x0, y1 - y0) / (kSurfaceSamples - 1), 1, 1};
+  if (!(r.step > 0)) r.step = 1;
+  r.nx = static_cast<long long>(std::ceil((x1 - x0) / r.step)) + 1;
+  r.ny = static_cast<long long>(std::ceil((y1 - y0) / r.step)) + 1;
+  return r;
+}
+
+// The linear field of each triangle at the samples inside it (barycentric weights).
+void rasterise(const NodeModel& nodes, const Surface& s, const std::vector<double>& field,
+               const Raster& r, std::vector<double>& values) {
+  for (const auto& t : s.triangles) {
+    const Node &a = nodes.node(t[0]), &b = nodes.node(t[1]), &c = nodes.node(t[2]);
+    const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+    if (det == 0) continue;
+    const auto lo_i = static_cast<long long>(std::floor(r.i_of(std::min({a.x, b.x, c.x}))));
+    const auto hi_i = static_cast<long long>(std::ceil(r.i_of(std::max({a.x, b.x, c.x}))));
+    const auto lo_j = static_cast<long long>(std::floor(r.j_of(std::min({a.y, b.y, c.y}))));
+    const auto hi_j = static_cast<long long>(std::ceil(r.j_of(std::max({a.y, b.y, c.y}))));
+    const double tol = -1e-9;  // samples on an edge belong to both triangles
+    for (long long j = std::max(1LL, lo_j); j <= std::min(r.ny, hi_j); ++j)
+      for (long long i = std::max(1LL, lo_i); i <= std::min(r.nx, hi_i); ++i) {
+        const double x = r.x0 + static_cast<double>(i - 1) * r.step;
+        const double y = r.y0 + static_cast<double>(j - 1) * r.step;
+        const double wb = ((x - a.x) * (c.y - a.y) - (c.x - a.x) * (y - a.y)) / det;
+        const double wc = ((b.x - a.x) * (y - a.y) - (x - a.x) * (b.y - a.y)) / det;
+        const double wa = 1 - wb - wc;
+        if (wa < tol || wb < tol || wc < tol) continue;
+        values[static_cast<std::size_t>((j - 1) * r.nx + (i - 1))] =
+            wa * field[static_cast<std::size_t>(t[0])] +
+            wb * field[static_cast<std::size_t>(t[1])] + wc * field[static_cast<std::size_t>(t[2])];
+      }
+  }
+}
+
+figures::LatticeField surface_grid_field(const NodeModel& nodes, const NodeGroup& g,
+                                         const std::vector<double>& field,
+                                         const std::set<NodeId>& marked) {
+  const Raster r = raster_of(nodes, g);
+  figures::LatticeField f;
+  f.nx = r.nx;
+  f.ny = r.ny;
+  f.values.assign(static_cast<std::size_t>(r.nx * r.ny), std::nan(""));
+  rasterise(nodes, *g.surface, field, r, f.values);
+  for (const auto& part : g.surface->boundary)
+    for (const auto& e : part.edges) {
+      const Node &a = nodes.node(e[0]), &b = nodes.node(e[1]);
+      f.outline.push_back({{r.i_of(a.x), r.j_of(a.y)}, {r.i_of(b.x), r.j_of(b.y)}});
+    }
+  for (NodeId id : g.nodes)
+    if (marked.count(id))
+      f.marked.emplace_back(std::llround(r.i_of(nodes.node(id).x)),
+                            std::llround(r.j_of(nodes.node(id).y)));
+  return f;
+}
+
+}  // namespace
+
 figures::LatticeField lattice_grid_field(const NodeModel& nodes, const NodeGroup& g,
                                          const std::vector<double>& field,
                                          const std::set<NodeId>& marked) {
+  if (g.surface) return surface_grid_field(nodes, g, field, marked);
   figures::LatticeField f;
   f.nx = g.nx;
   f.ny = g.ny;
@@ -112,7 +189,7 @@ class FigureWriter {
 
   void draw_mode(const NodeGroup& g, int k, const std::vector<double>& field, ModeFigures& out) {
     const std::string stem = fmt::format("mode_{:03d}_{}", k + 1, g.name);
-    if (g.kind == GroupKind::Lattice) {
+    if (drawn_as_sheet(g)) {
       fig::LatticeField f = lattice_field(run_, g, field, springs_);
       f.title = mode_title(run_, k);
       add(out, "Chladni figure (seed)", stem + "_gray.png",
@@ -171,7 +248,7 @@ class FigureWriter {
     std::vector<std::pair<std::string, std::string>> links;
     const int shown = std::min<int>(3, static_cast<int>(run_.modal.modes.size()));
     for (const auto& g : run_.model.nodes.groups()) {
-      if (g.kind == GroupKind::Lattice || shown == 0) continue;
+      if (drawn_as_sheet(g) || shown == 0) continue;
       fig::LineFigure lf{fmt::format("first {} modes of {}", shown, g.name),
                          "node",
                          "displacement",
@@ -200,7 +277,7 @@ class FigureWriter {
     const auto field = node_field(run_.system.problem, sum, run_.model.nodes.size());
     const std::string name = file(fmt::format("animation_{}.gif", fmt::join(names, "+")));
     for (const auto& g : run_.model.nodes.groups()) {
-      if (g.kind != GroupKind::Lattice) continue;
+      if (!drawn_as_sheet(g)) continue;
       fig::LatticeField f = lattice_field(run_, g, field, springs_);
       fig::write_animation_gif(f, {}, path(name));
       break;

@@ -93,4 +93,24 @@ std::optional<BackendChoice> scenario_backend(const std::string& path) {
   }
 }
 
+std::vector<BackendChoice> scenario_node_source_types(const std::string& path) {
+  std::vector<BackendChoice> types;
+  const YAML::Node root = scenario_root(path);
+  if (!root.IsMap()) return types;
+  try {
+    const YAML::Node nodes = root["nodes"];
+    if (!nodes || !nodes.IsMap()) return types;
+    DiagnosticList ignored;
+    YamlReader reader(path, ignored);
+    for (const auto& kv : nodes) {
+      if (!kv.second.IsMap()) continue;
+      const YAML::Node type = kv.second["type"];
+      if (type && type.IsScalar()) types.push_back({type.Scalar(), reader.mark(type)});
+    }
+  } catch (const YAML::Exception&) {
+    return {};
+  }
+  return types;
+}
+
 }  // namespace chladni

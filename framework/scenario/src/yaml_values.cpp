@@ -242,6 +242,43 @@ std::optional<Point2> YamlReader::point(const YAML::Node& node, const std::strin
   return Point2{*x, *y};
 }
 
+std::optional<ParamTree> YamlReader::tree(const YAML::Node& node, const std::string& path) {
+  ParamTree t;
+  t.mark = mark(node);
+  t.key_path = path;
+  if (node.IsScalar()) {
+    t.text = node.Scalar();
+    if (t.text.starts_with('$')) {
+      const auto v = number_text(node, path, t.text);
+      if (!v) return std::nullopt;
+      t.text = fmt::format("{}", *v);  // the shortest text that reads back as the same double
+    }
+    return t;
+  }
+  if (node.IsSequence()) {
+    t.kind = ParamTree::Kind::List;
+    for (std::size_t k = 0; k < node.size(); ++k) {
+      auto item = tree(node[k], fmt::format("{}[{}]", path, k));
+      if (!item) return std::nullopt;
+      t.items.push_back(std::move(*item));
+    }
+    return t;
+  }
+  if (node.IsMap()) {
+    t.kind = ParamTree::Kind::Map;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+      auto item = tree(kv.second, path + "." + key);
+      if (!item) return std::nullopt;
+      t.keys.push_back(key);
+      t.items.push_back(std::move(*item));
+    }
+    return t;
+  }
+  error(node, path, fmt::format("expected a value, got {}", describe_node_kind(node)));
+  return std::nullopt;
+}
+
 std::optional<ParamValue> YamlReader::value(const YAML::Node& node, const ParamSpec& spec,
                                             const std::string& path) {
   std::optional<ParamValue> v;
@@ -264,6 +301,9 @@ std::optional<ParamValue> YamlReader::value(const YAML::Node& node, const ParamS
       break;
     case ParamType::Point:
       if (auto x = point(node, path)) v = *x;
+      break;
+    case ParamType::Tree:
+      if (auto x = tree(node, path)) v = std::move(*x);
       break;
   }
   if (!v) return std::nullopt;

@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "chladni/assembly_sink.hpp"
 #include "chladni/node_model.hpp"
@@ -23,6 +24,9 @@ class Component {
   /// Assembly calls it twice (once to count each column's entries, once to place them), so it
   /// must give the same entries every time; one that does not is refused.
   virtual void assemble(const NodeModel& model, AssemblySink& sink) const = 0;
+  /// Nodes the component holds still (a membrane's fixed edges): they are dropped from the
+  /// unknowns, as the scenario's `fixed:` nodes are. Called once every node is declared.
+  virtual std::vector<NodeId> fixed_nodes(const NodeModel& /*model*/) const { return {}; }
 };
 
 /// Creates a component from parameters already checked against its schema.

@@ -1,10 +1,12 @@
 #pragma once
 // The node model: every degree of freedom is the transverse displacement of one node. Nodes
-// belong to groups (a lattice, a chain, a ring) that carry geometry for figures and named node
-// sets for scenarios.
+// belong to groups (a lattice, a chain, a ring, a triangle mesh) that carry geometry for figures
+// and named node sets for scenarios.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,15 +17,47 @@ namespace chladni {
 /// A node's global id: its index in NodeModel, from 0.
 using NodeId = std::int64_t;
 
-/// The shape of a group: a lattice (nodes on a square grid, every grid point or a subset of them;
-/// figures draw it as a sheet), a chain or a ring.
-enum class GroupKind { Lattice, Chain, Ring };
+/// The kind of a group, by name. The core's structured kinds are a lattice (nodes on a square
+/// grid, every grid point or a subset of them), a chain and a ring; a node source may name a kind
+/// of its own ("mesh") and give the group its geometry as a `Surface`, which writers and figures
+/// use without knowing the kind.
+class GroupKind {
+ public:
+  explicit GroupKind(std::string name) : name_(std::move(name)) {}
+  const std::string& name() const { return name_; }
+  bool operator==(const GroupKind& other) const { return name_ == other.name_; }
+
+  static const GroupKind Lattice, Chain, Ring;
+
+ private:
+  std::string name_;
+};
+inline const GroupKind GroupKind::Lattice{"lattice"};
+inline const GroupKind GroupKind::Chain{"chain"};
+inline const GroupKind GroupKind::Ring{"ring"};
+
+/// A named part of a surface's boundary (a rectangle's `left`, a hole's `rim`): its edges, as
+/// pairs of global node ids, in the order the part runs, and the closed loop it lies on
+/// (`outline`, `hole0`), which may have the part's own name (a circle's one part, `outline`).
+struct BoundaryPart {
+  std::string name;
+  std::string loop;
+  std::vector<std::array<NodeId, 2>> edges;
+};
+
+/// The geometry of a group that covers a 2-D region with linear triangles (a mesh): writers put
+/// the triangles into modes.vtu, figures rasterise the field from them and draw the boundary.
+/// Node ids are global; every boundary edge belongs to exactly one part.
+struct Surface {
+  std::vector<std::array<NodeId, 3>> triangles;  ///< counter-clockwise
+  std::vector<BoundaryPart> boundary;            ///< named parts, in the source's order
+};
 
 /// One node: its position, its group, and its place in the group.
 struct Node {
   double x = 0, y = 0;
   int group = 0;
-  long long i = 0, j = 0;  ///< 1-based lattice column/row, or position along a chain/ring (j = 1)
+  long long i = 0, j = 0;  ///< 1-based lattice column/row, or position in any other group (j = 1)
 };
 
 /// A group of nodes created by one node source (`nodes:`) or by one component (a chain, a ring).
@@ -39,6 +73,9 @@ struct NodeGroup {
   /// A lattice that holds only some points of its nx × ny grid: the node at each grid point,
   /// (j-1)·nx + (i-1), or -1 where there is none. Empty when every grid point has a node.
   std::vector<NodeId> grid;
+  /// The triangles and boundary of a group that covers a region (a mesh); null for lattices,
+  /// chains and rings. Shared, so that copying a model does not copy a large mesh.
+  std::shared_ptr<const Surface> surface;
 
   /// The node at 1-based grid position (i, j) of a lattice, or -1 outside the grid or where the
   /// grid has no node.
@@ -87,10 +124,22 @@ class NodeModel {
   int add_chain(const std::string& name, long long n, double spacing);
   /// n nodes equally spaced on a circle of the given circumference; sets: all.
   int add_ring(const std::string& name, long long n, double circumference);
+  /// A group of kind `kind` covering a region with triangles: one node per point (numbered in
+  /// the given order), triangles and boundary parts in the group's own 0-based point indices.
+  /// Sets: all, boundary (every boundary node), interior, one set per boundary part, named
+  /// after it, with its nodes in the order the part runs, and one per loop (all its parts).
+  int add_surface(const std::string& name, const GroupKind& kind,
+                  const std::vector<std::array<double, 2>>& points,
+                  const std::vector<std::array<NodeId, 3>>& triangles,
+                  const std::vector<BoundaryPart>& boundary);
 
   /// Records a line along existing nodes (NodePath); it adds no node and no set.
   void add_path(NodePath path) { paths_.push_back(std::move(path)); }
   const std::vector<NodePath>& paths() const { return paths_; }
+
+  /// Time a node source spent on a phase of its own (a mesh's "meshing"), for the run's report.
+  void record_time(const std::string& phase, double seconds) { times_[phase] += seconds; }
+  const std::map<std::string, double>& times() const { return times_; }
 
   /// Node groups that would take the model past `limit` nodes are refused (std::length_error),
   /// so that a mistyped count fails at once instead of exhausting memory.
@@ -123,7 +172,8 @@ class NodeModel {
   std::vector<Node> nodes_;
   std::vector<NodeGroup> groups_;
   std::size_t node_limit_ = static_cast<std::size_t>(-1);
-  std::vector<NodePath> paths_;  // last, so that the members before it keep their offsets
+  std::vector<NodePath> paths_;
+  std::map<std::string, double> times_;
 };
 
 }  // namespace chladni

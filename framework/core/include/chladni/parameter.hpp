@@ -15,9 +15,9 @@
 namespace chladni {
 
 /// The type of a declared parameter, as `chladni list` names it.
-enum class ParamType { Real, Integer, Bool, Choice, String, NodeSet, Point };
+enum class ParamType { Real, Integer, Bool, Choice, String, NodeSet, Point, Tree };
 
-/// "real", "integer", "bool", "choice", "string", "node set" or "point".
+/// "real", "integer", "bool", "choice", "string", "node set", "point" or "map or list".
 std::string_view type_name(ParamType t);
 
 /// A point in the plane, written [x, y] (a lattice's origin).
@@ -25,9 +25,42 @@ struct Point2 {
   double x = 0, y = 0;
 };
 
+/// A structured value written as nested maps and lists of scalars (a mesh's `outline:`, a
+/// membrane's `edges:`), which the node source or component that declared it reads itself. Every
+/// part keeps where it was written, so a problem found deep inside still names file:line:column
+/// and its key path.
+struct ParamTree {
+  enum class Kind { Scalar, List, Map };
+  Kind kind = Kind::Scalar;
+  std::string text;               ///< a scalar's text, with a $-expression already evaluated
+  std::vector<std::string> keys;  ///< a map's keys, in the order written
+  std::vector<ParamTree> items;   ///< a list's items, or a map's values (items[k] under keys[k])
+  SourceMark mark;
+  std::string key_path;  ///< e.g. "nodes.drum.outline.circle.radius"
+
+  bool is_map() const { return kind == Kind::Map; }
+  bool is_list() const { return kind == Kind::List; }
+  bool is_scalar() const { return kind == Kind::Scalar; }
+  /// A map's value under `key`, or null.
+  const ParamTree* find(std::string_view key) const;
+  /// A map's value under `key`; fails when the key is missing.
+  const ParamTree& at(std::string_view key) const;
+  /// A scalar as a finite number; fails otherwise.
+  double number() const;
+  /// [x, y] as two numbers; fails otherwise.
+  Point2 point() const;
+  /// Fails unless this is a map whose keys are all among `known` (with a did-you-mean).
+  void expect_keys(const std::vector<std::string>& known) const;
+  /// "a map", "a list" or the scalar's text, for messages.
+  std::string describe() const;
+  /// Throws an InputError at this part's position and key path.
+  [[noreturn]] void fail(std::string message) const;
+};
+
 /// A parameter's value: Real is double, Integer long long, Choice and String std::string, Point
-/// Point2.
-using ParamValue = std::variant<double, long long, bool, std::string, NodeSelection, Point2>;
+/// Point2, Tree ParamTree.
+using ParamValue =
+    std::variant<double, long long, bool, std::string, NodeSelection, Point2, ParamTree>;
 
 /// A value as a user would write it ("1.5", "true", "fixed", "sheet.corners").
 std::string format_value(const ParamValue& v);
@@ -75,6 +108,7 @@ class ParamSchema {
   Builder string(std::string name, std::string doc);
   Builder node_set(std::string name, std::string doc);
   Builder point(std::string name, std::string doc);  ///< written [x, y]
+  Builder tree(std::string name, std::string doc);   ///< nested maps and lists (ParamTree)
 
   /// Accept keys that are not declared (passed through as strings), e.g. PETSc options.
   void allow_extra_keys() { allow_extra_ = true; }
@@ -106,6 +140,7 @@ class ParamSet {
   const std::string& string(std::string_view name) const;  ///< String and Choice
   const NodeSelection& node_set(std::string_view name) const;
   Point2 point(std::string_view name) const;
+  const ParamTree& tree(std::string_view name) const;
   bool has(std::string_view name) const;    ///< given or defaulted
   bool given(std::string_view name) const;  ///< written in the scenario
   const std::map<std::string, std::string>& extras() const { return extras_; }

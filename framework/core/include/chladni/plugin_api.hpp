@@ -25,7 +25,9 @@ class Registry;
 ///      SolverRequest::threads; BackendEntry::is_default; GeneralizedProblem without mirrors.
 ///      BackendEntry::aliases (other names a backend answers to).
 ///   5: SolverRequest::progress (a backend reports its factorization and iteration).
-#define CHLADNI_PLUGIN_API_VERSION 5
+///   6: open node groups: GroupKind is a name, NodeGroup::surface (triangles and boundary parts),
+///      ParamType::Tree; Component::fixed_nodes; node-source modules.
+#define CHLADNI_PLUGIN_API_VERSION 6
 
 /// The name of the entry point the host looks up with dlsym().
 #define CHLADNI_PLUGIN_ENTRY_SYMBOL "chladni_plugin_entry"

@@ -41,9 +41,14 @@ std::vector<std::string> expand_plugin_path(std::string_view list);
 /// libchladni_backend_<name>.so provides the backend <name>.
 inline constexpr std::string_view kBackendModulePrefix = "libchladni_backend_";
 
+/// libchladni_nodes_<name>.so provides the node source <name> (the gmsh `mesh`).
+inline constexpr std::string_view kNodeSourceModulePrefix = "libchladni_nodes_";
+
 /// The backend a module file provides by its name (libchladni_backend_<name>.so gives <name>);
 /// empty when the file name does not follow that convention.
 std::string module_backend_name(std::string_view file);
+/// The node source a module file provides by its name; empty when it follows no such convention.
+std::string module_node_source_name(std::string_view file);
 
 /// Loads plugins and keeps them loaded for the life of the process: their factories live in the
 /// shared libraries, and libraries are never unloaded (as in LLVM), so nothing created from a
@@ -69,6 +74,8 @@ class PluginLoader {
   /// backend of that name is registered yet; returns whether it opened one. Throws PluginError
   /// naming the file, also when the module does not register the backend its name promises.
   bool open_backend_module(std::string_view name, Registry& registry);
+  /// The same for the module that offers node source `name`.
+  bool open_node_source_module(std::string_view name, Registry& registry);
   /// Opens every module not opened yet (for `chladni list`). A module that fails is left out
   /// and the others are still opened; returns the failures' messages.
   std::vector<std::string> open_all_modules(Registry& registry);
@@ -78,8 +85,13 @@ class PluginLoader {
 
  private:
   bool already_loaded(const std::string& file) const;
-  /// load(); for a module (`module_backend` not null), which must register that backend.
-  void load_file(const std::string& file, Registry& registry, const std::string* module_backend);
+  /// What a module promises by its file name, checked when it is opened.
+  struct Promise {
+    std::string name;
+    bool node_source = false;  ///< a node source rather than a backend
+  };
+  /// load(); for a module (`promise` not null), which must register what its name promises.
+  void load_file(const std::string& file, Registry& registry, const Promise* promise);
   std::vector<LoadedPlugin> loaded_;
   std::vector<std::string> canonical_files_;
 };

@@ -56,6 +56,9 @@ struct ModuleBackend {
   std::string file;  ///< the module that provides it
 };
 
+/// A node source of a run-time module (the gmsh `mesh`), known by name before it is opened.
+using ModuleNodeSource = ModuleBackend;
+
 /// Thrown for an unknown or duplicate name; the message lists the valid names.
 class RegistryError : public std::runtime_error {
  public:
@@ -105,8 +108,9 @@ class Registry {
   /// (BackendEntry::is_default) first alias if it has one, else its name; empty when there is
   /// no backend.
   std::string default_backend_name() const;
-  std::vector<std::string> writer_names() const;       ///< in the order added
-  std::vector<std::string> node_source_names() const;  ///< in the order added
+  std::vector<std::string> writer_names() const;  ///< in the order added
+  /// In the order added, then the node sources of run-time modules not opened yet.
+  std::vector<std::string> node_source_names() const;
 
   /// Makes `name` known as a backend of the run-time module `file` without opening the module:
   /// backend_names() lists it (so an unknown name's did-you-mean offers it), and module_backend()
@@ -118,6 +122,11 @@ class Registry {
   const ModuleBackend* module_backend(std::string_view name) const;
   /// The backends of modules not opened yet, in the order added.
   std::vector<ModuleBackend> unopened_module_backends() const;
+  /// The same three for node sources of modules (libchladni_nodes_<name>.so):
+  /// node_source_names() lists them, and the loader's message for an unknown `type:` offers them.
+  void add_module_node_source(std::string name, std::string file);
+  const ModuleNodeSource* module_node_source(std::string_view name) const;
+  std::vector<ModuleNodeSource> unopened_module_node_sources() const;
 
  private:
   std::vector<ComponentEntry> components_;
@@ -126,6 +135,7 @@ class Registry {
   std::vector<NodeSourceEntry> node_sources_;
   std::string origin_;  ///< empty: entries keep their own origin
   std::vector<ModuleBackend> module_backends_;
+  std::vector<ModuleNodeSource> module_node_sources_;
 };
 
 }  // namespace chladni

@@ -15,8 +15,15 @@ struct FigureRequest {
   std::vector<int> animate;
 };
 
-/// A lattice group's node values on its grid, for the figure library: NaN at grid points the
-/// lattice lacks (drawn as background), `marked` nodes (anchor springs) flagged.
+/// Whether a group is drawn as a sheet (Chladni figures): a lattice, or a group with a Surface.
+inline bool drawn_as_sheet(const NodeGroup& g) {
+  return g.kind == GroupKind::Lattice || g.surface != nullptr;
+}
+
+/// A sheet's node values on a grid, for the figure library: a lattice's own grid, NaN at grid
+/// points the lattice lacks (drawn as background); or a surface's linear field sampled from its
+/// triangles on a square grid (NaN outside them), with its boundary as `outline`. `marked` nodes
+/// (anchor springs) are flagged.
 figures::LatticeField lattice_grid_field(const NodeModel& nodes, const NodeGroup& g,
                                          const std::vector<double>& field,
                                          const std::set<NodeId>& marked);

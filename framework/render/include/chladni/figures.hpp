@@ -29,6 +29,8 @@ struct LatticeField {
   std::vector<std::pair<long long, long long>> marked;
   /// Title drawn on top, e.g. "mode 3 · f = 0.0213 Hz · cluster 2 (×2)" (UTF-8).
   std::string title;
+  /// Lines drawn over the field in 1-based fractional (i, j): a mesh's outline and holes.
+  std::vector<std::vector<std::pair<double, double>>> outline{};
 };
 
 /// Pixel rectangle (top-left origin, y down) where a figure draws its data. Node (1,1) of a

@@ -50,6 +50,11 @@ struct BackendChoice {
 /// reports why).
 std::optional<BackendChoice> scenario_backend(const std::string& path);
 
+/// The `type:` of every entry of `nodes:`, read on its own before loading, so that the run-time
+/// module providing a node source (`mesh`) can be opened first
+/// (PluginLoader::open_node_source_module). Never throws; empty when nothing can be read.
+std::vector<BackendChoice> scenario_node_source_types(const std::string& path);
+
 /// Splits "NAME=VALUE"; throws InputError (command line) when there is no '='.
 std::pair<std::string, std::string> parse_set_option(const std::string& text);
 

@@ -44,6 +44,9 @@ class YamlReader {
   std::optional<NodeSelection> node_selection(const YAML::Node& node, const std::string& path);
   /// [x, y], two reals (each may be a $-expression).
   std::optional<Point2> point(const YAML::Node& node, const std::string& path);
+  /// Nested maps and lists of scalars, each part with its position; a $-expression scalar is
+  /// evaluated to a number.
+  std::optional<ParamTree> tree(const YAML::Node& node, const std::string& path);
 
   /// Reads and checks one value against its spec.
   std::optional<ParamValue> value(const YAML::Node& node, const ParamSpec& spec,

@@ -1,7 +1,10 @@
 #pragma once
-// Where a drive acts: `at` fractions snapped to the nearest free node, a node by id or lattice
-// position, or a node set over which the force is spread evenly (a bow along an edge).
+// Where a drive acts: `at` fractions of a lattice snapped to the nearest free node, or `at` a
+// point (x, y) of a mesh, shared over its triangle's corners; a node by id or lattice position;
+// or a node set over which the force is spread evenly (a bow along an edge).
 #include <Eigen/Dense>
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +27,8 @@ class DriveLocator {
 
   /// The load the spec describes; throws InputError when the place is missing or not free.
   DriveLoad load(const DriveSpec& spec) const;
-  /// The free node nearest to fractions (fx, fy) of a lattice's width and height.
+  /// The free node nearest to fractions (fx, fy) of a lattice's width and height, or on a mesh
+  /// to the point (fx, fy) itself.
   NodeId at_fraction(const std::string& lattice, double fx, double fy) const;
   /// "17" (global 1-based id) or "sheet(3,5)".
   NodeId parse_node(const std::string& text) const;
@@ -32,7 +36,16 @@ class DriveLocator {
   Eigen::Index unknown(NodeId id, const std::string& what) const;
 
  private:
+  struct InTriangle {
+    std::array<NodeId, 3> corners;
+    std::array<double, 3> weights;
+  };
   const NodeGroup& lattice(const std::string& name) const;
+  const NodeGroup& sheet(const std::string& name) const;
+  NodeId nearest_free(const NodeGroup& g, double x, double y) const;
+  std::optional<InTriangle> enclosing(const NodeGroup& g, double x, double y) const;
+  void check_fractions(double fx, double fy) const;
+  DriveLoad point_load(const NodeGroup& g, double x, double y, double force) const;
   std::string describe(NodeId id) const;
 
   const NodeModel& nodes_;

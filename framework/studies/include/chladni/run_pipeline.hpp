@@ -19,6 +19,7 @@ namespace chladni {
 struct PhaseTimes {
   double build = 0, assembly = 0, factorization = 0, iteration = 0, output = 0, figures = 0,
          total = 0;
+  double meshing = 0;  ///< the part of `build` node sources spent meshing (NodeModel::times)
 };
 
 struct RunOptions {

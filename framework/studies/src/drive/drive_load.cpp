@@ -21,14 +21,16 @@ const NodeGroup& DriveLocator::lattice(const std::string& name) const {
                                 : fmt::format("there is no lattice named '{}'", name));
 }
 
-NodeId DriveLocator::at_fraction(const std::string& name, double fx, double fy) const {
-  const NodeGroup& g = lattice(name);
-  // Fractions of the grid's width and height, from grid point (1, 1), which a lattice that is
-  // not a full rectangle may lack.
-  const Node& first = nodes_.node(g.nodes.front());
-  const double x0 = first.x - static_cast<double>(first.i - 1) * g.spacing;
-  const double y0 = first.y - static_cast<double>(first.j - 1) * g.spacing;
-  const double x = x0 + fx * (g.nx - 1) * g.spacing, y = y0 + fy * (g.ny - 1) * g.spacing;
+// The lattice or mesh a point is placed on: the named one, or the first of either.
+const NodeGroup& DriveLocator::sheet(const std::string& name) const {
+  for (const auto& g : nodes_.groups())
+    if ((g.kind == GroupKind::Lattice || g.surface) && (name.empty() || g.name == name)) return g;
+  throw InputError(kWhere, "--lattice",
+                   name.empty() ? "the scenario has no lattice or mesh to place a drive point on"
+                                : fmt::format("there is no lattice or mesh named '{}'", name));
+}
+
+NodeId DriveLocator::nearest_free(const NodeGroup& g, double x, double y) const {
   NodeId best = -1;
   double best_d = std::numeric_limits<double>::infinity();
   for (NodeId id : g.nodes) {  // ties go to the lower id: deterministic
@@ -37,9 +39,69 @@ NodeId DriveLocator::at_fraction(const std::string& name, double fx, double fy) 
     const double d = std::hypot(n.x - x, n.y - y);
     if (d < best_d - 1e-12 * g.spacing) best = id, best_d = d;
   }
-  if (best < 0)
-    throw InputError(kWhere, "--at", fmt::format("lattice '{}' has no free node", g.name));
+  if (best < 0) throw InputError(kWhere, "--at", fmt::format("'{}' has no free node", g.name));
   return best;
+}
+
+// The triangle of a mesh holding (x, y) and the point's barycentric weights in it.
+std::optional<DriveLocator::InTriangle> DriveLocator::enclosing(const NodeGroup& g, double x,
+                                                                double y) const {
+  for (const auto& t : g.surface->triangles) {
+    const Node &a = nodes_.node(t[0]), &b = nodes_.node(t[1]), &c = nodes_.node(t[2]);
+    const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+    const double wb = ((x - a.x) * (c.y - a.y) - (c.x - a.x) * (y - a.y)) / det;
+    const double wc = ((b.x - a.x) * (y - a.y) - (x - a.x) * (b.y - a.y)) / det;
+    const double wa = 1 - wb - wc;
+    constexpr double tol = -1e-12;
+    if (wa >= tol && wb >= tol && wc >= tol) return InTriangle{t, {wa, wb, wc}};
+  }
+  return std::nullopt;
+}
+
+NodeId DriveLocator::at_fraction(const std::string& name, double fx, double fy) const {
+  const NodeGroup& g0 = sheet(name);
+  if (g0.surface) return nearest_free(g0, fx, fy);  // a mesh's points are physical coordinates
+  check_fractions(fx, fy);
+  const NodeGroup& g = lattice(g0.name);
+  // Fractions of the grid's width and height, from grid point (1, 1), which a lattice that is
+  // not a full rectangle may lack.
+  const Node& first = nodes_.node(g.nodes.front());
+  const double x0 = first.x - static_cast<double>(first.i - 1) * g.spacing;
+  const double y0 = first.y - static_cast<double>(first.j - 1) * g.spacing;
+  const double x = x0 + fx * (g.nx - 1) * g.spacing, y = y0 + fy * (g.ny - 1) * g.spacing;
+  return nearest_free(g, x, y);
+}
+
+void DriveLocator::check_fractions(double fx, double fy) const {
+  if (fx < 0 || fx > 1 || fy < 0 || fy > 1)
+    throw InputError(kWhere, "--at",
+                     fmt::format("on a lattice, X,Y are fractions of its width and height and "
+                                 "must lie in [0, 1] (got {}, {})",
+                                 fx, fy));
+}
+
+// A point force inside a mesh's triangle is the load w_i F on its corners (the linear field's
+// weights, so that the work F·w(x, y) is exact); the share of a fixed corner goes into the
+// support.
+DriveLoad DriveLocator::point_load(const NodeGroup& g, double x, double y, double force) const {
+  const auto in = enclosing(g, x, y);
+  if (!in)
+    throw InputError(kWhere, "--at",
+                     fmt::format("({}, {}) lies outside the mesh '{}'", x, y, g.name));
+  DriveLoad out;
+  out.force = Eigen::VectorXd::Zero(problem_.unknowns());
+  for (int k = 0; k < 3; ++k) {
+    const long long d = problem_.node_dof[static_cast<std::size_t>(in->corners[k])];
+    if (d < 0 || in->weights[k] <= 0) continue;
+    out.nodes.push_back(in->corners[k]);
+    out.force[static_cast<Eigen::Index>(d)] += in->weights[k] * force;
+  }
+  if (out.nodes.empty())
+    throw InputError(kWhere, "--at",
+                     fmt::format("({}, {}) lies on fixed nodes of '{}' only", x, y, g.name));
+  out.where = fmt::format("{} at x = {:g}, y = {:g} (shared over {} corners of its triangle)",
+                          g.name, x, y, out.nodes.size());
+  return out;
 }
 
 NodeId DriveLocator::parse_node(const std::string& text) const {
@@ -90,6 +152,8 @@ DriveLoad DriveLocator::load(const DriveSpec& spec) const {
   } else if (!spec.node.empty()) {
     out.nodes = {parse_node(spec.node)};
   } else if (spec.at) {
+    const NodeGroup& g = sheet(spec.lattice);
+    if (g.surface) return point_load(g, spec.at->first, spec.at->second, spec.force);
     out.nodes = {at_fraction(spec.lattice, spec.at->first, spec.at->second)};
   } else {
     throw InputError(kWhere, "--at", "say where the force acts: --at X,Y, --node N or drive.over");

@@ -146,7 +146,7 @@ class DriveWriter {
                          m.cluster,      m.multiplicity, {}};
     const std::string title = fmt::format("drive at f = {:.4g} Hz", f.frequency_hz);
     for (const auto& g : run_.model.nodes.groups()) {
-      if (g.kind != GroupKind::Lattice) continue;
+      if (!drawn_as_sheet(g)) continue;
       const std::string stem = fmt::format("figures/response_{}_{}", index_name(k), g.name);
       fig::render_seed_gray(lattice(g, amplitude, title + " · |x|"), options_,
                             dir_ + "/" + stem + "_gray.png");

@@ -32,17 +32,11 @@ std::optional<std::pair<double, double>> number_pair(YamlReader& r, const YAML::
   return std::pair{*a, *b};
 }
 
+// Fractions of a lattice's width and height (checked against [0, 1] where the lattice is found,
+// DriveLocator) or a mesh's x, y.
 std::optional<std::pair<double, double>> fraction_pair(YamlReader& r, const YAML::Node& n,
                                                        const std::string& path) {
-  auto p = number_pair(r, n, path);
-  if (p && (p->first < 0 || p->first > 1 || p->second < 0 || p->second > 1)) {
-    r.error(n, path,
-            fmt::format("fractions of the width and height must lie in [0, 1] (got "
-                        "[{}, {}])",
-                        p->first, p->second));
-    return std::nullopt;
-  }
-  return p;
+  return number_pair(r, n, path);
 }
 
 void read_where(YamlReader& r, const YAML::Node& n, DriveSpec& d) {

@@ -133,6 +133,7 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
               {"modes_requested", sc.solver.request.modes},
               {"times_seconds",
                {{"build", t.build},
+                {"meshing", t.meshing},
                 {"assembly", t.assembly},
                 {"factorization", t.factorization},
                 {"iteration", t.iteration},
@@ -306,9 +307,14 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
   check_resources(scenario_size(scenario, registry), in_use, scenario, registry, memory);
   out.origins = origins(scenario, registry);
   const Writers writers = make_writers(scenario, registry);
-  Model model = build_model(scenario, registry, node_limit());
+  Model model = [&] {
+    const ProgressPhase phase(options.progress, "build");  // meshing, for a mesh
+    return build_model(scenario, registry, node_limit());
+  }();
   check_resources(model_size(model), in_use, scenario, registry, memory);
   out.times.build = since(start);
+  if (auto it = model.nodes.times().find("meshing"); it != model.nodes.times().end())
+    out.times.meshing = it->second;
   const auto t_asm = Clock::now();
   AssembledSystem system = assemble_scenario(
       scenario, model, [&](long long unknowns) { return backend->owned_rows(unknowns); },

@@ -1,0 +1,77 @@
+// Reads the outline (outline.cpp), meshes it (gmsh_mesher.cpp) and adds the triangles as a
+// surface group with its boundary parts as node sets.
+#include "mesh/mesh_source.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "mesh/gmsh_mesher.hpp"
+#include "mesh/outline.hpp"
+
+namespace chladni::mesh {
+namespace {
+
+const GroupKind kMesh{"mesh"};
+
+ParamSchema mesh_schema() {
+  ParamSchema s;
+  s.tree("outline",
+         "the outer boundary, one of {circle: {radius}}, {ellipse: {a, b}}, "
+         "{rectangle: {width, height}}, {polygon: [[x, y], ...]}, {spline: [[x, y], ...]} or "
+         "{file: F.msh | F.geo}");
+  s.tree("holes",
+         "a list of outlines cut out, each optionally with center:, rotate: and name: (its "
+         "boundary part; hole<k> otherwise)")
+      .optional();
+  s.point("center", "where the outline's centre goes (a rectangle's middle, a circle's centre) [m]")
+      .optional();
+  s.real("rotate", "turn the whole shape about its centre, counter-clockwise [degrees]").optional();
+  s.real("size",
+         "target edge length of the triangles [m]; default: a hundredth of the outline's larger "
+         "extent")
+      .positive()
+      .optional();
+  return s;
+}
+
+// Triangles of a mesh with edge h cover about (√3/4)h² each, and there are about half as many
+// nodes as triangles: A/h² · 2/√3 nodes. An outline that cannot be read counts as nothing here;
+// building it reports why.
+double estimated_nodes(const ParamSet& p) {
+  try {
+    const Shape shape = read_shape(p);
+    if (!shape.file.empty()) return 0;
+    return 1.1547 * shape.area_estimate / (shape.size * shape.size);
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+int build_mesh(NodeModel& nodes, const std::string& name, const ParamSet& p) {
+  const Shape shape = read_shape(p);
+  const auto start = std::chrono::steady_clock::now();
+  TriangleMesh mesh;
+  try {
+    mesh = mesh_shape(shape);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    p.fail("outline", e.what());
+  }
+  nodes.record_time(
+      "meshing", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return nodes.add_surface(name, kMesh, mesh.points, mesh.triangles, mesh.boundary);
+}
+
+}  // namespace
+
+NodeSourceEntry mesh_source_entry() {
+  return {"mesh",
+          "an outline with holes meshed into linear triangles by gmsh (run-time module, GPL); "
+          "sets all, boundary, interior, outline, a rectangle's left/right/bottom/top, a "
+          "polygon's edge<k>, each hole's hole<k> or name",
+          mesh_schema(), estimated_nodes, build_mesh};
+}
+
+}  // namespace chladni::mesh
