@@ -12,6 +12,7 @@ packages=(
   libyaml-cpp-dev libfmt-dev nlohmann-json3-dev libcli11-dev  # input, text, JSON, command line
   libcairo2-dev libpng-dev libgif-dev fonts-dejavu-core    # figures and animations
   petsc-dev slepc-dev openmpi-bin libopenmpi-dev           # the distributed slepc backend
+  libgmsh-dev                                              # the mesh node source (a GPL-2+ run-time module)
   catch2 chromium chromium-driver python3-selenium         # tests (headless chromium drives the pages)
   clang libclang-rt-14-dev llvm                            # sanitizer build and libFuzzer
   clang-format                                            # the format check (scripts/format-check.sh)
