@@ -319,8 +319,14 @@
   }
   function describeDrive() {
     const [fx, fy] = fracOf(state.drive % SX, Math.floor(state.drive / SX));
-    $("atText").textContent = `(${fx.toFixed(4)}, ${fy.toFixed(4)}) = lattice node ` +
-      `(${1 + (state.drive % SX) * STRIDE}, ${1 + Math.floor(state.drive / SX) * STRIDE})`;
+    if (H.lattice.kind === "mesh") {  // a mesh's point in metres: chladni drive --at X,Y
+      const [x0, y0] = H.lattice.origin, h = H.lattice.spacing;
+      $("atText").textContent = `(${fx.toFixed(4)}, ${fy.toFixed(4)}) = x ${(x0 + fx * (NX - 1) * h).toPrecision(4)} m, ` +
+        `y ${(y0 + fy * (NY - 1) * h).toPrecision(4)} m`;
+    } else {
+      $("atText").textContent = `(${fx.toFixed(4)}, ${fy.toFixed(4)}) = lattice node ` +
+        `(${1 + (state.drive % SX) * STRIDE}, ${1 + Math.floor(state.drive / SX) * STRIDE})`;
+    }
     const top = MODES[MODES.length - 1];
     $("status").innerHTML = `|x| at the drive point: <b>${driveResponse(state.f).toPrecision(5)}</b> ` +
       `(force ${H.force} N). Superposes all ${MODES.length} computed modes (up to ${fmt(top.frequency_hz)} Hz); ` +
