@@ -51,6 +51,12 @@ function(chladni_test_executable name)
   if(CHLADNI_WITH_SLEPC)
     target_compile_definitions(${name} PRIVATE CHLADNI_HAVE_SLEPC)
   endif()
+  # The gmsh `mesh` node source is a run-time module too (plugins/mesh); the mesh tests open it
+  # the same way, so no test executable links gmsh.
+  if(CHLADNI_WITH_GMSH)
+    target_compile_definitions(${name} PRIVATE CHLADNI_HAVE_GMSH)
+    add_dependencies(${name} chladni_nodes_mesh)
+  endif()
   add_dependencies(${name} chladni)
   # The test files are compiled in batches of 8 (a unity build): each one includes Catch2, Eigen
   # and the framework's headers and instantiates the same Eigen kernels, and compiling those once

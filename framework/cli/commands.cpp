@@ -57,10 +57,11 @@ std::string residual_summary(const ModalResult& modal) {
 
 void print_times(const RunOutcome& out) {
   const auto& t = out.times;
+  const std::string meshing = t.meshing > 0 ? fmt::format(" (meshing {:.3f})", t.meshing) : "";
   fmt::print(
-      "time [s]: build {:.3f}, assembly {:.3f}, factorization {:.3f}, iteration {:.3f}, "
+      "time [s]: build {:.3f}{}, assembly {:.3f}, factorization {:.3f}, iteration {:.3f}, "
       "output {:.3f}, figures {:.3f}, total {:.3f}\n",
-      t.build, t.assembly, t.factorization, t.iteration, t.output, t.figures, t.total);
+      t.build, meshing, t.assembly, t.factorization, t.iteration, t.output, t.figures, t.total);
 }
 
 // One line on the proof that no mode is missing (completeness.hpp), or why there is none.
@@ -263,7 +264,7 @@ int list_command(Registry& registry, PluginLoader& plugins, bool json) {
   }
   fmt::print("Node sources (nodes: {{NAME: {{type: ...}}}}):\n");
   for (const auto& n : registry.node_sources()) {
-    fmt::print("  {} [{}]\n    {}\n", n.name, n.origin, n.description);
+    fmt::print("  {} [{}]\n    {}\n", n.name, origin_label(n.origin, plugins), n.description);
     print_schema(n.schema);
   }
   fmt::print("\nComponents:\n");

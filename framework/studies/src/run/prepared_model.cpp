@@ -32,7 +32,11 @@ PreparedModel prepare_model(const Scenario& scenario, const Registry& registry,
   // same budget as the first, not against what the build itself has taken.
   const auto memory = available_memory_bytes();
   guard(scenario_size(scenario, registry), scenario, registry, backend, memory);
-  PreparedModel prepared{build_model(scenario, registry, node_limit()), {}};
+  PreparedModel prepared{[&] {
+                           const ProgressPhase phase(options.progress, "build");  // meshing
+                           return build_model(scenario, registry, node_limit());
+                         }(),
+                         {}};
   guard(model_size(prepared.model), scenario, registry, backend, memory);
   prepared.build_seconds = since(start);
   const auto assembly_start = Clock::now();

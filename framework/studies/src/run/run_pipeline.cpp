@@ -140,6 +140,7 @@ nlohmann::json summary_json(const Scenario& sc, const RunOutcome& out) {
               {"first_mode", m.solver.first_index + 1},
               {"times_seconds",
                {{"build", t.build},
+                {"meshing", t.meshing},
                 {"assembly", t.assembly},
                 {"factorization", t.factorization},
                 {"iteration", t.iteration},
@@ -332,6 +333,8 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
   const AssembledSystem& system = prepared.system;
   out.times.build = since(start) - prepared.assembly_seconds;
   out.times.assembly = prepared.assembly_seconds;
+  if (auto it = model.nodes.times().find("meshing"); it != model.nodes.times().end())
+    out.times.meshing = it->second;
   out.unknowns = system.problem.unknowns();
   out.nodes = static_cast<long long>(model.nodes.size());
   out.nonzeros = system.problem.K.nonZeros();

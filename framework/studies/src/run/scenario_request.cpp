@@ -25,12 +25,25 @@ void open_chosen_backend(Registry& registry, PluginLoader& plugins,
   }
 }
 
+// The same for node sources: a module's node source (the gmsh `mesh`) is opened only when a
+// scenario's `nodes:` name it, so a lattice run never loads gmsh.
+void open_chosen_node_sources(Registry& registry, PluginLoader& plugins, const ScenarioRequest& request) {
+  for (const auto& choice : scenario_node_source_types(request.scenario)) {
+    try {
+      plugins.open_node_source_module(choice.name, registry);
+    } catch (const PluginError& e) {
+      throw InputError(choice.mark, "nodes", e.what());
+    }
+  }
+}
+
 }  // namespace
 
 LoadOptions prepare_load(Registry& registry, PluginLoader& plugins,
                          const ScenarioRequest& request) {
   plugins.load_references(scenario_plugins(request.scenario), registry);
   open_chosen_backend(registry, plugins, request);
+  open_chosen_node_sources(registry, plugins, request);
   LoadOptions opts = with_study_sections();
   for (const auto& s : request.set) opts.set.push_back(parse_set_option(s));
   opts.backend = request.backend;
