@@ -7,6 +7,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config python3
+  git ccache  # the format check lists files with git ls-files; ccache keeps rebuilds short
   libeigen3-dev libspectra-dev libsuitesparse-dev libblas-dev  # matrices, Lanczos, CHOLMOD, BLAS
   libopenblas-dev  # the BLAS CHOLMOD's supernodal factorization runs on: 1.7x faster than reference BLAS at 10⁶
   libyaml-cpp-dev libfmt-dev nlohmann-json3-dev libcli11-dev  # input, text, JSON, command line

@@ -221,7 +221,8 @@ TEST_CASE("eigen backend: result bookkeeping is filled", "[backends]") {
   REQUIRE(r.status == SolveStatus::Converged);
   CHECK(r.shift < 0);
   CHECK(r.shift == automatic_shift(p));
-  CHECK(r.iterations >= 1);
+  CHECK(r.iterations >= 0);  // restarts: a solve may converge in its first factorization
+  CHECK(r.iterations <= SolverRequest{}.max_iterations);
   CHECK(r.operations >= 20);
   CHECK(r.factorization_seconds >= 0);
   CHECK(r.iteration_seconds > 0);

@@ -24,7 +24,7 @@ using chladni::test::worst_residual;
 
 /// 5-point Laplacian on an nx-by-ny grid (node j·nx + i): fixed edges give diagonal 4; free edges
 /// the graph Laplacian, singular (the constant mode).
-SparseMatrix grid_laplacian(int nx, int ny, bool free_edges) {
+SparseMatrix slicing_grid(int nx, int ny, bool free_edges) {
   std::vector<Eigen::Triplet<double>> t;
   auto id = [nx](int i, int j) { return j * nx + i; };
   auto link = [&](int a, int b) {
@@ -81,7 +81,7 @@ SolverRequest slicing_request(int modes, long long slice_modes,
   return request;
 }
 
-SolverResult solve(const GeneralizedProblem& p, const SolverRequest& request) {
+SolverResult slicing_solve(const GeneralizedProblem& p, const SolverRequest& request) {
   return cholmod_lanczos_backend_entry().factory()->solve(p, request);
 }
 
@@ -134,9 +134,9 @@ int check_square_eigenspaces(const SolverResult& r, const std::vector<ClosedForm
 
 TEST_CASE("slicing: 60 x 60 fixed sheet, 400 modes one to one with the closed form", "[slicing]") {
   const int n = 60;
-  const auto p = unit_mass(grid_laplacian(n, n, false));
+  const auto p = unit_mass(slicing_grid(n, n, false));
   const auto exact = closed_form(n, n, false);
-  const SolverResult r = solve(p, slicing_request(400, 0));
+  const SolverResult r = slicing_solve(p, slicing_request(400, 0));
   check_pairs(p, r);
   REQUIRE(r.eigenvalues.size() >= 400);
   CHECK(r.first_index == 0);
@@ -153,9 +153,9 @@ TEST_CASE("slicing: pairs across many slice ends are joined, never split or doub
   // Slices of about 5 eigenvalues on a square, where nearly every eigenvalue is one of a pair:
   // dozens of slice ends fall next to a pair, and each pair must come whole from one run.
   const int n = 30;
-  const auto p = unit_mass(grid_laplacian(n, n, false));
+  const auto p = unit_mass(slicing_grid(n, n, false));
   const auto exact = closed_form(n, n, false);
-  const SolverResult r = solve(p, slicing_request(160, 5));
+  const SolverResult r = slicing_solve(p, slicing_request(160, 5));
   check_pairs(p, r);
   REQUIRE(r.eigenvalues.size() >= 160);
   check_values(r, exact);
@@ -167,7 +167,7 @@ TEST_CASE("slicing: pairs across many slice ends are joined, never split or doub
 TEST_CASE("slicing: a band whose ends are eigenvalues holds the lower end, not the upper",
           "[slicing]") {
   const int n = 40;
-  const auto p = unit_mass(grid_laplacian(n, n, false));
+  const auto p = unit_mass(slicing_grid(n, n, false));
   const auto exact = closed_form(n, n, false);
   // The closed form's eigenvalues 300 and 420 (from 0), each the first of its cluster.
   std::size_t lo = 300, hi = 420;
@@ -175,7 +175,7 @@ TEST_CASE("slicing: a band whose ends are eigenvalues holds the lower end, not t
   while (exact[hi].lambda - exact[hi - 1].lambda <= 1e-10) --hi;
   SolverRequest request = slicing_request(1, 30);
   request.interval = EigenvalueInterval{exact[lo].lambda, exact[hi].lambda};
-  const SolverResult r = solve(p, request);
+  const SolverResult r = slicing_solve(p, request);
   check_pairs(p, r);
   CHECK(r.interval_solved);
   CHECK(r.first_index == static_cast<long long>(lo));
@@ -186,11 +186,11 @@ TEST_CASE("slicing: a band whose ends are eigenvalues holds the lower end, not t
 
 TEST_CASE("slicing: a band deep in the spectrum, without the modes below it", "[slicing]") {
   const int nx = 50, ny = 41;
-  const auto p = unit_mass(grid_laplacian(nx, ny, false));
+  const auto p = unit_mass(slicing_grid(nx, ny, false));
   const auto exact = closed_form(nx, ny, false);
   SolverRequest request = slicing_request(1, 0);
   request.interval = EigenvalueInterval{3.5, 3.6};
-  const SolverResult r = solve(p, request);
+  const SolverResult r = slicing_solve(p, request);
   check_pairs(p, r);
   const long long below = closed_count_below(exact, 3.5);
   CHECK(r.first_index == below);
@@ -202,22 +202,22 @@ TEST_CASE("slicing: a band deep in the spectrum, without the modes below it", "[
 
 TEST_CASE("slicing: a band without an eigenvalue fails and says so", "[slicing]") {
   const int n = 20;
-  const auto p = unit_mass(grid_laplacian(n, n, false));
+  const auto p = unit_mass(slicing_grid(n, n, false));
   const auto exact = closed_form(n, n, false);
   // Inside the gap between the two lowest distinct eigenvalues.
   const double a = exact[0].lambda, b = exact[1].lambda;
   SolverRequest request = slicing_request(1, 0);
   request.interval = EigenvalueInterval{a + 0.25 * (b - a), a + 0.75 * (b - a)};
-  const SolverResult r = solve(p, request);
+  const SolverResult r = slicing_solve(p, request);
   CHECK(r.status == SolveStatus::Failed);
   CHECK_THAT(r.message, Catch::Contains("no eigenvalue lies in"));
 }
 
 TEST_CASE("slicing: a free sheet's zero mode comes in the first slice", "[slicing]") {
   const int nx = 40, ny = 30;
-  const auto p = unit_mass(grid_laplacian(nx, ny, true));
+  const auto p = unit_mass(slicing_grid(nx, ny, true));
   const auto exact = closed_form(nx, ny, true);
-  const SolverResult r = solve(p, slicing_request(150, 20));
+  const SolverResult r = slicing_solve(p, slicing_request(150, 20));
   check_pairs(p, r);
   REQUIRE(r.eigenvalues.size() >= 150);
   CHECK(std::fabs(r.eigenvalues[0]) <= 1e-10);
@@ -231,7 +231,7 @@ TEST_CASE("slicing: a free sheet's zero mode comes in the first slice", "[slicin
 TEST_CASE("slicing: random masses agree with the dense solver everywhere", "[slicing]") {
   const int nx = 24, ny = 19;
   GeneralizedProblem p;
-  p.K = grid_laplacian(nx, ny, false);
+  p.K = slicing_grid(nx, ny, false);
   std::mt19937_64 engine(7);
   Eigen::VectorXd masses(nx * ny);
   for (auto& m : masses) m = 0.2 + 2.0 * static_cast<double>(engine() >> 11) * 0x1.0p-53;
@@ -239,7 +239,7 @@ TEST_CASE("slicing: random masses agree with the dense solver everywhere", "[sli
   SolverRequest all;
   all.modes = static_cast<int>(p.unknowns());
   const Eigen::VectorXd exact = solve_dense(p, all).eigenvalues;
-  const SolverResult r = solve(p, slicing_request(200, 12));
+  const SolverResult r = slicing_solve(p, slicing_request(200, 12));
   check_pairs(p, r);
   REQUIRE(r.eigenvalues.size() >= 200);
   for (Eigen::Index i = 0; i < r.eigenvalues.size(); ++i)
@@ -247,11 +247,11 @@ TEST_CASE("slicing: random masses agree with the dense solver everywhere", "[sli
 }
 
 TEST_CASE("slicing: method auto slices for many modes, not for few", "[slicing]") {
-  const auto p = unit_mass(grid_laplacian(60, 50, false));
-  CHECK_THAT(solve(p, slicing_request(150, 0, "auto")).method, Catch::Contains("slicing"));
-  CHECK_THAT(solve(p, slicing_request(20, 0, "auto")).method, !Catch::Contains("slicing"));
+  const auto p = unit_mass(slicing_grid(60, 50, false));
+  CHECK_THAT(slicing_solve(p, slicing_request(150, 0, "auto")).method, Catch::Contains("slicing"));
+  CHECK_THAT(slicing_solve(p, slicing_request(20, 0, "auto")).method, !Catch::Contains("slicing"));
   // A scenario's shift asks for the modes nearest it: the single run, not slicing.
   SolverRequest shifted = slicing_request(120, 0, "auto");
   shifted.shift = 1.0;
-  CHECK_THAT(solve(p, shifted).method, !Catch::Contains("slicing"));
+  CHECK_THAT(slicing_solve(p, shifted).method, !Catch::Contains("slicing"));
 }

@@ -53,7 +53,7 @@ TEST_CASE("every file in scenarios/ runs", "[scenarios]") {
       const double split = high > 0 ? (high - low) / high : 0;
       CHECK(m.residual < 1e-9 + split);
       CHECK(m.angle_bound >= 0);
-      CHECK(m.angle_bound < 1e-6 + 10 * split);
+      CHECK(m.angle_bound < 1e-6 + 20 * split);  // ρ/gap with ρ from the split, gap to the next
     }
   }
 }

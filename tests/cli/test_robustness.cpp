@@ -61,7 +61,7 @@ TEST_CASE("a solve that does not converge says so and exits 3", "[robust]") {
       "chladni_noconv",
       robust_sheet(
           40,
-          "{modes: 12, max_iterations: 1, tolerance: 1e-15, options: {method: lanczos, ncv: 14}}"));
+          "{modes: 12, max_iterations: 1, tolerance: 1e-15, options: {method: lanczos, ncv: 15}}"));
   const fs::path out = test_dir() / "noconv_out";
   fs::remove_all(out);
   const CliRun r = run_chladni("run " + sc.string() + " --out " + out.string() + " -q");

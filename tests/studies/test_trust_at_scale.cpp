@@ -247,3 +247,18 @@ TEST_CASE("a band ending on a repeated eigenvalue leaves the whole pair out", "[
   REQUIRE(above.modes.size() == 3);
   CHECK(above.modes[1].multiplicity == 2);
 }
+
+TEST_CASE("options say what they did: ncv is refused, not raised; restarts are counted",
+          "[trust]") {
+  const std::string sheet =
+      "nodes: {sheet: {type: lattice, nx: 12, ny: 12}}\n"
+      "components: [{type: membrane_patch, on: sheet}]\n";
+  const Solved small =
+      solve_text(sheet + "solver: {modes: 11, options: {method: lanczos, ncv: 5}}\n");
+  CHECK(small.modal.solver.status == SolveStatus::Failed);
+  CHECK_THAT(small.modal.solver.message, Catch::Contains("ncv = 5 is too small"));
+  const Solved one = solve_text(sheet +
+                                "solver: {modes: 11, max_iterations: 1, verify: none, "
+                                "options: {method: lanczos}}\n");
+  CHECK(one.modal.solver.iterations <= 1);
+}

@@ -36,7 +36,8 @@ SolverResult failed(std::string message, double shift) {
 }
 
 void collect(const Lanczos& eigs, const CholeskyShiftInvert& op, SolverResult& r) {
-  r.iterations = static_cast<int>(eigs.num_iterations());
+  // Spectra counts the Lanczos factorizations, the first one and one after each restart.
+  r.iterations = std::max(0, static_cast<int>(eigs.num_iterations()) - 1);
   r.operations = static_cast<long long>(eigs.num_operations());
   if (eigs.info() == Spectra::CompInfo::Successful ||
       eigs.info() == Spectra::CompInfo::NotConverging) {
@@ -74,6 +75,14 @@ SolverResult solve_as_given(const GeneralizedProblem& problem, const SolverReque
   if (op.reused_analysis()) r.reused = "symbolic factorization";
 
   Spectra::SparseSymMatProd<double> mass(problem.M);
+  // A basis too small for the modes is refused, as the block method refuses it, rather than
+  // silently raised; a recovery solve, which asks for more modes than the user did, may raise it.
+  if (opt.ncv > 0 && opt.ncv <= nev && request.recovery == 0 && nev + 1 <= n)
+    return failed(fmt::format("solver.options.ncv = {} is too small for the single-vector method: "
+                              "{} modes (the wanted ones and two to check the last cluster) "
+                              "need ncv of at least {}",
+                              opt.ncv, nev, nev + 1),
+                  sigma);
   const Eigen::Index ncv = choose_ncv(opt.ncv, nev, n);
   r.method = fmt::format("Spectra Lanczos, ncv {}; {}", ncv, op.description());
   Lanczos eigs(op, mass, nev, ncv, sigma);

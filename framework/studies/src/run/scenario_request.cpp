@@ -27,7 +27,8 @@ void open_chosen_backend(Registry& registry, PluginLoader& plugins,
 
 // The same for node sources: a module's node source (the gmsh `mesh`) is opened only when a
 // scenario's `nodes:` name it, so a lattice run never loads gmsh.
-void open_chosen_node_sources(Registry& registry, PluginLoader& plugins, const ScenarioRequest& request) {
+void open_chosen_node_sources(Registry& registry, PluginLoader& plugins,
+                              const ScenarioRequest& request) {
   for (const auto& choice : scenario_node_source_types(request.scenario)) {
     try {
       plugins.open_node_source_module(choice.name, registry);
