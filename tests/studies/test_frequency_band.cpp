@@ -9,8 +9,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "band_support.hpp"
 #include "chladni/frequency_band.hpp"
-#include "support.hpp"
 
 using namespace chladni;
 
@@ -38,17 +38,8 @@ std::string band_scenario(const std::string& solver) {
          solver + "\n";
 }
 
-// Loads, assembles, resolves the band and solves, as `chladni run` does.
 ModalResult solve_band(const std::string& solver, LoadOptions opts = {}) {
-  const Registry& registry = test::builtin_registry();
-  Scenario sc =
-      load_scenario_text(band_scenario(solver), "band.yaml", registry, with_study_sections(opts));
-  const Model model = build_model(sc, registry);
-  const AssembledSystem system = assemble(model);
-  auto backend = registry.backend(sc.solver.backend).factory();
-  std::ostringstream log;
-  resolve_frequency_band(sc, model, system, *backend, registry, log);
-  return solve_system(model, system, sc, *backend);
+  return test::solve_with_band(band_scenario(solver), opts);
 }
 
 }  // namespace

@@ -10,10 +10,10 @@
 #include <numbers>
 #include <sstream>
 
+#include "band_support.hpp"
 #include "chladni/drive_run.hpp"
 #include "chladni/frequency_band.hpp"
 #include "dense_reference.hpp"
-#include "support.hpp"
 
 using namespace chladni;
 using namespace chladni::test;
@@ -63,17 +63,7 @@ void check_against_extended(const Solved& s) {
   }
 }
 
-// Loads, assembles, resolves the band and solves, as `chladni run` does.
-ModalResult trust_band_run(const std::string& yaml) {
-  const Registry& registry = builtin_registry();
-  Scenario sc = load_scenario_text(yaml, "band.yaml", registry, with_study_sections({}));
-  const Model model = build_model(sc, registry);
-  const AssembledSystem system = assemble(model);
-  auto backend = registry.backend(sc.solver.backend).factory();
-  std::ostringstream log;
-  resolve_frequency_band(sc, model, system, *backend, registry, log);
-  return solve_system(model, system, sc, *backend);
-}
+ModalResult trust_band_run(const std::string& yaml) { return solve_with_band(yaml); }
 
 }  // namespace
 
