@@ -189,6 +189,7 @@ ZeroInterval zero_interval(const GeneralizedProblem& problem, const SolverResult
   ZeroInterval out;
   const Eigen::VectorXd& lambda = solved.eigenvalues;
   const Eigen::Index n = lambda.size();
+  if (n == 0) return out;
   if (!whole_solution(problem, solved)) {
     // A distributed solve leaves this process only its own rows, and every process must decide
     // alike (the inertia count is collective): the whole pencil's norms set the level there.
