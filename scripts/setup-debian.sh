@@ -19,7 +19,7 @@ packages=(
   clang-format                                            # the format check (scripts/format-check.sh)
 )
 if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(octave python3-scipy python3-numpy hyperfine time)
+  packages+=(octave python3-scipy python3-numpy hyperfine time libmumps-seq-dev)  # MUMPS: bench/mumps_factor.cpp
 fi
 
 missing=()
