@@ -20,6 +20,20 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     add_compile_options("$<$<COMPILE_LANGUAGE:C,CXX>:-Werror>")
   endif()
 endif()
+# Each target's sources compile in batches (a unity build): Eigen's templates are then
+# instantiated once per batch instead of once per file, which takes about a third less CPU time
+# (the analysis library under ASan: 77 s against 108 s). -DCHLADNI_UNITY=OFF compiles the files
+# one by one. The test executables have their own switch (CHLADNI_UNITY_TESTS).
+option(CHLADNI_UNITY "Compile each target's sources in batches (unity build)" ON)
+if(CHLADNI_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+  # gcc's warning is meant for headers: it fires when a class declared in a header holds a type
+  # of a source file's anonymous namespace, and in a batch every source file is an included one.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-Wno-subobject-linkage>")
+  endif()
+endif()
 option(CHLADNI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(CHLADNI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -11,8 +11,6 @@
 namespace chladni::cli {
 namespace {
 
-const SourceMark kCommandLine{"<command line>", 0, 0};
-
 std::vector<double> numbers(const std::string& text, char sep, std::size_t count,
                             const std::string& option) {
   std::vector<double> out;

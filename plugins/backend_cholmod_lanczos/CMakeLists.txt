@@ -47,6 +47,7 @@ check_cxx_source_compiles("#if !defined(__x86_64__)\n#error not x86-64\n#endif\n
 if(CHLADNI_COMPILER_HAS_AVX2 AND CHLADNI_TARGET_IS_X86_64)
   target_sources(chladni_backend_cholmod_lanczos PRIVATE factorization/supernodal_kernels_avx2.cpp)
   set_source_files_properties(factorization/supernodal_kernels_avx2.cpp
-                              PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+                              PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma"
+                                         SKIP_UNITY_BUILD_INCLUSION ON)  # its own flags
   target_compile_definitions(chladni_backend_cholmod_lanczos PRIVATE CHLADNI_AVX2_KERNELS)
 endif()

@@ -80,14 +80,6 @@ std::string library_failure(std::string_view what) {
       what);
 }
 
-SolverResult failed(std::string message, double shift) {
-  SolverResult r;
-  r.status = SolveStatus::Failed;
-  r.message = std::move(message);
-  r.shift = shift;
-  return r;
-}
-
 SolverResult solve_small(const GeneralizedProblem& problem, const SolverRequest& request) {
   SolverResult r = solve_dense(problem, request);
   const std::string note =
@@ -167,9 +159,10 @@ class CholmodLanczosBackend : public SolverBackend {
  public:
   SolverResult solve(const GeneralizedProblem& problem, const SolverRequest& request) override {
     const Eigen::Index n = problem.unknowns();
-    if (n == 0) return failed("the problem has no unknowns (every node is fixed)", 0);
+    if (n == 0)
+      return SolverResult::failure("the problem has no unknowns (every node is fixed)", 0);
     if (request.modes < 1)
-      return failed(fmt::format("modes must be >= 1 (got {})", request.modes), 0);
+      return SolverResult::failure(fmt::format("modes must be >= 1 (got {})", request.modes), 0);
     try {
       if (request.interval && n < kMinLanczosUnknowns)
         return solve_small_interval(problem, request);
@@ -177,12 +170,12 @@ class CholmodLanczosBackend : public SolverBackend {
         return solve_small(problem, request);
       return solve_sparse(problem, request, read_options(request.options), cache_);
     } catch (const std::bad_alloc&) {
-      return failed(
+      return SolverResult::failure(
           "the eigen backend ran out of memory during the solve; ask for fewer modes "
           "(solver.modes) or a smaller lattice, or use the slepc backend under mpirun",
           request.shift.value_or(0));
     } catch (const std::exception& e) {  // Spectra throws on, e.g., a zero start vector
-      return failed(library_failure(e.what()), request.shift.value_or(0));
+      return SolverResult::failure(library_failure(e.what()), request.shift.value_or(0));
     }
   }
 

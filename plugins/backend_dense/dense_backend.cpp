@@ -16,13 +16,6 @@ namespace {
 
 constexpr long long kDefaultMaxUnknowns = 6000;
 
-SolverResult failed(std::string message) {
-  SolverResult r;
-  r.status = SolveStatus::Failed;
-  r.message = std::move(message);
-  return r;
-}
-
 long long max_unknowns_option(const ParamSet& options) {
   return options.has("max_unknowns") ? options.integer("max_unknowns") : kDefaultMaxUnknowns;
 }
@@ -61,19 +54,19 @@ class DenseBackend : public SolverBackend {
     const long long n = problem.unknowns();
     const long long limit = max_unknowns_option(request.options);
     if (n > limit)
-      return failed(fmt::format(
+      return SolverResult::failure(fmt::format(
           "the dense backend is limited to {} unknowns (solver.options.max_unknowns) but the "
           "problem has {}; use the sparse 'eigen' backend (solver.backend: eigen)",
           limit, n));
     try {
       return solve_dense(problem, request);
     } catch (const std::bad_alloc&) {
-      return failed(fmt::format(
+      return SolverResult::failure(fmt::format(
           "the dense backend ran out of memory for the dense copies of K and M ({} unknowns); "
           "use the sparse 'eigen' backend (solver.backend: eigen)",
           n));
     } catch (const std::exception& e) {
-      return failed(fmt::format(
+      return SolverResult::failure(fmt::format(
           "the dense backend's eigensolver (Eigen) stopped with an error; this happens when "
           "stiffness and mass span too many orders of magnitude (rescale the units). Eigen "
           "said: {}",

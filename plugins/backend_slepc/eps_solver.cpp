@@ -9,14 +9,12 @@
 #include <vector>
 
 #include "backend_slepc/petsc_failure.hpp"
+#include "chladni/stopwatch.hpp"
 
 namespace chladni {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using Clock = SteadyClock;
 
 // Frees PETSc objects of one scope, also when a PETSc call throws.
 struct VecGuard {

@@ -51,13 +51,6 @@ std::string petsc_failure(std::string_view what) {
       what);
 }
 
-SolverResult failed(std::string message) {
-  SolverResult r;
-  r.status = SolveStatus::Failed;
-  r.message = std::move(message);
-  return r;
-}
-
 // With several processes a failure may leave the others waiting in a collective call, so the
 // failing process reports and takes the whole job down rather than returning.
 [[noreturn]] void abort_all(const PetscSession& s, const std::string& message) {
@@ -76,14 +69,15 @@ class SlepcBackend : public SolverBackend {
   }
 
   SolverResult solve(const GeneralizedProblem& problem, const SolverRequest& request) override {
-    if (problem.unknowns() == 0) return failed("the problem has no unknowns (every node is fixed)");
+    if (problem.unknowns() == 0)
+      return SolverResult::failure("the problem has no unknowns (every node is fixed)");
     const PetscSession* session = nullptr;
     try {
       session = &PetscSession::get();
       return solve_here(problem, request, *session);
     } catch (const std::exception& e) {
       if (session && session->size() > 1) abort_all(*session, petsc_failure(e.what()));
-      return failed(petsc_failure(e.what()));
+      return SolverResult::failure(petsc_failure(e.what()));
     }
   }
 

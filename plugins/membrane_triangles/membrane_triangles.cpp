@@ -123,7 +123,7 @@ class MembraneTriangles final : public Component {
   std::map<std::string, bool> state_;  // boundary part or loop → fixed
 };
 
-ParamSchema membrane_schema() {
+ParamSchema mesh_membrane_schema() {
   ParamSchema s;
   s.string("on", "the surface of triangles it covers (a `mesh` under `nodes:`)");
   s.real("T", "tension T [N/m]").positive();
@@ -142,7 +142,7 @@ ParamSchema membrane_schema() {
 
 ComponentEntry membrane_triangles_entry() {
   return {"membrane", "membrane under tension T on a triangle mesh, linear elements",
-          membrane_schema(),
+          mesh_membrane_schema(),
           [](const ParamSet& p) { return std::make_unique<MembraneTriangles>(p); }};
 }
 

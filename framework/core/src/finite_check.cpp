@@ -20,11 +20,11 @@ bool in_range(double magnitude) {
   return magnitude >= kSmallestScale && magnitude <= kLargestScale;
 }
 
-using RowRange = std::pair<long long, long long>;
+using RowSpan = std::pair<long long, long long>;
 
 // The first entry in rows [first, last) of A that is not finite or, being nonzero, is outside
 // the representable range.
-std::optional<ScaleProblem> bad_entry(const SparseMatrix& A, RowRange rows, char matrix) {
+std::optional<ScaleProblem> bad_entry(const SparseMatrix& A, RowSpan rows, char matrix) {
   using Kind = ScaleProblem::Kind;
   for (Eigen::Index j = 0; j < A.outerSize(); ++j)
     for (SparseMatrix::InnerIterator it(A, j); it; ++it) {
@@ -53,7 +53,7 @@ std::optional<ScaleProblem> bad_ratio(const GeneralizedProblem& p, Eigen::Index 
 
 std::optional<ScaleProblem> first_ill_scaled(
     const GeneralizedProblem& p, const std::optional<std::pair<long long, long long>>& rows) {
-  const RowRange owned = rows.value_or(RowRange{0, p.unknowns()});
+  const RowSpan owned = rows.value_or(RowSpan{0, p.unknowns()});
   if (auto bad = bad_entry(p.K, owned, 'K')) return bad;
   if (auto bad = bad_entry(p.M, owned, 'M')) return bad;
   for (Eigen::Index i = owned.first; i < owned.second; ++i)

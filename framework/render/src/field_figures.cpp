@@ -13,7 +13,6 @@ namespace {
 
 using detail::Canvas;
 
-constexpr Rgb kInk{0.12, 0.12, 0.14};
 constexpr Rgb kSandBackground{0.085, 0.09, 0.105};
 constexpr Rgb kSandPlate{0.19, 0.20, 0.22};
 constexpr Rgb kSand{0.97, 0.91, 0.78};

@@ -10,6 +10,13 @@
 
 #include "chladni/figures.hpp"
 
+namespace chladni::figures {
+
+/// The colour of text, axes and outlines in every figure.
+inline constexpr Rgb kInk{0.12, 0.12, 0.14};
+
+}  // namespace chladni::figures
+
 namespace chladni::figures::detail {
 
 /// Writes an opaque ARGB32 image surface as an RGB PNG (fast zlib level); throws with the path.

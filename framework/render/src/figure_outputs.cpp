@@ -325,7 +325,7 @@ FigureMaker make_figure_maker(FigureRequest request) {
     for (int m : request.animate)
       if (m < 1 || m > static_cast<int>(run.modal.modes.size()))
         throw InputError(
-            SourceMark{"<command line>", 0, 0}, "--animate",
+            kCommandLine, "--animate",
             fmt::format("mode {} is not among the {} computed modes", m, run.modal.modes.size()));
     FigureWriter(run, dir, request).write();
   };

@@ -15,7 +15,6 @@ namespace {
 
 using detail::Canvas;
 
-constexpr Rgb kInk{0.12, 0.12, 0.14};
 constexpr Rgb kMissing{0.80, 0.80, 0.82};  // non-finite values: neither 0 nor 1
 constexpr Rgb kMarkRim{1.0, 1.0, 1.0};
 constexpr Rgb kMark{0.86, 0.10, 0.12};

@@ -14,7 +14,6 @@ namespace {
 
 using detail::Canvas;
 
-constexpr Rgb kInk{0.12, 0.12, 0.14};
 constexpr Rgb kGrid{0.90, 0.90, 0.92};
 // Tableau-10: distinguishable, print-safe series colours.
 constexpr std::array<Rgb, 10> kSeries{{{0.122, 0.467, 0.706},

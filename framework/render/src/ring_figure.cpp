@@ -13,7 +13,6 @@ namespace {
 
 using detail::Canvas;
 
-constexpr Rgb kInk{0.12, 0.12, 0.14};
 constexpr Rgb kCyan{0.0, 0.72, 0.85};
 constexpr Rgb kRed{0.85, 0.10, 0.12};
 constexpr double kAmplitude = 0.3;  // max |displacement| as a fraction of the radius

@@ -13,7 +13,6 @@ namespace {
 
 using detail::Canvas;
 
-constexpr Rgb kInk{0.12, 0.12, 0.14};
 constexpr double kMaxQuads = 80.0;
 constexpr double kHeight = 0.5;             // z of the field's maximum, box half-width is 1
 constexpr double kFloor = -kHeight - 0.45;  // contour plane below the surface

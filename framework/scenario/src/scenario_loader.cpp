@@ -45,8 +45,6 @@ const std::vector<std::string> kSolverKeys = {"backend",
 const std::vector<std::string> kOutputKeys = {"figures", "figure_size", "vtk", "mode_csv",
                                               "writers"};
 
-const SourceMark kCommandLine{"<command line>", 0, 0};
-
 // Loads one scenario; each section reports into the shared diagnostic list and carries on, so
 // the user sees every problem at once.
 class Loader {

@@ -11,21 +11,18 @@
 #include "backend_cholmod_lanczos/block/mass_matrix.hpp"
 #include "backend_cholmod_lanczos/factorization/worker_team.hpp"
 #include "chladni/blas_threads.hpp"
+#include "chladni/stopwatch.hpp"
 
 namespace chladni::cholmod_lanczos {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = SteadyClock;
 
 /// Memory for the Krylov basis (n x max_basis doubles): 87 vectors at 10⁶ unknowns. 20 modes at
 /// block width 4 need ~112 without a restart; a budget that avoids it takes the 1000² run over
 /// 2 GB, while this one costs one thick restart and no more operator applications (the peaks
 /// measured: docs/performance.md, "Inside the cholmod_lanczos backend").
 constexpr double kBasisBytes = 0.7e9;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 /// The automatic block width. Operator applications grow with the block (a block Krylov space has
 /// a lower polynomial degree) while a solve per vector gets cheaper (one pass over the factor
@@ -65,14 +62,6 @@ Eigen::MatrixXd start_block(Eigen::Index n, Eigen::Index b, const SolverRequest&
   return X;
 }
 
-SolverResult failed(std::string message, double shift) {
-  SolverResult r;
-  r.status = SolveStatus::Failed;
-  r.message = std::move(message);
-  r.shift = shift;
-  return r;
-}
-
 /// λ = σ + 1/ν, ascending, with the vectors in the same order.
 void collect(const BlockLanczosResult& out, double sigma, SolverResult& r) {
   const Eigen::Index count = out.values.size();
@@ -102,14 +91,14 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
   const auto factor_start = Clock::now();
   op.set_shift(sigma, request.progress);
   const double factor_seconds = seconds_since(factor_start);
-  if (!op.ok()) return failed(op.error(), sigma);
+  if (!op.ok()) return SolverResult::failure(op.error(), sigma);
 
   BlockLanczosSettings s;
   s.wanted = request.modes;
   s.block = choose_block(options.block_size, n, s.wanted);
   s.max_basis = choose_max_basis(options.basis_size, n, s.wanted, s.block);
   if (s.max_basis < minimum_basis(s.wanted, s.block))
-    return failed(
+    return SolverResult::failure(
         fmt::format("solver.options.ncv = {} is too small for the block method: {} "
                     "modes (the wanted ones and two to check the last cluster) at "
                     "block width {} need a basis of at least {} vectors",
@@ -120,7 +109,8 @@ SolverResult solve_block_lanczos(const GeneralizedProblem& problem, const Solver
   s.seed = request.seed;
   s.threads = default_team_size(request.threads);  // before the BLAS goes to one thread below
   Eigen::MatrixXd start = start_block(n, s.block, request);
-  if (start.col(0).squaredNorm() == 0) return failed("the start vector is zero", sigma);
+  if (start.col(0).squaredNorm() == 0)
+    return SolverResult::failure("the start vector is zero", sigma);
 
   const MassMatrix mass(problem.M);
   const auto apply = [&](BlockLanczos::Block X, Eigen::MatrixXd& Y) {

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "backend_cholmod_lanczos/factorization/inertia.hpp"
+#include "chladni/stopwatch.hpp"
 
 namespace chladni::cholmod_lanczos {
 namespace {
@@ -23,10 +24,6 @@ class CholmodLDLT : public Eigen::CholmodSimplicialLDLT<SparseMatrix, Eigen::Low
 /// ≤ 1e-12 on the fixed sheet: docs/performance.md, "Spectrum slicing"), and up to here the huge
 /// ν = 1/(λ − σ) of that eigenvalue limits the other residuals (7e-9 at 1e-9).
 constexpr double kNearEigenvalue = 1e-8;
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 }  // namespace
 

@@ -18,15 +18,12 @@
 #include "backend_cholmod_lanczos/factorization/ldlt_shift_invert.hpp"
 #include "backend_cholmod_lanczos/factorization/worker_team.hpp"
 #include "chladni/blas_threads.hpp"
+#include "chladni/stopwatch.hpp"
 
 namespace chladni::cholmod_lanczos {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using Clock = SteadyClock;
 
 /// Eigenvalues each run finds beyond its share on either side: the numbers two neighbouring runs
 /// both find, where their results are compared and the split between them is chosen.
@@ -73,14 +70,6 @@ struct Piece {
   Eigen::VectorXd lambda;
   Eigen::MatrixXd vectors;
 };
-
-SolverResult failed(std::string message, double shift) {
-  SolverResult r;
-  r.status = SolveStatus::Failed;
-  r.message = std::move(message);
-  r.shift = shift;
-  return r;
-}
 
 /// The typical Kᵢᵢ/Mᵢᵢ: the scale of the spectrum (automatic_shift is −1e-7 of it).
 double typical_ratio(const GeneralizedProblem& problem) { return -1e7 * automatic_shift(problem); }
@@ -247,9 +236,9 @@ std::unique_ptr<LdltShiftInvert> Slicer::plan_next(const Shift& cur, Shift& next
 }
 
 SolverResult Slicer::solve() {
-  if (!start_bottom()) return failed(problem_, 0);
+  if (!start_bottom()) return SolverResult::failure(problem_, 0);
   if (last_number_ < next_number_)
-    return failed(
+    return SolverResult::failure(
         fmt::format("no eigenvalue lies in [{:.6g}, {:.6g})", bottom_shift_->sigma, top_->sigma),
         bottom_shift_->sigma);
   const ScopedBlasThreads one_blas_thread(1);  // as block_shift_invert.cpp, and for the same reason

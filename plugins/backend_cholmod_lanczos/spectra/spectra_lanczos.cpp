@@ -8,10 +8,12 @@
 #include <chrono>
 #include <cmath>
 
+#include "chladni/stopwatch.hpp"
+
 namespace chladni::cholmod_lanczos {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = SteadyClock;
 using Lanczos = Spectra::SymGEigsShiftSolver<CholeskyShiftInvert, Spectra::SparseSymMatProd<double>,
                                              Spectra::GEigsMode::ShiftInvert>;
 
@@ -21,18 +23,6 @@ Eigen::Index choose_ncv(long long requested, Eigen::Index nev, Eigen::Index n) {
   const Eigen::Index ncv = requested > 0 ? static_cast<Eigen::Index>(requested)
                                          : std::max<Eigen::Index>(2 * nev + 1, 20);
   return std::clamp(ncv, nev + 1, n);
-}
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-SolverResult failed(std::string message, double shift) {
-  SolverResult r;
-  r.status = SolveStatus::Failed;
-  r.message = std::move(message);
-  r.shift = shift;
-  return r;
 }
 
 void collect(const Lanczos& eigs, const CholeskyShiftInvert& op, SolverResult& r) {
@@ -71,18 +61,19 @@ SolverResult solve_as_given(const GeneralizedProblem& problem, const SolverReque
   // Spectra's constructor calls it again; the operator factors only once
   op.set_shift(sigma, request.progress);
   r.factorization_seconds = seconds_since(factor_start);
-  if (!op.ok()) return failed(op.error(), sigma);
+  if (!op.ok()) return SolverResult::failure(op.error(), sigma);
   if (op.reused_analysis()) r.reused = "symbolic factorization";
 
   Spectra::SparseSymMatProd<double> mass(problem.M);
   // A basis too small for the modes is refused, as the block method refuses it, rather than
   // silently raised; a recovery solve, which asks for more modes than the user did, may raise it.
   if (opt.ncv > 0 && opt.ncv <= nev && request.recovery == 0 && nev + 1 <= n)
-    return failed(fmt::format("solver.options.ncv = {} is too small for the single-vector method: "
-                              "{} modes (the wanted ones and two to check the last cluster) "
-                              "need ncv of at least {}",
-                              opt.ncv, nev, nev + 1),
-                  sigma);
+    return SolverResult::failure(
+        fmt::format("solver.options.ncv = {} is too small for the single-vector method: "
+                    "{} modes (the wanted ones and two to check the last cluster) "
+                    "need ncv of at least {}",
+                    opt.ncv, nev, nev + 1),
+        sigma);
   const Eigen::Index ncv = choose_ncv(opt.ncv, nev, n);
   r.method = fmt::format("Spectra Lanczos, ncv {}; {}", ncv, op.description());
   Lanczos eigs(op, mass, nev, ncv, sigma);

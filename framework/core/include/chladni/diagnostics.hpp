@@ -14,6 +14,9 @@ struct SourceMark {
   int column = 0;
 };
 
+/// Where an option given on the command line (`--set`, `--over`, `--animate`) is said to be.
+inline const SourceMark kCommandLine{"<command line>", 0, 0};
+
 /// One input problem: where it is, which key it concerns, and what is wrong.
 struct Diagnostic {
   SourceMark mark;

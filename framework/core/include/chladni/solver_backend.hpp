@@ -69,6 +69,14 @@ enum class SolveStatus { Converged, NotConverged, Failed };
 
 /// What a backend returns: the converged lowest modes and how it got them.
 struct SolverResult {
+  /// A failed solve: what happened, for the user, and the shift it was at.
+  static SolverResult failure(std::string message, double shift = 0) {
+    SolverResult r;
+    r.message = std::move(message);
+    r.shift = shift;
+    return r;
+  }
+
   Eigen::VectorXd eigenvalues;  ///< ascending λ = ω²
   Eigen::MatrixXd vectors;      ///< one column per mode, M-normalised
   int converged = 0;

@@ -3,14 +3,12 @@
 #include <chrono>
 
 #include "chladni/resource_guard.hpp"
+#include "chladni/stopwatch.hpp"
 
 namespace chladni {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+using Clock = SteadyClock;
 
 void guard(const ProblemSize& size, const Scenario& scenario, const Registry& registry,
            const SolverBackend& backend, std::optional<double> memory) {
@@ -38,13 +36,13 @@ PreparedModel prepare_model(const Scenario& scenario, const Registry& registry,
                          }(),
                          {}};
   guard(model_size(prepared.model), scenario, registry, backend, memory);
-  prepared.build_seconds = since(start);
+  prepared.build_seconds = seconds_since(start);
   const auto assembly_start = Clock::now();
   RowOwnership rows;
   if (options.backend_rows)
     rows = [&backend](long long unknowns) { return backend.owned_rows(unknowns); };
   prepared.system = assemble_scenario(scenario, prepared.model, rows, options.progress);
-  prepared.assembly_seconds = since(assembly_start);
+  prepared.assembly_seconds = seconds_since(assembly_start);
   return prepared;
 }
 

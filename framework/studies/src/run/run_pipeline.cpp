@@ -18,14 +18,12 @@
 #include "chladni/prepared_model.hpp"
 #include "chladni/rayleigh.hpp"
 #include "chladni/result_writers.hpp"
+#include "chladni/stopwatch.hpp"
 
 namespace chladni {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+using Clock = SteadyClock;
 
 std::string status_name(SolveStatus s) {
   switch (s) {
@@ -232,11 +230,11 @@ void write_results(const RunData& data, const RunOptions& opts, const Writers& w
     write_mode_csvs(data.model.nodes, data.system.problem, out.modal, d + "/modes");
   }
   if (vtu.valid()) vtu.get();  // rethrows what the writer threw
-  out.times.output = since(t0);
+  out.times.output = seconds_since(t0);
   const auto t1 = Clock::now();
   phase.status("figures");
   if (opts.figures && data.scenario.output.figures != "none") opts.figures(data, d);
-  out.times.figures = since(t1);
+  out.times.figures = seconds_since(t1);
   if (opts.extra_outputs) opts.extra_outputs(data, d);
   for (const auto& [type, writer] : writers)
     out.writer_files.emplace_back(type, writer->write(writer_view(data), d));
@@ -331,7 +329,7 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
   PreparedModel prepared = prepare_model(scenario, registry, *backend, {true, options.progress});
   const Model& model = prepared.model;
   const AssembledSystem& system = prepared.system;
-  out.times.build = since(start) - prepared.assembly_seconds;
+  out.times.build = seconds_since(start) - prepared.assembly_seconds;
   out.times.assembly = prepared.assembly_seconds;
   if (auto it = model.nodes.times().find("meshing"); it != model.nodes.times().end())
     out.times.meshing = it->second;
@@ -365,7 +363,7 @@ RunOutcome run_scenario(const Scenario& scenario, const Registry& registry,
   out.times.iteration = out.modal.solver.iteration_seconds;
   out.converged = out.modal.solver.status == SolveStatus::Converged;
   out.reports = out.modal.solver.write_outputs;
-  out.times.total = since(start);
+  out.times.total = seconds_since(start);
   // A failed solve has nothing worth keeping; a non-converged one is written, marked as such.
   out.written =
       !options.out_dir.empty() && out.reports && out.modal.solver.status != SolveStatus::Failed;

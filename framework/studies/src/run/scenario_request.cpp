@@ -5,8 +5,6 @@
 namespace chladni {
 namespace {
 
-const SourceMark kCommandLine{"<command line>", 0, 0};
-
 // The backend's module, if one provides it, is opened before the scenario is loaded, which checks
 // `solver.options` against the backend's schema. An unknown name is left to the loader, whose
 // message lists every backend, those of modules not opened included.

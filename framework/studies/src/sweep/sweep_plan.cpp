@@ -86,7 +86,7 @@ SweepPlan plan_sweep(const std::string& scenario_file, const Registry& registry,
     for (const auto& [name, value] : options.set)
       if (name == a.name)
         problems.error(
-            SourceMark{"<command line>", 0, 0}, "--set " + name,
+            kCommandLine, "--set " + name,
             fmt::format("'{}' is swept, so --set {}={} would be ignored", name, name, value));
   validate_sweep(plan.spec, kMaxSweepPoints, problems);
   if (!problems.empty()) throw InputError(problems);

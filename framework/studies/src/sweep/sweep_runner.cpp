@@ -15,16 +15,13 @@
 
 #include "chladni/blas_threads.hpp"
 #include "chladni/npy_matrix.hpp"
+#include "chladni/stopwatch.hpp"
 
 namespace chladni {
 namespace fs = std::filesystem;
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+using Clock = SteadyClock;
 
 // An earlier sweep leaves sweep.json, or (interrupted) point directories with sweep_point.json.
 bool holds_a_sweep(const fs::path& out) {
@@ -111,7 +108,7 @@ PointRun run_point(const SweepPlan& plan, const SweepPlanPoint& p, const Registr
   } catch (...) {  // a plugin's own exception type must not end the whole sweep
     result.error = "unknown exception";
   }
-  result.seconds = since(start);
+  result.seconds = seconds_since(start);
   return result;
 }
 
@@ -148,7 +145,7 @@ class Progress {
                                    : "sweep: ";
   }
   std::string status() const {
-    const double elapsed = since(start_);
+    const double elapsed = seconds_since(start_);
     const auto computed = done_ - resumed_;
     const double rate = elapsed > 0 ? computed / elapsed : 0;
     const std::string eta =
@@ -237,7 +234,7 @@ SweepRunOutcome run_sweep_points(const SweepPlan& plan, const Registry& registry
   outcome.resumed = static_cast<int>(options.group.sum_all(resumed));
   outcome.failed = static_cast<int>(options.group.sum_all(failed));
   outcome.not_converged = static_cast<int>(options.group.sum_all(not_converged));
-  outcome.seconds = since(start);
+  outcome.seconds = seconds_since(start);
   return outcome;
 }
 

@@ -16,8 +16,6 @@ namespace {
 /// A range longer than this is a typo (a step of 1e-9), not a sweep.
 constexpr long long kMaxRangeValues = 1000000;
 
-const SourceMark kCommandLine{"<command line>", 0, 0};
-
 double number(const std::string& text, const std::string& what) {
   try {
     return evaluate_expression(text, [](std::string_view) { return std::nullopt; });

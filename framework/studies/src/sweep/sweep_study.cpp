@@ -15,8 +15,6 @@
 namespace chladni {
 namespace {
 
-const SourceMark kCommandLine{"<command line>", 0, 0};
-
 std::vector<SweepAxis> over_axes(const std::vector<std::string>& over) {
   std::vector<SweepAxis> axes;
   DiagnosticList problems;
