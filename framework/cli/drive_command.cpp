@@ -75,14 +75,19 @@ DriveOverrides overrides(const DriveArgs& a) {
 }
 
 void print_outcome(const DriveOutcome& o, double force, const std::string& dir) {
-  fmt::print("drive: {:g} N at {}\nmethod: {} ({})\n", force, o.load.where, o.method,
-             o.method_reason);
+  if (o.base)
+    fmt::print("drive: {} (fields: total displacement; FRF: transmissibility |w|/U)\n",
+               o.load.where);
+  else
+    fmt::print("drive: {:g} N at {}\n", force, o.load.where);
+  fmt::print("method: {} ({})\n", o.method, o.method_reason);
   for (const auto& f : o.fields)
     fmt::print("  f = {:.8g} Hz: max |x| = {:.6g}, nearest mode {}\n", f.frequency_hz,
                f.x.cwiseAbs().maxCoeff(), f.nearest_mode);
   if (o.frf)
     for (const auto& p : o.frf->peaks)
-      fmt::print("  peak at {:.6g} Hz, |x| = {:.4g}, {}\n", p.frequency_hz, p.amplitude,
+      fmt::print("  peak at {:.6g} Hz, {} = {:.4g}, {}\n", p.frequency_hz, o.base ? "|w|/U" : "|x|",
+                 p.amplitude,
                  p.modes.empty() ? std::string("no computed mode (above them: raise --modes)")
                                  : fmt::format("mode{} {}", p.modes.size() > 1 ? "s" : "",
                                                fmt::join(p.modes, "+")));

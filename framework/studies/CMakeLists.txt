@@ -20,6 +20,7 @@ add_library(chladni_studies STATIC
   src/drive/direct_response.cpp
   src/drive/response_fields.cpp
   src/drive/drive_load.cpp
+  src/drive/base_excitation.cpp
   src/drive/drive_run.cpp
   src/drive/drive_outputs.cpp
   src/drive/drive_study.cpp)

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "chladni/base_excitation.hpp"
 #include "chladni/drive_load.hpp"
 #include "chladni/drive_spec.hpp"
 #include "chladni/modal_analysis.hpp"
@@ -47,12 +48,17 @@ struct DriveOutcome {
   std::vector<DriveField> fields;
   std::optional<FrfTable> frf;
   std::vector<std::string> notes;  ///< e.g. a range above the computed modes
+  /// A base excitation: the supports that moved and by how much. Then each field's x is the free
+  /// nodes' total displacement (the base's nodes move by U), and the FRF is the transmissibility.
+  std::optional<BaseCoupling> base;
 };
 
 /// Computes the drive on an assembled, solved system; throws InputError for a drive that cannot
-/// be placed or has no frequency.
+/// be placed or has no frequency. A base excitation (`drive.base`) needs `base`, its coupling
+/// (couple_base).
 DriveOutcome compute_drive(const DriveSpec& drive, const NodeModel& nodes,
-                           const GeneralizedProblem& problem, const ModalResult& modal);
+                           const GeneralizedProblem& problem, const ModalResult& modal,
+                           const BaseCoupling* base = nullptr);
 
 /// The method `auto` picks: direct (exact, one sparse LU per frequency) for up to
 /// kDirectAutoLimit frequencies, modal (one solve in all) above.

@@ -23,6 +23,14 @@ struct DampingSpec {
   std::optional<std::pair<double, double>> rayleigh;  ///< (α, β)
 };
 
+/// A base excitation: the supports move, the structure responds (a Chladni plate on a centre post
+/// moved by a wave driver). The fixed nodes of `nodes` (all fixed nodes when not given) move by
+/// `amplitude` [m] at phase 0; every other fixed node, and every ground spring, stays at rest.
+struct BaseExcitation {
+  double amplitude = 0;
+  std::optional<NodeSelection> nodes;
+};
+
 /// Default number of terms of the modal method's residual series (docs/driven-response.md).
 constexpr int kResidualTerms = 10;
 
@@ -32,6 +40,7 @@ struct DriveSpec {
   std::string lattice;                            ///< lattice of `at` and probes; "" = the first
   std::string node;                               ///< "17" (global, 1-based) or "sheet(3,5)"
   std::optional<NodeSelection> over;              ///< the force spread evenly over these nodes
+  std::optional<BaseExcitation> base;             ///< instead of a force: the supports move
   std::vector<std::pair<double, double>> probes;  ///< extra FRF points, fractions like `at`
   // When: at most one of these.
   std::vector<double> frequencies_hz;

@@ -14,4 +14,8 @@ Eigen::VectorXd response_amplitude(const Eigen::VectorXcd& x);
 /// positive). At a resonance it is the resonant shape; its zero contour is the figure's nodal line.
 Eigen::VectorXd response_shape(const Eigen::VectorXcd& x, const SparseMatrix& M);
 
+/// The shape as weights: response_shape(x, M) = w[0]·Re x + w[1]·Im x (sign included), so that a
+/// value outside the unknowns (a moving support) can be given the same snapshot.
+Eigen::Vector2d response_shape_weights(const Eigen::VectorXcd& x, const SparseMatrix& M);
+
 }  // namespace chladni

@@ -41,8 +41,7 @@ class DriveWriter {
     if (figures_) std::filesystem::create_directories(dir_ + "/figures");
     fig::GalleryPage page{
         fmt::format("{}: driven response", run_.scenario.name),
-        fmt::format("force {:g} N {}; {}; method {}", run_.drive.force, run_.outcome.load.where,
-                    damping_text(), run_.outcome.method),
+        fmt::format("{}; {}; method {}", load_text(), damping_text(), run_.outcome.method),
         {},
         {{"summary.json", "summary.json"}, {"eigenvalues.csv", "eigenvalues.csv"}}};
     if (!run_.outcome.fields.empty()) write_fields(page);
@@ -60,6 +59,11 @@ class DriveWriter {
   std::size_t node_count() const { return run_.model.nodes.size(); }
   std::vector<double> on_nodes(const Eigen::VectorXd& x) const {
     return node_field(problem(), x, node_count());
+  }
+
+  std::string load_text() const {
+    if (run_.outcome.base) return run_.outcome.load.where + " (the figures show the total motion)";
+    return fmt::format("force {:g} N {}", run_.drive.force, run_.outcome.load.where);
   }
 
   std::string damping_text() const {
@@ -85,6 +89,10 @@ class DriveWriter {
                fmt::format("{:g}.", d.damping.zeta);
     if (!d.at && (d.over || !d.node.empty()))
       s.note += " The drive acted on a node or node set; the page drives one point.";
+    if (d.base)
+      s.note +=
+          " This drive was a base excitation (the supports moving); the page drives the "
+          "structure with a point force instead.";
     return s;
   }
 
@@ -103,12 +111,19 @@ class DriveWriter {
     if (csv) std::filesystem::create_directories(dir_ + "/response");
     for (std::size_t k = 0; k < run_.outcome.fields.size(); ++k) {
       const DriveField& f = run_.outcome.fields[k];
-      const auto amplitude = on_nodes(response_amplitude(f.x));
-      const auto shape = on_nodes(response_shape(f.x, problem().M));
-      const auto re = on_nodes(f.x.real()), im = on_nodes(f.x.imag());
-      std::vector<double> phase(node_count(), 0.0);
-      for (std::size_t d = 0; d < problem().dof_node.size(); ++d)
-        phase[problem().dof_node[d]] = phase_degrees(f.x[static_cast<Eigen::Index>(d)]);
+      // On every node: a base excitation's moving supports carry U (the sand sees the total
+      // displacement), the other fixed nodes 0.
+      auto re = on_nodes(f.x.real()), im = on_nodes(f.x.imag());
+      if (run_.outcome.base)
+        for (NodeId id : run_.outcome.base->nodes) re[id] = run_.outcome.base->amplitude;
+      const Eigen::Vector2d w = response_shape_weights(f.x, problem().M);
+      std::vector<double> amplitude(node_count()), shape(node_count()), phase(node_count());
+      for (std::size_t i = 0; i < node_count(); ++i) {
+        const std::complex<double> z(re[i], im[i]);
+        amplitude[i] = std::abs(z);
+        shape[i] = w[0] * re[i] + w[1] * im[i];
+        phase[i] = z == 0.0 ? 0.0 : phase_degrees(z);
+      }
       const std::string n = index_name(k);
       vtu.insert(vtu.end(), {{"amplitude_" + n, amplitude},
                              {"shape_" + n, shape},
@@ -201,11 +216,14 @@ class DriveWriter {
                            std::abs(t.values(k, p)), phase_degrees(t.values(k, p)));
     page.links.emplace_back("frf.csv", "frf.csv");
     if (!figures_) return;
+    const bool base = run_.outcome.base.has_value();
     fig::LineFigure plot{
-        fmt::format("{}: response to {:g} N {}", run_.scenario.name, run_.drive.force,
-                    run_.outcome.load.where.substr(0, run_.outcome.load.where.find(" (node"))),
+        base ? fmt::format("{}: transmissibility, {}", run_.scenario.name, run_.outcome.load.where)
+             : fmt::format(
+                   "{}: response to {:g} N {}", run_.scenario.name, run_.drive.force,
+                   run_.outcome.load.where.substr(0, run_.outcome.load.where.find(" (node"))),
         "frequency [Hz]",
-        "amplitude |x|",
+        base ? "transmissibility |w| / U" : "amplitude |x|",
         {},
         {},
         true,
@@ -245,6 +263,18 @@ class DriveWriter {
     return {{"frequencies_hz", t.frequencies_hz}, {"truncation_bound", t.truncation_bounds}};
   }
 
+  // Where the drive acted: a force, or a base excitation with its supports' motion.
+  nlohmann::json drive_json(const nlohmann::json& nodes) const {
+    const DriveOutcome& o = run_.outcome;
+    if (!o.base) return {{"where", o.load.where}, {"nodes", nodes}, {"force", run_.drive.force}};
+    return {{"where", o.load.where},
+            {"nodes", nodes},
+            {"base_amplitude", o.base->amplitude},
+            {"rigid_defect", o.base->rigid_defect},
+            {"fields", "total displacement [m]"},
+            {"frf", "transmissibility |w|/U; the 'drive' point is the mass-weighted mean"}};
+  }
+
   nlohmann::json summary() const {
     using nlohmann::json;
     const DriveOutcome& o = run_.outcome;
@@ -266,7 +296,7 @@ class DriveWriter {
                  {{"file", run_.scenario.file},
                   {"name", run_.scenario.name},
                   {"content_hash", run_.scenario.content_hash}}},
-                {"drive", {{"where", o.load.where}, {"nodes", nodes}, {"force", run_.drive.force}}},
+                {"drive", drive_json(nodes)},
                 {"damping", damping_json()},
                 {"method", o.method},
                 {"method_reason", o.method_reason},

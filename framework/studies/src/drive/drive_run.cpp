@@ -78,30 +78,49 @@ std::vector<FrfPeak> find_peaks(const FrfTable& t, const ModalResult& modal) {
 }
 
 // Solves at each frequency with the chosen method; returns responses for the `forces` columns.
+// For a base excitation the two columns are U·K_fc 1_c and U·M_fc 1_c, and the response is the
+// free unknowns' total displacement w = −(a·K + b·M)⁻¹ (a·U K_fc 1_c + b·U M_fc 1_c): both
+// methods are linear in the load, so each solves for the two columns and combines them with the
+// damping factors a(ω), b(ω) of the frequency.
 class Solver {
  public:
   Solver(const std::string& method, const GeneralizedProblem& p, const ModalResult& modal,
-         const DriveSpec& d, const Eigen::MatrixXd& forces)
-      : method_(method), forces_(forces) {
-    const HarmonicDamping damping(d.damping);
+         const DriveSpec& d, const Eigen::MatrixXd& forces, bool base)
+      : method_(method), forces_(forces), damping_(d.damping), base_(base) {
     if (method == "direct")
-      direct_.emplace(p, damping);
+      direct_.emplace(p, damping_);
     else
       for (Eigen::Index c = 0; c < forces.cols(); ++c)
-        modal_.emplace_back(p, modal, damping, forces.col(c),
+        modal_.emplace_back(p, modal, damping_, forces.col(c),
                             d.residual_correction ? d.residual_terms : 0);
   }
   Eigen::VectorXcd at(double omega, Eigen::Index column) {
+    if (base_) return base_at(omega);
     if (direct_) return direct_->at(omega, forces_.col(column));
     return modal_[static_cast<std::size_t>(column)].at(omega);
   }
   double bound(double omega) const {
-    return modal_.empty() ? 0.0 : modal_.front().truncation_bound(omega);
+    if (modal_.empty()) return 0.0;
+    if (!base_) return modal_.front().truncation_bound(omega);
+    const auto [a, b] = damping_.factors(omega);
+    return std::abs(a) * modal_[0].truncation_bound(omega) +
+           std::abs(b) * modal_[1].truncation_bound(omega);
   }
 
  private:
+  Eigen::VectorXcd base_at(double omega) {
+    const auto [a, b] = damping_.factors(omega);
+    if (direct_) {
+      const Eigen::MatrixXcd x = direct_->at(omega, forces_);
+      return -(a * x.col(0) + b * x.col(1));
+    }
+    return -(a * modal_[0].at(omega) + b * modal_[1].at(omega));
+  }
+
   std::string method_;
   Eigen::MatrixXd forces_;
+  HarmonicDamping damping_;
+  bool base_ = false;
   std::optional<DirectResponse> direct_;
   std::vector<ModalResponse> modal_;
 };
@@ -144,8 +163,18 @@ std::complex<double> drive_value(const Eigen::VectorXcd& x, const Eigen::VectorX
   return (f.transpose().cast<std::complex<double>>() * x).value() / f.sum();
 }
 
+// What the FRF reports at a point: the response per newton of force, or for a base excitation
+// the transmissibility w/U (total displacement over the base's; the same ratio for
+// accelerations). The "drive" point of a base excitation is the mass-weighted mean w over the
+// free nodes, (M·1)ᵀw / Σ(M·1): for a single mass on a spring, its transmissibility.
+struct FrfScale {
+  Eigen::VectorXd weights;  ///< of the "drive" point's mean
+  double divide_by = 1;     ///< U for a base excitation
+};
+
 FrfTable frequency_response(const DriveSpec& d, const DriveLocator& locate, const DriveLoad& load,
-                            Solver& solver, const ModalResult& modal, const SparseMatrix& M) {
+                            const FrfScale& scale, Solver& solver, const ModalResult& modal,
+                            const SparseMatrix& M) {
   FrfTable t;
   t.frequencies_hz = range_frequencies(*d.range);
   t.points = {"drive"};
@@ -164,8 +193,9 @@ FrfTable frequency_response(const DriveSpec& d, const DriveLocator& locate, cons
     const Eigen::VectorXcd x = solver.at(omega, 0);
     t.truncation_bounds.push_back(solver.bound(omega));
     t.relative_bounds.push_back(t.truncation_bounds.back() / m_norm(x, M));
-    t.values(k, 0) = drive_value(x, load.force);
-    for (std::size_t p = 0; p < probe.size(); ++p) t.values(k, p + 1) = x[probe[p]];
+    t.values(k, 0) = drive_value(x, scale.weights) / scale.divide_by;
+    for (std::size_t p = 0; p < probe.size(); ++p)
+      t.values(k, p + 1) = x[probe[p]] / scale.divide_by;
   }
   t.peaks = find_peaks(t, modal);
   return t;
@@ -206,11 +236,47 @@ std::optional<std::string> loose_field_note(const DriveField& f, const ModalResu
 
 }  // namespace
 
+namespace {
+
+// A base excitation's load: no force; the moving supports and, on the unknowns, their coupling.
+DriveLoad base_load(const BaseCoupling& base, Eigen::Index unknowns) {
+  return {Eigen::VectorXd::Zero(unknowns), base.nodes, base.where};
+}
+
+// What the user should know of a base excitation: whether a rigid translation is strain-free, and
+// whether some fixed nodes stay at rest.
+void base_notes(const BaseCoupling& base, const GeneralizedProblem& p, DriveOutcome& out) {
+  constexpr double kRigid = 1e-9;
+  if (base.rigid_defect > kRigid)
+    out.notes.push_back(fmt::format(
+        "a rigid translation of the whole structure is not strain-free (‖K·1‖ = {:.3g} of the "
+        "largest diagonal of K): something ties it to a ground that does not move with the base "
+        "(anchor springs, a string's walls, fixed nodes outside the base); those stay at rest, "
+        "and the response is computed exactly with them",
+        base.rigid_defect));
+  const auto fixed = static_cast<std::size_t>(
+      std::count_if(p.node_dof.begin(), p.node_dof.end(), [](long long d) { return d < 0; }));
+  if (base.nodes.size() < fixed)
+    out.notes.push_back(
+        fmt::format("{} of the {} fixed nodes move with the base; the others stay "
+                    "at rest",
+                    base.nodes.size(), fixed));
+}
+
+}  // namespace
+
 DriveOutcome compute_drive(const DriveSpec& d, const NodeModel& nodes,
-                           const GeneralizedProblem& problem, const ModalResult& modal) {
+                           const GeneralizedProblem& problem, const ModalResult& modal,
+                           const BaseCoupling* base) {
   DriveOutcome out;
+  if (d.base && !base)
+    throw std::logic_error("compute_drive: a base excitation needs its coupling (couple_base)");
   const DriveLocator locate(nodes, problem);
-  out.load = locate.load(d);
+  out.load = d.base ? base_load(*base, problem.unknowns()) : locate.load(d);
+  if (d.base) {
+    out.base = *base;
+    base_notes(*base, problem, out);
+  }
   const auto fields = field_frequencies(d, modal);
   if (fields.empty() && !d.range)
     throw InputError(
@@ -219,7 +285,15 @@ DriveOutcome compute_drive(const DriveSpec& d, const NodeModel& nodes,
   reject_static_free_drive(d, fields, modal);
   const std::size_t count = fields.size() + (d.range ? d.range->count : 0);
   out.method = choose_method(d, count, out.method_reason);
-  Solver solver(out.method, problem, modal, d, out.load.force);
+  Eigen::MatrixXd loads = out.load.force;
+  FrfScale scale{out.load.force, 1.0};
+  if (d.base) {
+    loads.resize(problem.unknowns(), 2);
+    loads.col(0) = base->amplitude * base->stiffness;
+    loads.col(1) = base->amplitude * base->mass;
+    scale = {base->node_mass, base->amplitude};
+  }
+  Solver solver(out.method, problem, modal, d, loads, d.base.has_value());
   for (double hz : fields) {
     const double omega = kTwoPi * hz;
     out.fields.push_back({hz, solver.at(omega, 0), nearest_mode(modal, hz), solver.bound(omega)});
@@ -228,7 +302,7 @@ DriveOutcome compute_drive(const DriveSpec& d, const NodeModel& nodes,
         out.notes.push_back(*note);
   }
   if (d.range) {
-    out.frf = frequency_response(d, locate, out.load, solver, modal, problem.M);
+    out.frf = frequency_response(d, locate, out.load, scale, solver, modal, problem.M);
     if (out.method == "modal")
       if (auto note = loose_bound_note(*out.frf)) out.notes.push_back(*note);
     if (out.method == "modal" && !modal.modes.empty() &&

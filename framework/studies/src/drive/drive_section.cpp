@@ -9,6 +9,7 @@ const std::vector<std::string> kDriveKeys = {"at",
                                              "lattice",
                                              "node",
                                              "over",
+                                             "base",
                                              "probes",
                                              "frequency_hz",
                                              "mode",
@@ -39,13 +40,40 @@ std::optional<std::pair<double, double>> fraction_pair(YamlReader& r, const YAML
   return number_pair(r, n, path);
 }
 
+// `base: {amplitude: U, nodes: SET}`: the supports (fixed nodes) move by U [m].
+std::optional<BaseExcitation> read_base(YamlReader& r, const YAML::Node& v) {
+  if (!r.check_keys(v, "drive.base", {"amplitude", "nodes"})) return std::nullopt;
+  BaseExcitation b;
+  if (!v["amplitude"]) {
+    r.error(v, "drive.base", "needs 'amplitude', the displacement of the supports [m]");
+    return std::nullopt;
+  }
+  auto u = r.real(v["amplitude"], "drive.base.amplitude");
+  if (!u) return std::nullopt;
+  if (!(*u > 0)) {
+    r.error(v["amplitude"], "drive.base.amplitude", fmt::format("must be > 0 (got {})", *u));
+    return std::nullopt;
+  }
+  b.amplitude = *u;
+  if (auto s = v["nodes"]) {
+    b.nodes = r.node_selection(s, "drive.base.nodes");
+    if (!b.nodes) return std::nullopt;
+  }
+  return b;
+}
+
 void read_where(YamlReader& r, const YAML::Node& n, DriveSpec& d) {
   if (auto v = n["at"]) d.at = fraction_pair(r, v, "drive.at");
   if (auto v = n["lattice"]) d.lattice = r.string(v, "drive.lattice").value_or("");
   if (auto v = n["node"]) d.node = r.string(v, "drive.node").value_or("");
   if (auto v = n["over"]) d.over = r.node_selection(v, "drive.over");
-  const int given = (n["at"] ? 1 : 0) + (n["node"] ? 1 : 0) + (n["over"] ? 1 : 0);
-  if (given > 1) r.error(n, "drive", "give one of 'at', 'node' and 'over', not several");
+  if (auto v = n["base"]) d.base = read_base(r, v);
+  const int given =
+      (n["at"] ? 1 : 0) + (n["node"] ? 1 : 0) + (n["over"] ? 1 : 0) + (n["base"] ? 1 : 0);
+  if (given > 1) r.error(n, "drive", "give one of 'at', 'node', 'over' and 'base', not several");
+  if (n["base"] && n["force"])
+    r.error(n["force"], "drive.force",
+            "a base excitation prescribes a motion (drive.base.amplitude [m]), not a force");
   if (auto v = n["probes"]) {
     if (!v.IsSequence())
       r.error(v, "drive.probes", "expected a list of [x, y] fractions");

@@ -14,7 +14,7 @@ namespace {
 
 // A new place to drive replaces every way the section gave one.
 void merge_where(DriveSpec& d, const DriveOverrides& o) {
-  if (o.at || o.node) d.at.reset(), d.node.clear(), d.over.reset();
+  if (o.at || o.node) d.at.reset(), d.node.clear(), d.over.reset(), d.base.reset();
   if (o.at) d.at = *o.at;
   if (o.node) d.node = *o.node;
   if (o.lattice) d.lattice = *o.lattice;
@@ -60,7 +60,10 @@ DriveStudyOutcome run_drive(Scenario scenario, const Registry& registry,
   if (result.drive.mode)
     scenario.solver.request.modes = std::max(scenario.solver.request.modes, *result.drive.mode);
   const ModalResult modal = solve_system(model, system, scenario, *backend, request.progress);
-  result.outcome = compute_drive(result.drive, model.nodes, system.problem, modal);
+  std::optional<BaseCoupling> base;
+  if (result.drive.base) base = couple_base(*result.drive.base, model, system.problem);
+  result.outcome =
+      compute_drive(result.drive, model.nodes, system.problem, modal, base ? &*base : nullptr);
   result.out_dir = result_dir(request.out_dir, scenario.name, "_drive");
   write_drive_outputs({scenario, model, system, modal, result.drive, result.outcome, &writers},
                       result.out_dir);
