@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "completion.hpp"
 #include "drive_command.hpp"
+#include "fit_command.hpp"
 #include "huge_pages.hpp"
 #include "module_path.hpp"
 #include "register_builtin.hpp"
@@ -93,11 +94,12 @@ struct Commands {
   chladni::cli::RunArgs run;
   chladni::cli::DriveArgs drive;
   chladni::cli::SweepArgs sweep;
+  chladni::cli::FitArgs fit;
   chladni::cli::ScenarioArgs check;
   bool list_json = false;
   std::string shell;
   CLI::App *run_cmd = nullptr, *drive_cmd = nullptr, *sweep_cmd = nullptr, *check_cmd = nullptr,
-           *list_cmd = nullptr, *completion_cmd = nullptr;
+           *fit_cmd = nullptr, *list_cmd = nullptr, *completion_cmd = nullptr;
 };
 
 void add_run(CLI::App& app, Commands& c) {
@@ -166,10 +168,28 @@ void add_sweep(CLI::App& app, Commands& c) {
   cmd->add_flag("--dry-run", s.dry_run, "List the points and exit");
 }
 
+void add_fit(CLI::App& app, Commands& c) {
+  auto& f = c.fit;
+  auto* cmd = c.fit_cmd = app.add_subcommand(
+      "fit", "Fit scenario constants to measured natural frequencies (docs/fit.md)");
+  add_scenario_options(cmd, f);
+  cmd->add_option("--measured", f.measured,
+                  "CSV of measured frequencies: a frequency_hz column, optionally mode")
+      ->required();
+  cmd->add_option("--fit", f.names,
+                  "Constants to fit: scenario parameters, component keys (T) or COMPONENT.KEY")
+      ->required()
+      ->delimiter(',');
+  cmd->add_option("--max-iterations", f.max_iterations, "Gauss-Newton steps at most (default 30)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--out", f.out, "Output directory (default: out/<scenario name>_fit)");
+}
+
 void add_commands(CLI::App& app, Commands& c) {
   add_run(app, c);
   add_drive(app, c);
   add_sweep(app, c);
+  add_fit(app, c);
   c.check_cmd = app.add_subcommand("check", "Validate a scenario and report every error");
   add_scenario_options(c.check_cmd, c.check);
   c.list_cmd = app.add_subcommand("list", "List components and backends with their parameters");
@@ -188,6 +208,8 @@ int dispatch(chladni::Registry& registry, chladni::PluginLoader& plugins, Comman
     return cli::drive_command(registry, plugins, c.drive);
   if (*c.sweep_cmd && c.run.backend_arguments.empty())
     return cli::sweep_command(registry, plugins, c.sweep);
+  if (*c.fit_cmd && c.run.backend_arguments.empty())
+    return cli::fit_command(registry, plugins, c.fit);
   if (!c.run.backend_arguments.empty()) {
     fmt::print(stderr, "chladni: backend options such as {} apply to `chladni run` only\n",
                c.run.backend_arguments.front());

@@ -23,7 +23,11 @@ add_library(chladni_studies STATIC
   src/drive/base_excitation.cpp
   src/drive/drive_run.cpp
   src/drive/drive_outputs.cpp
-  src/drive/drive_study.cpp)
+  src/drive/drive_study.cpp
+  src/fit/measured_csv.cpp
+  src/fit/fit_targets.cpp
+  src/fit/fit_outputs.cpp
+  src/fit/fit_study.cpp)
 add_library(chladni::studies ALIAS chladni_studies)
 target_include_directories(chladni_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

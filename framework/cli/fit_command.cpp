@@ -1,0 +1,54 @@
+#include "fit_command.hpp"
+
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "chladni/fit_study.hpp"
+
+namespace chladni::cli {
+namespace {
+
+FitRequest request_of(const FitArgs& args) {
+  FitRequest r;
+  static_cast<ScenarioRequest&>(r) = args;
+  r.measured = args.measured;
+  r.names = args.names;
+  r.out_dir = args.out;
+  r.max_iterations = args.max_iterations;
+  return r;
+}
+
+void print_outcome(const FitOutcome& f) {
+  fmt::print("fit of {}: {} after {} iteration(s); rms of ln(f_model/f_measured) {:.3e}\n",
+             f.scenario_name, f.converged ? "converged" : "NOT converged",
+             f.history.empty() ? 0 : f.history.back().iteration, f.rms);
+  for (const auto& v : f.fitted)
+    fmt::print("  {:<12} = {:.10g}{}   (start {:g})\n", v.name, v.value,
+               v.uncertainty ? fmt::format(" ± {:.3g}", *v.uncertainty) : std::string(), v.initial);
+  fmt::print("  uncertainty: {}\n", f.uncertainty_note);
+  fmt::print("  {:>5}  {:>14}  {:>14}  {:>10}\n", "mode", "measured [Hz]", "model [Hz]",
+             "model/meas-1");
+  for (const auto& p : f.pairs)
+    fmt::print("  {:>5}  {:>14.8g}  {:>14.8g}  {:>10.2e}\n", p.mode, p.measured_hz, p.model_hz,
+               p.model_hz / p.measured_hz - 1);
+  fmt::print("stop: {}\n", f.stop_reason);
+  for (const auto& n : f.notes) fmt::print(stderr, "note: {}\n", n);
+  fmt::print("results: {}/fit.json, {}/fit.png\n", f.out_dir, f.out_dir);
+}
+
+}  // namespace
+
+int fit_command(Registry& registry, PluginLoader& plugins, const FitArgs& args) {
+  return exit_code_of([&]() -> int {
+    std::ostream silent(nullptr);
+    const FitOutcome f =
+        run_fit(registry, plugins, request_of(args), args.quiet ? silent : std::cout);
+    if (!args.quiet) print_outcome(f);
+    if (f.converged) return kOk;
+    fmt::print(stderr, "chladni: the fit did not converge: {}\n", f.stop_reason);
+    return kNotConverged;
+  });
+}
+
+}  // namespace chladni::cli

@@ -1,0 +1,21 @@
+#pragma once
+// `chladni fit`: constants of a scenario from measured natural frequencies (docs/fit.md).
+#include <string>
+#include <vector>
+
+#include "chladni/plugin_loader.hpp"
+#include "chladni/registry.hpp"
+#include "commands.hpp"
+
+namespace chladni::cli {
+
+struct FitArgs : ScenarioArgs {
+  std::string out;                 ///< empty: out/<scenario name>_fit
+  std::string measured;            ///< --measured FILE.csv
+  std::vector<std::string> names;  ///< --fit NAME[,NAME...]
+  int max_iterations = 30;
+};
+
+int fit_command(Registry& registry, PluginLoader& plugins, const FitArgs& args);
+
+}  // namespace chladni::cli
