@@ -16,6 +16,7 @@ FitRequest request_of(const FitArgs& args) {
   r.names = args.names;
   r.out_dir = args.out;
   r.max_iterations = args.max_iterations;
+  r.min_mac = args.min_mac;
   return r;
 }
 

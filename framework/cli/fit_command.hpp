@@ -14,6 +14,7 @@ struct FitArgs : ScenarioArgs {
   std::string measured;            ///< --measured FILE.csv
   std::vector<std::string> names;  ///< --fit NAME[,NAME...]
   int max_iterations = 30;
+  double min_mac = 0.8;
 };
 
 int fit_command(Registry& registry, PluginLoader& plugins, const FitArgs& args);

@@ -182,6 +182,9 @@ void add_fit(CLI::App& app, Commands& c) {
       ->delimiter(',');
   cmd->add_option("--max-iterations", f.max_iterations, "Gauss-Newton steps at most (default 30)")
       ->check(CLI::Range(1, 1000));
+  cmd->add_option("--min-mac", f.min_mac,
+                  "Least MAC for a paired mode to be followed between steps (default 0.8)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--out", f.out, "Output directory (default: out/<scenario name>_fit)");
 }
 

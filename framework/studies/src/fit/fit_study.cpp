@@ -25,6 +25,7 @@ const SourceMark kFit{"<fit>", 0, 0};
 constexpr double kDelta = 1e-6;  // relative perturbation of a constant for ∂K/∂p, ∂M/∂p
 constexpr double kIdentifiable = 1e-8;  // smallest over largest singular value of the Jacobian
 constexpr int kHalvings = 10;           // of a step that does not lower the residual
+constexpr double kOrthogonal = 1e-6;    // ‖JΔ‖/‖r‖ at a least-squares minimum
 
 // The model at one parameter vector: its pencil, its modes and the paired modes' data.
 struct Point {
@@ -64,6 +65,17 @@ class Fitter {
                            request_.step_tolerance));
         break;
       }
+      // With a residual that cannot vanish (noise), the minimum is where the residual is
+      // orthogonal to every sensitivity, Jᵀr = 0: the step would then lower ‖r‖² by a fraction
+      // ‖JΔ‖²/‖r‖² that rounding hides.
+      const double cosine = (J * step).norm() / cur.r.norm();
+      if (cosine <= kOrthogonal) {
+        finish(out, cur, J, true,
+               fmt::format("the residual is orthogonal to the sensitivities (‖JΔ‖/‖r‖ = {:.2g} "
+                           "<= {:g}): a least-squares minimum",
+                           cosine, kOrthogonal));
+        break;
+      }
       if (it > request_.max_iterations) {
         finish(out, cur, J, false,
                fmt::format("not converged in {} iterations: the last step still changes a "
@@ -100,7 +112,8 @@ class Fitter {
     p.prepared = prepare_model(sc, registry_, *backend, {false});
     p.modal = solve_system(p.prepared.model, p.prepared.system, sc, *backend);
     if (p.modal.solver.status != SolveStatus::Converged)
-      throw std::runtime_error("the eigensolve did not converge at " + describe(values));
+      throw std::runtime_error(fmt::format("the eigensolve did not converge at {}: {}",
+                                           describe(values), p.modal.solver.message));
     if (previous)
       pair_by_mac(*previous, p);
     else
@@ -169,8 +182,14 @@ class Fitter {
     std::vector<int> columns;
     for (int k = 0; k < static_cast<int>(p.modal.modes.size()); ++k)
       if (!p.modal.modes[static_cast<std::size_t>(k)].zero_mode) columns.push_back(k);
-    const Eigen::MatrixXd mac = mac_matrix(tracked(previous, previous.mode), tracked(p, columns));
-    const std::vector<int> match = best_assignment(mac);
+    const TrackedModes before = tracked(previous, previous.mode), now = tracked(p, columns);
+    const Eigen::MatrixXd mac = mac_matrix(before, now);
+    // Inside a cluster every entry is equal; the single-vector MAC breaks such ties, as in
+    // match_modes. best_assignment gives each column (mode now) its row (paired mode before).
+    const std::vector<int> row = best_assignment(mac + 1e-3 * vector_mac_matrix(before, now));
+    std::vector<int> match(measured_.size(), -1);
+    for (std::size_t c = 0; c < row.size(); ++c)
+      if (row[c] >= 0) match[static_cast<std::size_t>(row[c])] = static_cast<int>(c);
     for (std::size_t i = 0; i < measured_.size(); ++i) {
       const int c = match[i];
       const double value = c < 0 ? 0.0 : mac(static_cast<Eigen::Index>(i), c);

@@ -1,0 +1,239 @@
+// `chladni fit` (docs/fit.md): constants recovered from synthetic frequencies computed here by
+// solving the scenario at the true values, to 1e-6; a two-constant fit (a beam's EI and a tip
+// spring) with more frequencies than constants, its uncertainty ~0 for exact data and sensible
+// with noise; and every refusal with its message.
+#include <fmt/format.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "chladni/fit_study.hpp"
+#include "support.hpp"
+#include "test_dirs.hpp"
+
+using namespace chladni;
+using namespace chladni::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path write(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path;
+}
+
+// The frequencies of the scenario `text` (first `count` non-zero modes), solved here.
+std::vector<double> frequencies_of(const std::string& text, std::size_t count,
+                                   const Registry& registry = builtin_registry()) {
+  const Solved s = solve_text(text, {}, registry);
+  std::vector<double> out;
+  for (const auto& m : s.modal.modes)
+    if (!m.zero_mode && out.size() < count) out.push_back(m.frequency_hz);
+  REQUIRE(out.size() == count);
+  return out;
+}
+
+std::string csv_of(const std::vector<double>& hz, const std::vector<int>& modes = {}) {
+  std::string out = modes.empty() ? "frequency_hz\n" : "mode,frequency_hz\n";
+  for (std::size_t k = 0; k < hz.size(); ++k)
+    out += modes.empty() ? fmt::format("{:.17g}\n", hz[k])
+                         : fmt::format("{},{:.17g}\n", modes[k], hz[k]);
+  return out;
+}
+
+FitOutcome fit(const fs::path& scenario, const fs::path& csv, std::vector<std::string> names,
+               FitRequest request = {}) {
+  Registry registry;
+  register_builtin(registry);
+  PluginLoader plugins;
+  plugins.add_modules(build_module_dir(), registry);
+  request.scenario = scenario.string();
+  request.measured = csv.string();
+  request.names = std::move(names);
+  request.out_dir = (scenario.parent_path() / "out").string();
+  std::ostringstream log;
+  return run_fit(registry, plugins, request, log);
+}
+
+const FittedValue& value_of(const FitOutcome& f, const std::string& name) {
+  for (const auto& v : f.fitted)
+    if (v.name == name) return v;
+  FAIL("no fitted value " << name);
+  return f.fitted.front();
+}
+
+// A cantilever of 30 nodes with a spring at its tip: EI and k both move every frequency, by
+// different amounts, so both are identifiable from more frequencies than two.
+std::string beam_with_spring(double EI, double k) {
+  return fmt::format(R"(
+name: beam_spring
+components:
+  - {{type: beam_segment, name: beam, n: 30, EI: {}, mu: 1, h: 1, left: clamped, right: free}}
+  - {{type: anchor_spring, name: tip, at: {{set: beam, indices: [30]}}, k: {}}}
+solver: {{modes: 8}}
+)",
+                     EI, k);
+}
+
+const char* kLattice = R"(
+name: lattice_fit
+parameters: {Fs: 1}
+nodes: {sheet: {type: lattice, nx: 16, ny: 16}}
+components: [{type: membrane_patch, name: canvas, on: sheet, Fs: $Fs, m: 1}]
+solver: {modes: 8}
+)";
+
+}  // namespace
+
+TEST_CASE("fit: a lattice membrane's tension through a scenario parameter, paired by mode number",
+          "[fit]") {
+  const fs::path dir = test_dir();
+  const fs::path sc = write(dir / "lattice.yaml", kLattice);
+  LoadOptions truth;
+  truth.set = {{"Fs", "1.37"}};
+  const Solved s = solve_scenario(load_scenario(sc.string(), builtin_registry(), truth));
+  const std::vector<int> modes = {1, 2, 4, 5, 6};
+  std::vector<double> hz;
+  for (int m : modes) hz.push_back(s.modal.modes[static_cast<std::size_t>(m - 1)].frequency_hz);
+  const FitOutcome f = fit(sc, write(dir / "m.csv", csv_of(hz, modes)), {"Fs"});
+  CHECK(f.converged);
+  CHECK(relative_error(value_of(f, "Fs").value, 1.37) < 1e-6);
+  REQUIRE(f.pairs.size() == modes.size());
+  for (std::size_t k = 0; k < modes.size(); ++k) CHECK(f.pairs[k].mode == modes[k]);
+  CHECK(value_of(f, "Fs").uncertainty.value() < 1e-8);
+  CHECK(fs::exists(dir / "out" / "fit.json"));
+  CHECK(fs::exists(dir / "out" / "fit.png"));
+}
+
+TEST_CASE("fit: two constants, a beam's EI and a tip spring, by COMPONENT.KEY", "[fit]") {
+  const fs::path dir = test_dir();
+  const fs::path sc = write(dir / "beam.yaml", beam_with_spring(0.8, 3e-4));
+  const std::vector<double> exact = frequencies_of(beam_with_spring(1.0, 2e-4), 6);
+  SECTION("exact frequencies: recovered to 1e-6, uncertainty ~0") {
+    const FitOutcome f = fit(sc, write(dir / "m.csv", csv_of(exact)), {"beam.EI", "tip.k"});
+    CHECK(f.converged);
+    CHECK(relative_error(value_of(f, "beam.EI").value, 1.0) < 1e-6);
+    CHECK(relative_error(value_of(f, "tip.k").value, 2e-4) < 1e-6);
+    CHECK(f.degrees_of_freedom == 4);
+    CHECK(*value_of(f, "beam.EI").uncertainty < 1e-8);
+    CHECK(*value_of(f, "tip.k").uncertainty < 1e-8 * 2e-4);
+  }
+  SECTION("noisy frequencies: a nonzero uncertainty that covers the true values") {
+    const double noise[] = {0.3, -0.8, 0.5, 1.1, -0.4, -0.7};
+    std::vector<double> hz = exact;
+    for (std::size_t k = 0; k < hz.size(); ++k) hz[k] *= 1 + 2e-3 * noise[k];
+    const FitOutcome f = fit(sc, write(dir / "m.csv", csv_of(hz)), {"beam.EI", "tip.k"});
+    CHECK(f.converged);
+    for (const auto& [name, truth] : {std::pair{"beam.EI", 1.0}, std::pair{"tip.k", 2e-4}}) {
+      const FittedValue& v = value_of(f, name);
+      INFO(name << " = " << v.value << " ± " << *v.uncertainty);
+      CHECK(*v.uncertainty > 1e-4 * truth);
+      CHECK(*v.uncertainty < 0.2 * truth);
+      CHECK(std::fabs(v.value - truth) < 4 * *v.uncertainty);
+    }
+  }
+  SECTION("as many frequencies as constants: exact, and no uncertainty estimate") {
+    const std::vector<double> two(exact.begin(), exact.begin() + 2);
+    const FitOutcome f = fit(sc, write(dir / "m.csv", csv_of(two)), {"beam.EI", "tip.k"});
+    CHECK(relative_error(value_of(f, "tip.k").value, 2e-4) < 1e-6);
+    CHECK(!value_of(f, "beam.EI").uncertainty);
+    CHECK_THAT(f.uncertainty_note, Catch::Contains("no uncertainty estimate"));
+  }
+  SECTION("too few steps: not converged, said so") {
+    FitRequest r;
+    r.max_iterations = 1;
+    const FitOutcome f = fit(sc, write(dir / "m.csv", csv_of(exact)), {"beam.EI", "tip.k"}, r);
+    CHECK(!f.converged);
+    CHECK_THAT(f.stop_reason, Catch::Contains("not converged in 1 iterations"));
+  }
+  SECTION("a pairing that cannot be followed is refused") {
+    FitRequest r;
+    r.min_mac = 1 - 1e-12;  // the modes change shape with EI/k: no step keeps MAC this close to 1
+    CHECK_THROWS_WITH(fit(sc, write(dir / "m.csv", csv_of(exact)), {"beam.EI", "tip.k"}, r),
+                      Catch::Contains("cannot be followed") && Catch::Contains("m.csv:2"));
+  }
+}
+
+#ifdef CHLADNI_HAVE_GMSH
+TEST_CASE("fit: a drum's tension on a mesh, the component key T", "[fit][mesh]") {
+  const auto drum = [](double T) {
+    return fmt::format(R"(
+name: drum_fit
+nodes: {{drum: {{type: mesh, outline: {{circle: {{radius: 0.12}}}}, size: 0.012}}}}
+components: [{{type: membrane, on: drum, T: {}, rho: 0.3}}]
+solver: {{modes: 10, cluster_tolerance: 1e-4}}
+)",
+                       T);
+  };
+  const fs::path dir = test_dir();
+  const fs::path sc = write(dir / "drum.yaml", drum(1500));
+  const auto hz = frequencies_of(drum(2000), 6, module_registry());
+  const FitOutcome f = fit(sc, write(dir / "m.csv", csv_of(hz)), {"T"});
+  CHECK(f.converged);
+  CHECK(relative_error(value_of(f, "T").value, 2000) < 1e-6);
+}
+#endif
+
+TEST_CASE("fit: refusals name what is wrong", "[fit]") {
+  const fs::path dir = test_dir();
+  const fs::path sc = write(dir / "lattice.yaml", kLattice);
+  const fs::path good = write(dir / "good.csv", "frequency_hz\n0.04\n0.06\n0.07\n");
+  SECTION("fewer frequencies than constants") {
+    const fs::path beam = write(dir / "beam.yaml", beam_with_spring(1, 2e-4));
+    CHECK_THROWS_WITH(
+        fit(beam, write(dir / "one.csv", "frequency_hz\n0.001\n"), {"beam.EI", "tip.k"}),
+        Catch::Contains("1 measured frequencies cannot determine 2 constants"));
+  }
+  SECTION("an unknown name, with a suggestion") {
+    CHECK_THROWS_WITH(fit(sc, good, {"Fz"}), Catch::Contains("did you mean 'Fs'"));
+  }
+  SECTION("a name given twice, and two names for one constant") {
+    CHECK_THROWS_WITH(fit(sc, good, {"Fs", "Fs"}), Catch::Contains("named twice"));
+    const fs::path beam = write(dir / "beam.yaml", beam_with_spring(1, 2e-4));
+    CHECK_THROWS_WITH(fit(beam, good, {"EI", "beam.EI"}),
+                      Catch::Contains("give each constant once"));
+  }
+  SECTION("one key with different values in two components") {
+    const fs::path two = write(dir / "two.yaml", R"(
+components:
+  - {type: string, name: a, n: 5, Fs: 1}
+  - {type: string, name: b, n: 5, Fs: 2}
+)");
+    CHECK_THROWS_WITH(fit(two, good, {"Fs"}), Catch::Contains("fit a.Fs and b.Fs separately"));
+  }
+  SECTION("constants the frequencies cannot tell apart") {
+    const fs::path both = write(dir / "both.yaml", R"(
+nodes: {sheet: {type: lattice, nx: 8, ny: 8}}
+components: [{type: membrane_patch, name: canvas, on: sheet, Fs: 1, m: 1}]
+)");
+    CHECK_THROWS_WITH(fit(both, good, {"Fs", "m"}),
+                      Catch::Contains("cannot tell the constants apart"));
+  }
+  SECTION("a measured mode that is a zero mode, or was not computed") {
+    const fs::path free = write(dir / "free.yaml", R"(
+nodes: {sheet: {type: lattice, nx: 12, ny: 12}}
+components: [{type: membrane_patch, on: sheet, Fs: 1, left: free, right: free, top: free, bottom: free}]
+)");
+    CHECK_THROWS_WITH(fit(free, write(dir / "z.csv", "mode,frequency_hz\n1,0.01\n"), {"Fs"}),
+                      Catch::Contains("z.csv:2") && Catch::Contains("zero mode"));
+    CHECK_THROWS_WITH(fit(free, write(dir / "big.csv", "mode,frequency_hz\n900,0.01\n"), {"Fs"}),
+                      Catch::Contains("big.csv:2") && Catch::Contains("was not computed"));
+  }
+  SECTION("bad CSV files, each error at file:line") {
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {"f_hz\n1\n", "bad1.csv:1"},
+        {"frequency_hz\n1\nabc\n", "bad2.csv:3"},
+        {"frequency_hz\n1\n-2\n", "bad3.csv:3"},
+        {"mode,frequency_hz\n1,0.1\n1,0.2\n", "bad4.csv:3"},
+        {"mode,frequency_hz\n1,0.1\n2\n", "bad5.csv:3"},
+        {"# only a comment\n", "bad6.csv:1"},
+    };
+    for (std::size_t k = 0; k < bad.size(); ++k) {
+      const fs::path p = write(dir / fmt::format("bad{}.csv", k + 1), bad[k].first);
+      INFO(bad[k].first);
+      CHECK_THROWS_WITH(read_measured_csv(p.string()), Catch::Contains(bad[k].second));
+    }
+  }
+}
