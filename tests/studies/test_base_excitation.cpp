@@ -142,7 +142,7 @@ drive: {base: {amplitude: 1e-4}, probes: [[0.5, 0.5], [0.2, 0.7]],
         const Complex a = direct.frf->values(r, p), b = modal.frf->values(r, p);
         INFO("rayleigh " << rayleigh << " at " << direct.frf->frequencies_hz[r] << " Hz, point "
                          << p);
-        CHECK(std::abs(a - b) <= 1e-3 * std::abs(a));
+        CHECK(std::abs(a - b) <= 1e-5 * std::abs(a));  // measured: 6e-8 (structural)
       }
   }
 }
