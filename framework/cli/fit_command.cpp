@@ -45,6 +45,10 @@ int fit_command(Registry& registry, PluginLoader& plugins, const FitArgs& args) 
     std::ostream silent(nullptr);
     const FitOutcome f =
         run_fit(registry, plugins, request_of(args), args.quiet ? silent : std::cout);
+    if (f.out_dir.empty()) {  // a solve failed: nothing was written
+      fmt::print(stderr, "chladni: the fit stopped: {}; nothing was written\n", f.stop_reason);
+      return kNotConverged;
+    }
     if (!args.quiet) print_outcome(f);
     if (f.converged) return kOk;
     fmt::print(stderr, "chladni: the fit did not converge: {}\n", f.stop_reason);

@@ -186,6 +186,11 @@ TEST_CASE("fit: refusals name what is wrong", "[fit]") {
         fit(beam, write(dir / "one.csv", "frequency_hz\n0.001\n"), {"beam.EI", "tip.k"}),
         Catch::Contains("1 measured frequencies cannot determine 2 constants"));
   }
+  SECTION("a frequency band on the command line") {
+    FitRequest r;
+    r.max_frequency_hz = 1.0;
+    CHECK_THROWS_WITH(fit(sc, good, {"Fs"}, r), Catch::Contains("a band does not apply"));
+  }
   SECTION("an unknown name, with a suggestion") {
     CHECK_THROWS_WITH(fit(sc, good, {"Fz"}), Catch::Contains("did you mean 'Fs'"));
   }

@@ -74,7 +74,10 @@ struct FitOutcome {
 /// DIR/fit.json, DIR/summary.json and DIR/fit.png (staged: the directory appears only when
 /// complete). Throws InputError for bad input or a fit that cannot be made (unknown or ambiguous
 /// names, fewer frequencies than unknowns, modes that cannot be paired, constants the
-/// frequencies cannot tell apart); a fit that does not converge is returned with converged false.
+/// frequencies cannot tell apart); a fit that does not converge is returned with converged false
+/// (and written); when an eigensolve fails, it is returned with converged false, the reason in
+/// stop_reason and an empty out_dir (nothing written). A frequency band (--max-frequency-hz) is
+/// refused: the fit computes the lowest modes it needs.
 FitOutcome run_fit(Registry& registry, PluginLoader& plugins, const FitRequest& request,
                    std::ostream& log);
 

@@ -27,6 +27,11 @@ constexpr double kIdentifiable = 1e-8;  // smallest over largest singular value 
 constexpr int kHalvings = 10;           // of a step that does not lower the residual
 constexpr double kOrthogonal = 1e-6;    // ‖JΔ‖/‖r‖ at a least-squares minimum
 
+// A solve that did not converge: the fit stops, as not converged, and writes nothing.
+struct SolveFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // The model at one parameter vector: its pencil, its modes and the paired modes' data.
 struct Point {
   std::vector<double> values;
@@ -112,8 +117,8 @@ class Fitter {
     p.prepared = prepare_model(sc, registry_, *backend, {false});
     p.modal = solve_system(p.prepared.model, p.prepared.system, sc, *backend);
     if (p.modal.solver.status != SolveStatus::Converged)
-      throw std::runtime_error(fmt::format("the eigensolve did not converge at {}: {}",
-                                           describe(values), p.modal.solver.message));
+      throw SolveFailure(fmt::format("the eigensolve did not converge at {}: {}", describe(values),
+                                     p.modal.solver.message));
     if (previous)
       pair_by_mac(*previous, p);
     else
@@ -369,6 +374,10 @@ void check_counts(const std::vector<MeasuredFrequency>& m, std::size_t unknowns,
 
 FitOutcome run_fit(Registry& registry, PluginLoader& plugins, const FitRequest& request,
                    std::ostream& log) {
+  if (request.max_frequency_hz || request.min_frequency_hz)
+    throw InputError(SourceMark{"<command line>", 0, 0}, "--max-frequency-hz",
+                     "chladni fit computes the lowest modes it needs to pair the measured "
+                     "frequencies; a band does not apply (use --modes N to compute more)");
   std::vector<MeasuredFrequency> measured = read_measured_csv(request.measured);
   LoadOptions options = prepare_load(registry, plugins, request);
   Scenario scenario = load_scenario(request.scenario, registry, options);
@@ -383,7 +392,14 @@ FitOutcome run_fit(Registry& registry, PluginLoader& plugins, const FitRequest& 
   check_counts(measured, targets.size(), request.measured);
   sort_measured(measured);
   const fit::ScenarioMaker maker(registry, request.scenario, options, scenario, targets);
-  FitOutcome out = Fitter(registry, maker, measured, request, log).run();
+  FitOutcome out;
+  try {
+    out = Fitter(registry, maker, measured, request, log).run();
+  } catch (const SolveFailure& e) {
+    out.scenario_name = scenario.name;
+    out.stop_reason = e.what();
+    return out;  // converged false, out_dir empty: nothing was written
+  }
   out.scenario_name = scenario.name;
   out.out_dir = result_dir(request.out_dir, scenario.name, "_fit");
   write_fit_outputs(out, scenario, request, out.out_dir);
