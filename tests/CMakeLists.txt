@@ -88,6 +88,19 @@ chladni_test_executable(chladni_tests PIPELINE FOLDERS cli backends
 # Plugin-level tests include plugin headers directly (e.g. backend_dense/dense_backend.hpp).
 target_include_directories(chladni_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
 
+# Every Catch test case is a ctest entry of its own: a name CMake cannot keep as one list element
+# (an unbalanced [ or ]) once joined the forty names after it into one entry that ran nothing.
+set(chladni_test_executables)
+foreach(t chladni_tests_core chladni_tests_scenario chladni_tests_analysis chladni_tests_render
+          chladni_tests_studies chladni_tests)
+  if(TARGET ${t})
+    list(APPEND chladni_test_executables $<TARGET_FILE:${t}>)
+  endif()
+endforeach()
+add_test(NAME every_case_runs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/every_case_runs.sh ${PROJECT_BINARY_DIR}
+          ${chladni_test_executables})
+
 # framework/cli parses and prints; reading, the memory guard, building, assembling and solving live
 # in framework/studies (issue 25). A grep over the sources, which also shows it finds the flows
 # where they do live.

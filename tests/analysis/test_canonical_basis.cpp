@@ -57,7 +57,7 @@ std::vector<std::pair<int, int>> repeated_clusters(const ModalResult& m) {
 }  // namespace
 
 TEST_CASE(
-    "Figure 16: the solver's basis of a cluster depends on the start vector; the canonical "
+    "Figure 16: the solver's basis of a cluster depends on the start vector, the canonical "
     "one does not",
     "[canonical][figure16]") {
   std::vector<Solved> raw, canonical;

@@ -132,7 +132,7 @@ TEST_CASE("the reinforced fabric on soft corner springs has no zero mode", "[com
   check_bracketed(s);
 }
 
-TEST_CASE("a symmetric start vector misses modes; the check finds and recovers them",
+TEST_CASE("a symmetric start vector misses modes, the check finds and recovers them",
           "[completeness]") {
   // MATLAB's all-ones start vector is mirror-symmetric, so single-vector Lanczos on a square
   // sheet never sees antisymmetric modes: without the check the pair at modes 9-10 loses a

@@ -46,7 +46,7 @@ TEST_CASE("chladni fit: the example fits EI and k and writes fit.json and fit.pn
   CHECK(fs::exists(out / "summary.json"));
 }
 
-TEST_CASE("chladni fit: cut short it exits 3; a mistyped name exits 2 and writes nothing",
+TEST_CASE("chladni fit: cut short it exits 3, a mistyped name exits 2 and writes nothing",
           "[fit][cli]") {
   const fs::path dir = test_dir();
   const CliRun short_fit = run_chladni(example_args(dir / "short") + " --max-iterations 1");

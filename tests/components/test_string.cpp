@@ -58,7 +58,7 @@ components:
   }
 }
 
-TEST_CASE("string: K is symmetric positive semi-definite; both ends free has a zero mode",
+TEST_CASE("string: K is symmetric positive semi-definite, both ends free has a zero mode",
           "[string]") {
   for (const char* stem : {"string_fixed", "string_free_end"}) {
     const Built b = build(stem);

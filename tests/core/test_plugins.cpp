@@ -259,7 +259,7 @@ TEST_CASE("chladni list and run with plugins from the environment and the scenar
   CHECK(fs::exists(dir / "out" / "eigenvalues.csv"));
 }
 
-TEST_CASE("a plugin's output writer runs in the result directory; summary.json names origins",
+TEST_CASE("a plugin's output writer runs in the result directory, summary.json names origins",
           "[plugins]") {
   Registry r = plugin_builtins();
   PluginLoader loader;

@@ -147,7 +147,7 @@ TEST_CASE("node selections are resolved against the node model", "[errors]") {
                     Catch::Contains("per_edge must be between 0 and 8"));
 }
 
-TEST_CASE("a scenario keeps the backend name it wrote; eigen names cholmod_lanczos", "[errors]") {
+TEST_CASE("a scenario keeps the backend name it wrote, eigen names cholmod_lanczos", "[errors]") {
   const auto loaded = [](const std::string& solver, std::optional<std::string> flag = {}) {
     LoadOptions o;
     o.backend = std::move(flag);

@@ -66,7 +66,7 @@ TEST_CASE("a band with no mode in it is an input error at the key", "[band]") {
                                     "below"));
 }
 
-TEST_CASE("modes and a band contradict each other; the command line replaces the file", "[band]") {
+TEST_CASE("modes and a band contradict each other, the command line replaces the file", "[band]") {
   CHECK_THROWS_WITH(solve_band("{modes: 4, max_frequency_hz: 0.1}"),
                     Catch::Contains("give solver.modes (the lowest N modes) or "
                                     "solver.max_frequency_hz"));
@@ -93,7 +93,7 @@ double cut_before(const std::vector<double>& exact, std::size_t& below) {
 
 }  // namespace
 
-TEST_CASE("a band [F1, F2): exactly its modes, numbered in the whole spectrum", "[band]") {
+TEST_CASE("a band from F1 up to F2: exactly its modes, numbered in the whole spectrum", "[band]") {
   const auto exact = band_closed_form();
   std::size_t first = 150, end = 190;
   const double f1 = cut_before(exact, first), f2 = cut_before(exact, end);
@@ -109,7 +109,7 @@ TEST_CASE("a band [F1, F2): exactly its modes, numbered in the whole spectrum", 
   CHECK(m.completeness.count_below_shift == static_cast<long long>(end));
 }
 
-TEST_CASE("--min-frequency-hz gives the band's lower end on the command line", "[band]") {
+TEST_CASE("the option --min-frequency-hz gives the band's lower end on the command line", "[band]") {
   const auto exact = band_closed_form();
   std::size_t first = 40, end = 60;
   LoadOptions opts;
@@ -124,7 +124,7 @@ TEST_CASE("--min-frequency-hz gives the band's lower end on the command line", "
                     Catch::Contains("--min-frequency-hz: a band needs its upper end"));
 }
 
-TEST_CASE("a band [F1, F2) without a mode is an input error at its lower end", "[band]") {
+TEST_CASE("a band from F1 up to F2 without a mode is an input error at its lower end", "[band]") {
   const auto exact = band_closed_form();
   std::size_t gap = 30;
   while (exact[gap] - exact[gap - 1] < 1e-6) ++gap;

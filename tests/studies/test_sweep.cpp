@@ -135,7 +135,7 @@ TEST_CASE("grid: every combination, last axis fastest, parents one step back", "
     }
 }
 
-TEST_CASE("zip: the k-th values together; unequal lengths refused", "[sweep]") {
+TEST_CASE("zip: the k-th values together, unequal lengths refused", "[sweep]") {
   SweepSpec spec;
   spec.combine = SweepCombine::Zip;
   spec.axes = {axis("a", {1, 2, 3}), axis("b", {10, 20, 30})};
@@ -305,7 +305,7 @@ TEST_CASE("sweep.csv has the contracted columns and one row per point and mode",
   CHECK(rows == 2 * 8);
 }
 
-TEST_CASE("MAC: identical sets match one to one; a rotated pair keeps subspace MAC 1",
+TEST_CASE("MAC: identical sets match one to one, a rotated pair keeps subspace MAC 1",
           "[sweep][tracking]") {
   TrackedModes a;
   a.X = Eigen::MatrixXd::Identity(4, 3);

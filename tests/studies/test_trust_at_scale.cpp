@@ -155,7 +155,7 @@ TEST_CASE("bounds hold against the closed form of the seed's sheets, strings and
   }
 }
 
-TEST_CASE("a band within rounding of zero is refused; one above it holds the zero modes",
+TEST_CASE("a band within rounding of zero is refused, one above it holds the zero modes",
           "[trust]") {
   std::string yaml = "components:\n";
   for (int s = 0; s < 12; ++s)
@@ -238,7 +238,7 @@ TEST_CASE("a band ending on a repeated eigenvalue leaves the whole pair out", "[
   CHECK(above.modes[1].multiplicity == 2);
 }
 
-TEST_CASE("options say what they did: ncv is refused, not raised; restarts are counted",
+TEST_CASE("options say what they did: ncv is refused, not raised, restarts are counted",
           "[trust]") {
   const std::string sheet =
       "nodes: {sheet: {type: lattice, nx: 12, ny: 12}}\n"
