@@ -32,7 +32,9 @@ if ((${#missing[@]} == 0)); then
 fi
 if [[ $(id -u) -ne 0 ]]; then
   echo "setup: these packages are missing: ${missing[*]}" >&2
-  echo "setup: run this script as root (or with sudo) to install them" >&2
+  # A minimal Debian has no sudo: name the commands that work as root on any of them.
+  echo "setup: as root (su -, then bash $0), install them, or have them installed:" >&2
+  echo "  apt-get update && apt-get install ${missing[*]}" >&2
   exit 1
 fi
 echo "setup: installing ${missing[*]}"

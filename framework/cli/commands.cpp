@@ -142,6 +142,8 @@ int run_command(Registry& registry, PluginLoader& plugins, const RunArgs& args) 
     const Scenario scenario = read_scenario(registry, plugins, args);
     RunOptions opts;
     opts.out_dir = result_dir(args.out, scenario.name);
+    if (auto note = result_dir_note(args.out, scenario.name); note && !args.quiet)
+      fmt::print(stderr, "note: {}\n", *note);
     opts.figures = make_figure_maker({args.animate});
     opts.launch_rank = launcher_rank();
     // Only the process that reports shows progress (rank 0 under mpirun).
@@ -241,6 +243,7 @@ int list_command(Registry& registry, PluginLoader& plugins, bool json) {
     for (const auto& n : registry.node_sources())
       out["node_sources"].push_back({{"name", n.name},
                                      {"description", n.description},
+                                     {"layout", n.layout},
                                      {"origin", n.origin},
                                      {"parameters", schema_json(n.schema)}});
     for (const auto& c : registry.components())
@@ -265,6 +268,7 @@ int list_command(Registry& registry, PluginLoader& plugins, bool json) {
   fmt::print("Node sources (nodes: {{NAME: {{type: ...}}}}):\n");
   for (const auto& n : registry.node_sources()) {
     fmt::print("  {} [{}]\n    {}\n", n.name, origin_label(n.origin, plugins), n.description);
+    if (!n.layout.empty()) fmt::print("    numbering: {}\n", n.layout);
     print_schema(n.schema);
   }
   fmt::print("\nComponents:\n");

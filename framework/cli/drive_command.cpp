@@ -60,6 +60,12 @@ DriveOverrides overrides(const DriveArgs& a) {
     if (r[0] < 0 || r[1] <= r[0] || r[2] < 2 || r[2] != std::floor(r[2]))
       throw InputError(kCommandLine, "--frequency-range",
                        "expected FMIN:FMAX:COUNT with 0 <= FMIN < FMAX, COUNT >= 2");
+    if (r[2] > static_cast<double>(kMaxFrfFrequencies))
+      throw InputError(kCommandLine, "--frequency-range",
+                       fmt::format("{:.0f} frequencies are more than the limit of {} (the same "
+                                   "as drive.frequency_range.count); use fewer, or several "
+                                   "ranges one after another",
+                                   r[2], kMaxFrfFrequencies));
     o.range = FrequencyRange{r[0], r[1], static_cast<int>(r[2])};
   }
   o.zeta = a.zeta;
@@ -95,6 +101,8 @@ void print_outcome(const DriveOutcome& o, double force, const std::string& dir) 
 int drive_command(Registry& registry, PluginLoader& plugins, const DriveArgs& args) {
   return exit_code_of([&]() -> int {
     const Scenario scenario = read_scenario(registry, plugins, args);
+    if (auto note = result_dir_note(args.out, scenario.name, "_drive"); note && !args.quiet)
+      fmt::print(stderr, "note: {}\n", *note);
     const auto progress = make_progress(args.progress, args.quiet);
     const DriveRequest request{args.out, overrides(args), progress.get()};
     std::ostream silent(nullptr);

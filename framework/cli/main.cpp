@@ -9,6 +9,7 @@
 #include "backend_arguments.hpp"
 #include "chladni/plugin_loader.hpp"
 #include "chladni/registry.hpp"
+#include "chladni/staging_cleanup.hpp"
 #include "chladni/suggest.hpp"
 #include "commands.hpp"
 #include "completion.hpp"
@@ -181,6 +182,27 @@ void add_commands(CLI::App& app, Commands& c) {
       ->check(CLI::IsMember(chladni::cli::completion_shells()));
 }
 
+// An option the command does not have (`run --mode 3`) gets the suggestion a mistyped key gets,
+// before CLI11's own "arguments were not expected".
+void suggest_option(const CLI::App& app, int argc, char** argv) {
+  const CLI::App* command = nullptr;
+  for (const CLI::App* sub : app.get_subcommands())
+    if (sub->parsed()) command = sub;
+  if (!command) return;
+  std::vector<std::string> names;
+  for (const CLI::Option* o : command->get_options())
+    for (const auto& name : o->get_lnames()) names.push_back("--" + name);
+  for (int k = 2; k < argc; ++k) {
+    std::string word = argv[k];
+    if (!word.starts_with("--")) continue;
+    word = word.substr(0, word.find('='));
+    if (std::find(names.begin(), names.end(), word) != names.end()) continue;
+    fmt::print(stderr, "chladni: {}\n",
+               chladni::unknown_name_message(
+                   fmt::format("option of `chladni {}`", command->get_name()), word, names));
+  }
+}
+
 int dispatch(chladni::Registry& registry, chladni::PluginLoader& plugins, Commands& c) {
   using namespace chladni;
   if (*c.run_cmd) return cli::run_command(registry, plugins, c.run);
@@ -202,6 +224,7 @@ int dispatch(chladni::Registry& registry, chladni::PluginLoader& plugins, Comman
 int main(int argc, char** argv) {
   using namespace chladni;
   cli::restart_with_huge_pages(argc, argv);
+  install_interrupt_cleanup();  // Ctrl-C leaves no hidden staging folder behind
   Registry registry;
   try {
     register_builtin(registry);
@@ -226,6 +249,9 @@ int main(int argc, char** argv) {
   commands.run.backend_arguments = cli::take_backend_arguments(argc, argv);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::ExtrasError& e) {
+    suggest_option(app, argc, argv);
+    return app.exit(e) == 0 ? 0 : cli::kInputError;
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : cli::kInputError;
   }

@@ -43,7 +43,7 @@ void report_failures(const SweepStudyOutcome& s) {
                  s.run.points[k].error);
 }
 
-void print_summary(const SweepStudyOutcome& s) {
+void print_summary(const SweepStudyOutcome& s, const std::string& out) {
   const auto n = [](auto count) { return static_cast<long long>(count); };
   const SweepTracks& tracks = *s.tracks;
   fmt::print("{}: {} ({} computed, {} resumed) in {:.2f} s; {}, {}, {} entering the window; {}\n",
@@ -51,6 +51,16 @@ void print_summary(const SweepStudyOutcome& s) {
              s.run.resumed, s.run.seconds, count_of(n(tracks.tracks), "track"),
              count_of(n(tracks.low_matches), "low-confidence match", "low-confidence matches"),
              count_of(n(tracks.new_tracks), "mode"), count_of(s.images, "sweep figure"));
+  if (tracks.low_matches > 0)
+    fmt::print(
+        "note: a low-confidence match follows a mode from one point to the next with a MAC "
+        "below sweep.low_mac ({}): the shape changed along the step (a large step, modes "
+        "veering or crossing), so that track may have jumped. Those rows read match=low in "
+        "sweep.csv; the MAC matrices in index.html show each step. Smaller steps follow the "
+        "modes more surely (docs/sweeps.md)\n",
+        s.plan.spec.low_mac);
+  if (auto note = result_dir_note(out, s.plan.scenario_name, "_sweep"))
+    fmt::print(stderr, "note: {}\n", *note);
   fmt::print("results: {}/sweep.csv, {}/index.html\n", s.out_dir, s.out_dir);
 }
 
@@ -65,7 +75,7 @@ int sweep_exit(const SweepStudyOutcome& s, const SweepArgs& args, const ProcessG
                s.run.failed, s.plan.points.size());
     return kNotConverged;
   }
-  if (!args.quiet) print_summary(s);
+  if (!args.quiet) print_summary(s, args.out);
   if (s.run.not_converged) {
     fmt::print(stderr, "chladni: {} points did not converge (marked in their summary.json)\n",
                s.run.not_converged);

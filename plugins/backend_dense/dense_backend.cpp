@@ -57,14 +57,19 @@ class DenseBackend : public SolverBackend {
     return dense_inertia(problem, sigma);
   }
 
+  std::optional<std::string> refusal(long long unknowns,
+                                     const SolverRequest& request) const override {
+    const long long limit = max_unknowns_option(request.options);
+    if (unknowns <= limit) return std::nullopt;
+    return fmt::format(
+        "the dense backend is limited to {} unknowns (solver.options.max_unknowns) but the "
+        "problem has {}; use the sparse 'eigen' backend (solver.backend: eigen)",
+        limit, unknowns);
+  }
+
   SolverResult solve(const GeneralizedProblem& problem, const SolverRequest& request) override {
     const long long n = problem.unknowns();
-    const long long limit = max_unknowns_option(request.options);
-    if (n > limit)
-      return failed(fmt::format(
-          "the dense backend is limited to {} unknowns (solver.options.max_unknowns) but the "
-          "problem has {}; use the sparse 'eigen' backend (solver.backend: eigen)",
-          limit, n));
+    if (auto refused = refusal(n, request)) return failed(*refused);
     try {
       return solve_dense(problem, request);
     } catch (const std::bad_alloc&) {

@@ -163,3 +163,81 @@ TEST_CASE("shell completion comes from the command table", "[cli]") {
   const CliRun fish = run_chladni("completion fish");
   CHECK(fish.code == 2);
 }
+
+namespace {
+
+std::string named_sheet(const std::string& name) {
+  return "name: " + name +
+         "\nnodes:\n  sheet: {type: lattice, nx: 6, ny: 6}\ncomponents:\n  - type: "
+         "membrane_patch\n    on: sheet\nsolver: {modes: 2}\noutput: {figures: none}\n";
+}
+
+}  // namespace
+
+TEST_CASE("a scenario's name is a label: its folder stays under out/", "[cli][name]") {
+  const fs::path root = test_dir("names"), cwd = root / "a" / "b";
+  fs::create_directories(cwd);
+  std::ofstream(cwd / "escape.yaml") << named_sheet("../../escape");
+  const CliRun r = run_chladni("run escape.yaml", "", cwd);
+  INFO(r.output());
+  REQUIRE(r.code == 0);
+  CHECK(fs::exists(cwd / "out" / "escape" / "summary.json"));
+  CHECK_FALSE(fs::exists(root / "escape"));
+  CHECK_FALSE(fs::exists(root / "a" / "escape"));
+  CHECK(r.err.find("note: the name '../../escape' is a label, not a path: the results go to "
+                   "out/escape (--out chooses another folder)") != std::string::npos);
+  CHECK(r.out.find("results: out/escape\n") != std::string::npos);
+  // Spaces and separators become '_'; a plain name is used as it is, without a note.
+  std::ofstream(cwd / "spaced.yaml") << named_sheet("'drum / 2 mm'");
+  const CliRun spaced = run_chladni("run spaced.yaml", "", cwd);
+  CHECK(spaced.code == 0);
+  CHECK(fs::exists(cwd / "out" / "drum_2_mm" / "summary.json"));
+  std::ofstream(cwd / "plain.yaml") << named_sheet("plain_sheet");
+  const CliRun plain = run_chladni("run plain.yaml", "", cwd);
+  CHECK(plain.code == 0);
+  CHECK(plain.err.find("note:") == std::string::npos);
+  // --out alone chooses an arbitrary path.
+  const CliRun chosen = run_chladni("run escape.yaml --out ../chosen -q", "", cwd);
+  CHECK(chosen.code == 0);
+  CHECK(fs::exists(root / "a" / "chosen" / "summary.json"));
+}
+
+TEST_CASE("an option a command lacks gets the nearest one", "[cli]") {
+  const CliRun r = run_chladni("run " + usability_scenario("string_fixed") + " --mode 3");
+  CHECK(r.code == 2);
+  CHECK(r.err.find("unknown option of `chladni run` '--mode'; did you mean '--modes'?") !=
+        std::string::npos);
+}
+
+TEST_CASE("drive limits a frequency response's points and memory, and shows its progress",
+          "[cli][drive]") {
+  const std::string sc = usability_scenario("string_fixed");
+  const CliRun huge = run_chladni("drive " + sc + " --node 3 --frequency-range 0:100:100000000");
+  CHECK(huge.code == 2);
+  CHECK(huge.err.find("100000000 frequencies are more than the limit of 1000000") !=
+        std::string::npos);
+  const CliRun tight = run_chladni("drive " + sc + " --node 3 --frequency-range 0:100:1000000",
+                                   "CHLADNI_MEMORY_AVAILABLE=20M");
+  CHECK(tight.code == 2);
+  CHECK(tight.err.find("a frequency response of 1000000 frequencies at 1 point(s) needs about") !=
+        std::string::npos);
+  const fs::path out = test_dir() / "frf";
+  const CliRun shown = run_chladni(
+      "drive " + sc + " --node 3 --frequency-range 0:100:20000 --progress --out " + out.string(),
+      "CHLADNI_PROGRESS_DELAY=0");
+  INFO(shown.err);
+  CHECK(shown.code == 0);
+  // The frequency loop is a phase of its own (a longer one shows "k of N frequencies" each second).
+  CHECK(shown.err.find("progress: frequency response done in") != std::string::npos);
+}
+
+TEST_CASE("chladni list says how each node source numbers its nodes", "[cli]") {
+  const CliRun r = run_chladni("list");
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("numbering: node (i, j), i = 1..nx across, j = 1..ny up, is number (j-1)*nx + "
+                   "i") != std::string::npos);
+  CHECK(r.out.find("numbering: node k = 1..n at x = (k-1)*spacing") != std::string::npos);
+  CHECK(r.out.find("numbering: node k = 1..n at angle 2π(k-1)/n") != std::string::npos);
+  const CliRun json = run_chladni("list --json");
+  CHECK(json.out.find("\"layout\": \"node (i, j)") != std::string::npos);
+}

@@ -232,3 +232,85 @@ TEST_CASE("a backend's convergence is checked against chladni's own residuals", 
   CHECK_THAT(wrong.solver.message,
              Catch::Matchers::Contains("the backend reported convergence, but mode 2"));
 }
+
+namespace {
+
+// A pid that no process has now: a child that has exited and been reaped.
+pid_t dead_pid() {
+  const pid_t pid = fork();
+  if (pid == 0) _exit(0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return pid;
+}
+
+// Spawns `chladni run SCENARIO --out OUT -q` with XDG_CACHE_HOME=CACHE (its staging markers).
+pid_t spawn_run(const fs::path& scenario, const fs::path& out, const fs::path& cache) {
+  const std::string bin = CHLADNI_BINARY, scen = scenario.string(), dir = out.string();
+  const std::string cache_env = "XDG_CACHE_HOME=" + cache.string();
+  std::vector<std::string> env_text{cache_env};
+  for (char** e = environ; *e; ++e)
+    if (std::string(*e).rfind("XDG_CACHE_HOME=", 0) != 0) env_text.emplace_back(*e);
+  std::vector<char*> env;
+  for (auto& e : env_text) env.push_back(e.data());
+  env.push_back(nullptr);
+  const char* argv[] = {bin.c_str(), "run", scen.c_str(), "--out", dir.c_str(), "-q", nullptr};
+  pid_t pid = 0;
+  REQUIRE(posix_spawn(&pid, bin.c_str(), nullptr, nullptr, const_cast<char**>(argv), env.data()) ==
+          0);
+  return pid;
+}
+
+}  // namespace
+
+TEST_CASE("Ctrl-C or SIGTERM while writing removes the staging folder", "[robust]") {
+  // 20 animated figures of a 100 x 100 sheet: the result is written for seconds.
+  const fs::path sc = write_scenario(
+      "chladni_interrupt", robust_sheet(100, "{modes: 20}", "{figures: all, figure_size: 200}"));
+  for (int sig : {SIGINT, SIGTERM}) {
+    const fs::path parent = test_dir("interrupt") / std::to_string(sig);
+    fs::create_directories(parent);
+    const fs::path out = parent / "result", cache = parent / "cache";
+    const pid_t pid = spawn_run(sc, out, cache);
+    const fs::path staging = parent / (".result.tmp-" + std::to_string(pid));
+    for (int i = 0; i < 60000 && !fs::exists(staging / "eigenvalues.csv"); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    REQUIRE(fs::exists(staging));
+    REQUIRE_FALSE(fs::exists(out));  // still writing its figures
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    CHECK(WIFSIGNALED(status));  // it ends as the signal would, for the shell (exit 130, 143)
+    CHECK(WTERMSIG(status) == sig);
+    CHECK_FALSE(fs::exists(staging));
+    CHECK_FALSE(fs::exists(out));
+    std::error_code ec;
+    CHECK(fs::is_empty(cache / "chladni" / "staging", ec));  // its marker went with it
+  }
+}
+
+TEST_CASE("a later run removes the staging folders of dead processes wherever they are",
+          "[robust]") {
+  const fs::path root = test_dir("stale");
+  const fs::path cache = root / "cache", elsewhere = root / "elsewhere", here = root / "here";
+  const pid_t gone = dead_pid();
+  const fs::path stale = elsewhere / (".old_run.tmp-" + std::to_string(gone));
+  const fs::path beside = here / (".other.tmp-" + std::to_string(gone));
+  const fs::path not_staging = elsewhere / "keep_me";
+  for (const auto& d : {stale, beside, not_staging}) fs::create_directories(d);
+  std::ofstream(stale / "modes.npy") << "partial";
+  fs::create_directories(cache / "chladni" / "staging");
+  std::ofstream(cache / "chladni" / "staging" / (std::to_string(gone) + "-1")) << stale.string();
+  // A marker that names what is no staging folder is dropped, and the folder kept.
+  std::ofstream(cache / "chladni" / "staging" / (std::to_string(gone) + "-2"))
+      << not_staging.string();
+  const fs::path small = write_scenario("chladni_stale_small", robust_sheet(10, "{modes: 3}"));
+  const CliRun r =
+      run_chladni("run " + small.string() + " --out " + (here / "result").string() + " -q",
+                  "XDG_CACHE_HOME=" + cache.string());
+  REQUIRE(r.code == 0);
+  CHECK_FALSE(fs::exists(stale));   // found by its marker, in another folder
+  CHECK_FALSE(fs::exists(beside));  // beside the output, whatever its name
+  CHECK(fs::exists(not_staging));
+  CHECK(fs::is_empty(cache / "chladni" / "staging"));
+}

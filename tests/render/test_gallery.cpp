@@ -127,3 +127,64 @@ TEST_CASE("headless Chromium renders the gallery", "[gallery][browser]") {
   fs::remove_all(profile);
   fs::remove_all(out);
 }
+
+namespace {
+
+// Every src and href of every HTML page under `root` that names a local file, relative to the
+// page's own folder, must exist: a gallery, explore.html and a sweep's pages alike.
+std::vector<std::string> broken_links(const fs::path& root) {
+  std::vector<std::string> broken;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    if (entry.path().extension() != ".html") continue;
+    for (std::string ref : references(read_text(entry.path()))) {
+      if (ref.find("://") != std::string::npos || ref.starts_with('#') || ref.starts_with('?') ||
+          ref.starts_with("javascript:") || ref.starts_with("data:"))
+        continue;
+      ref = ref.substr(0, ref.find_first_of("?#"));
+      if (!fs::exists(entry.path().parent_path() / ref))
+        broken.push_back(entry.path().string() + " -> " + ref);
+    }
+  }
+  return broken;
+}
+
+}  // namespace
+
+TEST_CASE("every link of every gallery the README's commands make resolves", "[gallery][readme]") {
+  const std::string readme = read_text(chladni::test::source_path("README.md"));
+  const fs::path cwd = chladni::test::test_dir("readme");
+  const std::string sources = std::string(CHLADNI_SOURCE_DIR) + "/";
+  // The README's own lines, run from a folder of their own (their results go to out/NAME there);
+  // the test fails when a line changes, so that it follows the README. The drive runs on a
+  // coarser sheet (--set n=40 appended) to keep the suite short.
+  const std::vector<std::pair<std::string, std::string>> lines = {
+      {"chladni run scenarios/seed/wire_four_springs.yaml --set Fc=1000 --figures all --animate "
+       "2,3",
+       ""},
+      {"chladni run scenarios/seed/beam_cantilever.yaml --backend dense --modes 10", ""},
+      {"chladni drive scenarios/seed/fabric_reinforced.yaml --at 0.5,0.02 --frequency-range "
+       "0:10:2000",
+       " --set n=40"}};
+  for (const auto& [line, extra] : lines) {
+    INFO(line);
+    REQUIRE(readme.find(line) != std::string::npos);
+    std::string args = line.substr(std::string("chladni ").size());
+    args.replace(args.find("scenarios/"), 10, sources + "scenarios/");
+    const auto r = chladni::test::run_chladni(args + extra + " -q", "", cwd);
+    INFO(r.err);
+    CHECK(r.code == 0);
+  }
+  // A small sweep: its index.html, each point's gallery and the links back to the sweep.
+  const auto sweep = chladni::test::run_chladni(
+      "sweep " + sources + "scenarios/seed/fabric_reinforced.yaml --set n=12 --over Fs=1,10 -q", "",
+      cwd);
+  INFO(sweep.err);
+  CHECK(sweep.code == 0);
+  CHECK(fs::exists(cwd / "out" / "wire_four_springs" / "figures"));
+  const std::string point =
+      read_text(cwd / "out" / "fabric_reinforced_sweep" / "points" / "point_0001" / "index.html");
+  CHECK(point.find("href=\"../../index.html\"") != std::string::npos);
+  const auto broken = broken_links(cwd / "out");
+  for (const auto& b : broken) UNSCOPED_INFO(b);
+  CHECK(broken.empty());
+}

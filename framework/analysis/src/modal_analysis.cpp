@@ -193,7 +193,13 @@ ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved
     const RayleighEvaluator rayleigh(problem);
     for (int i = 0; i < got; ++i) q.push_back(rayleigh(solved.vectors.col(i)));
   }
-  const int shown = std::min(wanted, got);
+  // A cluster of repeated eigenvalues cut by the count asked for is reported whole from the
+  // extra modes computed beyond `wanted` (solve_system asks for two): a pair's partner is never
+  // left out while its multiplicity says ×2. Only a cluster that reaches past every computed mode
+  // stays cut (cluster_cut, printed by the commands).
+  const int asked = std::min(wanted, got);
+  int shown = asked;
+  while (shown > 0 && shown < got && clusters[shown] == clusters[shown - 1]) ++shown;
   out.vectors = solved.vectors.leftCols(shown);
   for (int i = 0; i < shown; ++i) {
     fix_sign(out.vectors.col(i));
@@ -221,7 +227,7 @@ ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved
   }
   // If every computed mode after the last shown one is in the same cluster, that cluster may
   // continue beyond what was computed, so its multiplicity is a lower bound.
-  out.cluster_cut = shown > 0 && got > shown && clusters[got - 1] == clusters[shown - 1];
+  out.cluster_cut = asked > 0 && got > asked && clusters[got - 1] == clusters[asked - 1];
   solved.vectors.resize(0, 0);
   out.solver = std::move(solved);
   distrust_large_residuals(out, spec.request.tolerance, solved_lambda, clusters);

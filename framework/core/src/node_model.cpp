@@ -267,6 +267,61 @@ std::vector<NodeId> NodeModel::per_edge(const NodeSelectionTerm& term) const {
   return out;
 }
 
+namespace {
+
+// "NAME(I,J)" with optional spaces: the group's name and the two positions, or nullopt.
+struct GridText {
+  std::string group;
+  long long i = 0, j = 0;
+};
+std::optional<GridText> grid_text(const std::string& text) {
+  const auto open = text.find('('), comma = text.find(',', open), close = text.rfind(')');
+  if (open == std::string::npos || open == 0 || comma == std::string::npos || close < comma ||
+      text.find_first_not_of(" ", close + 1) != std::string::npos)
+    return std::nullopt;
+  const auto number = [&](std::size_t from, std::size_t to) -> std::optional<long long> {
+    const std::string part = text.substr(from, to - from);
+    char* end = nullptr;
+    const long long v = std::strtoll(part.c_str(), &end, 10);
+    if (part.find_first_not_of(" ") == std::string::npos ||
+        std::string_view(end).find_first_not_of(" ") != std::string_view::npos)
+      return std::nullopt;
+    return v;
+  };
+  const auto i = number(open + 1, comma), j = number(comma + 1, close);
+  if (!i || !j) return std::nullopt;
+  std::string group = text.substr(0, open);
+  while (!group.empty() && group.back() == ' ') group.pop_back();
+  return GridText{group, *i, *j};
+}
+
+}  // namespace
+
+std::optional<NodeId> NodeModel::grid_position(const NodeSelectionTerm& term) const {
+  const auto text = grid_text(term.set);
+  if (!text) return std::nullopt;
+  const NodeGroup* g = find_group(text->group);
+  if (!g || g->kind != GroupKind::Lattice) {
+    std::vector<std::string> lattices;
+    for (const auto& grp : groups_)
+      if (grp.kind == GroupKind::Lattice) lattices.push_back(grp.name);
+    throw InputError(term.mark, term.key_path,
+                     unknown_name_message("lattice", text->group, lattices) +
+                         " (a node by grid position is LATTICE(column,row))");
+  }
+  if (text->i < 1 || text->i > g->nx || text->j < 1 || text->j > g->ny)
+    throw InputError(term.mark, term.key_path,
+                     fmt::format("{} lies outside the {} x {} lattice '{}' (columns 1..{}, rows "
+                                 "1..{})",
+                                 term.set, g->nx, g->ny, g->name, g->nx, g->ny));
+  const NodeId id = g->at(text->i, text->j);
+  if (id < 0)
+    throw InputError(
+        term.mark, term.key_path,
+        fmt::format("lattice '{}' has no node at ({}, {})", g->name, text->i, text->j));
+  return id;
+}
+
 std::vector<NodeId> NodeModel::resolve(const NodeSelection& selection) const {
   std::vector<NodeId> out;
   std::set<NodeId> seen;
@@ -278,6 +333,11 @@ std::vector<NodeId> NodeModel::resolve(const NodeSelection& selection) const {
       for (NodeId id : per_edge(term)) keep(id);
       continue;
     }
+    if (term.kind == NodeSelectionTerm::Kind::Set)
+      if (const auto id = grid_position(term)) {
+        keep(*id);
+        continue;
+      }
     const auto& set = named_set(term);
     if (term.kind == NodeSelectionTerm::Kind::Set) {
       for (NodeId id : set) keep(id);

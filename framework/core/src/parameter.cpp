@@ -223,6 +223,7 @@ double ParamTree::number() const {
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
     if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(v)) return v;
+    fail(not_a_number_message(text));
   }
   fail(fmt::format("expected a number, got {}", describe()));
 }

@@ -133,4 +133,14 @@ void check_resources(const ProblemSize& size, const BackendInUse& solver, const 
                   bytes_text(*available), advice));
 }
 
+void check_backend_limits(const ProblemSize& built, const BackendInUse& solver,
+                          const ModelSpec& spec, const Registry& registry) {
+  const auto refused =
+      solver.backend.refusal(static_cast<long long>(built.unknowns), solver.request);
+  if (!refused) return;
+  const NodeSourceSpec* where = largest_source(spec, registry);
+  throw InputError(where ? where->mark : SourceMark{spec.file, 0, 0}, where ? where->key_path : "",
+                   *refused);
+}
+
 }  // namespace chladni

@@ -9,20 +9,21 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "chladni/staging_cleanup.hpp"
+
 namespace chladni {
 namespace fs = std::filesystem;
 
 namespace {
 
 // A run killed before commit() leaves its staging directory `.NAME.tmp-PID` (and `.old`) behind;
-// remove those of processes that no longer exist, so they neither pile up nor look like results.
-void remove_abandoned_staging(const fs::path& parent, const std::string& name) {
-  const std::string prefix = "." + name + ".tmp-";
+// remove those of processes that no longer exist, whatever their NAME, so they neither pile up
+// nor look like results. Those elsewhere are found by their markers.
+void remove_abandoned_staging(const fs::path& parent) {
+  remove_abandoned_staging_everywhere();
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(parent, ec)) {
-    const std::string file = entry.path().filename().string();
-    if (file.rfind(prefix, 0) != 0) continue;
-    const long pid = std::strtol(file.c_str() + prefix.size(), nullptr, 10);
+    const long pid = staging_pid(entry.path().filename().string());
     if (pid <= 0 || pid == ::getpid()) continue;
     if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // still running
     std::error_code ignored;
@@ -47,9 +48,10 @@ OutputDirectory::OutputDirectory(fs::path target) : target_(std::move(target)) {
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   std::error_code ec;
   fs::create_directories(parent, ec);
-  remove_abandoned_staging(parent, target_.filename().string());
+  remove_abandoned_staging(parent);
   staging_ = parent / fmt::format(".{}.tmp-{}", target_.filename().string(), ::getpid());
   fs::remove_all(staging_, ec);
+  register_staging(staging_);
   if (!fs::create_directory(staging_, ec))
     throw std::runtime_error(fmt::format("cannot create output directory in '{}': {}",
                                          parent.string(), ec ? ec.message() : "unknown error"));
@@ -59,21 +61,27 @@ OutputDirectory::~OutputDirectory() {
   if (committed_) return;
   std::error_code ec;
   fs::remove_all(staging_, ec);
+  forget_staging(staging_);
 }
 
 void OutputDirectory::commit() {
-  std::error_code ec;
   const fs::path old = staging_.string() + ".old";
-  if (fs::exists(target_)) {
-    fs::rename(target_, old, ec);
+  // The renames run while an interrupt waits, so that it never removes a half-renamed result.
+  commit_staging(staging_, [&] {
+    std::error_code ec;
+    if (fs::exists(target_)) {
+      fs::rename(target_, old, ec);
+      if (ec)
+        throw std::runtime_error(
+            fmt::format("cannot replace '{}': {}", target_.string(), ec.message()));
+    }
+    fs::rename(staging_, target_, ec);
     if (ec)
       throw std::runtime_error(
-          fmt::format("cannot replace '{}': {}", target_.string(), ec.message()));
-  }
-  fs::rename(staging_, target_, ec);
-  if (ec)
-    throw std::runtime_error(fmt::format("cannot create '{}': {}", target_.string(), ec.message()));
-  committed_ = true;
+          fmt::format("cannot create '{}': {}", target_.string(), ec.message()));
+    committed_ = true;
+  });
+  std::error_code ec;
   fs::remove_all(old, ec);
 }
 

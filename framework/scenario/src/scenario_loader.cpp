@@ -10,6 +10,9 @@
 #include <sstream>
 
 #include "chladni/content_hash.hpp"
+#include "chladni/model.hpp"
+#include "chladni/resource_guard.hpp"
+#include "chladni/scenario_name.hpp"
 #include "chladni/scenario_sections.hpp"
 #include "chladni/suggest.hpp"
 #include "chladni/yaml_values.hpp"
@@ -65,11 +68,41 @@ class Loader {
     const YAML::Node root = parse(text);
     if (root.IsMap()) read_root(root);  // duplicate keys do not hide the other errors
     apply_command_line();
-    if (!diagnostics_.empty()) throw InputError(in_file_order(diagnostics_));
+    if (!diagnostics_.empty()) {
+      add_model_checks();
+      throw InputError(in_file_order(diagnostics_));
+    }
     return std::move(scenario_);
   }
 
  private:
+  // A file with a value error (`per_edge: 2.5`) also gets the errors that only building the model
+  // finds (an index of 1501 in a set of 196), so that one pass shows all of them. Only the
+  // components without an error of their own are built, and only when every node source and
+  // parameter was read: anything else would report consequences of the first errors.
+  void add_model_checks() {
+    const auto in_component = [&](const Diagnostic& d) {
+      return d.key_path.starts_with("components[");
+    };
+    for (const Diagnostic& d : diagnostics_.items())
+      if (!in_component(d)) return;
+    ModelSpec healthy = scenario_;
+    std::erase_if(healthy.components, [&](const ComponentSpec& c) {
+      return std::any_of(
+          diagnostics_.items().begin(), diagnostics_.items().end(), [&](const Diagnostic& d) {
+            return d.key_path == c.key_path || d.key_path.starts_with(c.key_path + ".") ||
+                   d.key_path.starts_with(c.key_path + "[");
+          });
+    });
+    try {
+      build_model(healthy, registry_, node_limit());
+    } catch (const InputError& e) {
+      diagnostics_.append(e.diagnostics());
+    } catch (const std::exception&) {
+      // The first errors stand; what the model would say besides waits for their fix.
+    }
+  }
+
   YAML::Node parse(const std::string& text) {
     if (const auto bad = control_character(text)) {
       diagnostics_.error({reader_.file(), bad->line, bad->column}, "",
@@ -146,7 +179,10 @@ class Loader {
   void read_root(const YAML::Node& root) {
     reader_.check_keys(root, "", top_level_keys(), "section");
     if (auto n = root["name"]) {
-      if (auto s = reader_.string(n, "name")) scenario_.name = *s;
+      if (auto s = reader_.string(n, "name")) {
+        if (auto problem = name_problem(*s)) reader_.error(n, "name", "the name " + *problem);
+        scenario_.name = *s;
+      }
     }
     if (auto n = root["description"]) {
       if (auto s = reader_.string(n, "description")) scenario_.description = *s;
@@ -426,6 +462,7 @@ class Loader {
       }
     };
     positive_int("modes", r.modes);
+    if (node["modes"]) scenario_.solver.modes_mark = reader_.mark(node["modes"]);
     read_band(node);
     positive_int("max_iterations", r.max_iterations);
     positive_real("tolerance", r.tolerance);
@@ -545,6 +582,8 @@ class Loader {
                            fmt::format("must be >= 1 (got {})", *options_.modes));
       else
         scenario_.solver.request.modes = *options_.modes;
+      scenario_.solver.modes_mark = kCommandLine;
+      scenario_.solver.modes_key = "--modes";
       scenario_.solver.max_frequency_hz.reset();  // the command line asks for a count instead
       scenario_.solver.min_frequency_hz.reset();
     }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -116,10 +117,12 @@ std::optional<double> YamlReader::number_text(const YAML::Node& node, const std:
     error(node, path, fmt::format("must be a finite number (got {})", text));
     return std::nullopt;
   }
+  errno = 0;
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
-    error(node, path, fmt::format("expected a number, got '{}'", text));
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) ||
+      (errno == ERANGE && v == 0)) {
+    error(node, path, not_a_number_message(text));
     return std::nullopt;
   }
   return v;

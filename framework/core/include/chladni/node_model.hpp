@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -166,6 +167,9 @@ class NodeModel {
   int add_group(NodeGroup g);
   const std::vector<NodeId>& named_set(const NodeSelectionTerm& term) const;
   std::vector<NodeId> per_edge(const NodeSelectionTerm& term) const;
+  /// A lattice node by its grid position, "sheet(26,26)" (column, row from 1, as `drive --node`
+  /// takes it); nullopt when the text has no such form.
+  std::optional<NodeId> grid_position(const NodeSelectionTerm& term) const;
 
   void admit(double count) const;
 

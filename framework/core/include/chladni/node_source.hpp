@@ -26,6 +26,9 @@ struct NodeSourceEntry {
   NodeSourceCount count;
   NodeSourceBuild build;
   std::string origin = "built-in";  ///< "built-in" or the plugin file it came from
+  /// How the nodes are numbered and placed, for `chladni list` (a node's number is what
+  /// `indices:`, `drive --node` and unknowns.npy use); empty: not described.
+  std::string layout = {};
 };
 
 }  // namespace chladni

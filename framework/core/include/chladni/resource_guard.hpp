@@ -42,4 +42,9 @@ struct BackendInUse {
 void check_resources(const ProblemSize& size, const BackendInUse& solver, const ModelSpec& spec,
                      const Registry& registry, std::optional<double> available);
 
+/// Throws InputError (at the model's largest node source) when the backend refuses the built
+/// model's unknowns (SolverBackend::refusal), as its solve would.
+void check_backend_limits(const ProblemSize& built, const BackendInUse& solver,
+                          const ModelSpec& spec, const Registry& registry);
+
 }  // namespace chladni

@@ -130,6 +130,15 @@ class SolverBackend {
     return std::nullopt;
   }
 
+  /// Why this backend will refuse a problem of `unknowns` unknowns (a size limit of its options),
+  /// for the user; nullopt (the default): no limit. Asked once the model is built, by `chladni
+  /// check` as by every run, so that a check never says OK to what the solve refuses.
+  virtual std::optional<std::string> refusal(long long unknowns,
+                                             const SolverRequest& request) const {
+    (void)unknowns, (void)request;
+    return std::nullopt;
+  }
+
   /// Whether solve() honours SolverRequest::interval (a band [λ₁, λ₂) without the eigenvalues
   /// below it); false (the default): a band with a lower end is refused before the solve.
   virtual bool solves_intervals() const { return false; }

@@ -27,6 +27,10 @@ struct NamedParameter {
 struct SolverSpec {
   std::string backend;  ///< empty: the registry's default backend
   SolverRequest request;
+  /// Where the count of modes was given (`solver.modes` or --modes), for messages about it; the
+  /// file alone when it is the default.
+  SourceMark modes_mark;
+  std::string modes_key = "solver.modes";
   /// `max_frequency_hz`: every mode below this frequency instead of `modes` lowest ones. The
   /// count is found by inertia on the assembled pencil before the solve (frequency_band.hpp).
   std::optional<double> max_frequency_hz;

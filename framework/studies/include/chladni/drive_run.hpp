@@ -10,6 +10,7 @@
 #include "chladni/drive_load.hpp"
 #include "chladni/drive_spec.hpp"
 #include "chladni/modal_analysis.hpp"
+#include "chladni/progress.hpp"
 
 namespace chladni {
 
@@ -51,8 +52,10 @@ struct DriveOutcome {
 
 /// Computes the drive on an assembled, solved system; throws InputError for a drive that cannot
 /// be placed or has no frequency.
+/// `progress`, when given, sees the frequencies done of a frequency response.
 DriveOutcome compute_drive(const DriveSpec& drive, const NodeModel& nodes,
-                           const GeneralizedProblem& problem, const ModalResult& modal);
+                           const GeneralizedProblem& problem, const ModalResult& modal,
+                           ProgressReporter* progress = nullptr);
 
 /// The method `auto` picks: direct (exact, one sparse LU per frequency) for up to
 /// kDirectAutoLimit frequencies, modal (one solve in all) above.

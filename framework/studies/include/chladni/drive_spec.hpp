@@ -16,6 +16,10 @@ struct FrequencyRange {
   int count = 0;  ///< frequencies from min to max inclusive, equally spaced
 };
 
+/// Most frequencies of a frequency response (drive.frequency_range.count, --frequency-range),
+/// as kMaxSweepPoints bounds a sweep: frf.csv then stays below some 100 MB.
+constexpr long long kMaxFrfFrequencies = 1000000;
+
 /// Structural damping with loss factor 2ζ, K(1 + 2iζ) (mode k then has the damping ratio ζ at its
 /// resonance), or Rayleigh damping C = αM + βK when given.
 struct DampingSpec {

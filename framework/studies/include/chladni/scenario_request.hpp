@@ -40,4 +40,10 @@ Scenario read_scenario(Registry& registry, PluginLoader& plugins, const Scenario
 std::string result_dir(const std::string& chosen, const std::string& scenario_name,
                        const std::string& suffix = "");
 
+/// When the default folder differs from the name it comes from (separators, `..`, spaces
+/// replaced), a note that says which folder was chosen; nullopt otherwise or with --out.
+std::optional<std::string> result_dir_note(const std::string& chosen,
+                                           const std::string& scenario_name,
+                                           const std::string& suffix = "");
+
 }  // namespace chladni

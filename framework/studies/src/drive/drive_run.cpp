@@ -145,7 +145,9 @@ std::complex<double> drive_value(const Eigen::VectorXcd& x, const Eigen::VectorX
 }
 
 FrfTable frequency_response(const DriveSpec& d, const DriveLocator& locate, const DriveLoad& load,
-                            Solver& solver, const ModalResult& modal, const SparseMatrix& M) {
+                            Solver& solver, const ModalResult& modal, const SparseMatrix& M,
+                            ProgressReporter* progress) {
+  const ProgressPhase phase(progress, "frequency response");
   FrfTable t;
   t.frequencies_hz = range_frequencies(*d.range);
   t.points = {"drive"};
@@ -160,6 +162,8 @@ FrfTable frequency_response(const DriveSpec& d, const DriveLocator& locate, cons
   t.values.resize(static_cast<Eigen::Index>(t.frequencies_hz.size()),
                   static_cast<Eigen::Index>(t.points.size()));
   for (std::size_t k = 0; k < t.frequencies_hz.size(); ++k) {
+    if (phase && k % 64 == 0)
+      phase.status(fmt::format("{} of {} frequencies", k, t.frequencies_hz.size()));
     const double omega = kTwoPi * t.frequencies_hz[k];
     const Eigen::VectorXcd x = solver.at(omega, 0);
     t.truncation_bounds.push_back(solver.bound(omega));
@@ -207,7 +211,8 @@ std::optional<std::string> loose_field_note(const DriveField& f, const ModalResu
 }  // namespace
 
 DriveOutcome compute_drive(const DriveSpec& d, const NodeModel& nodes,
-                           const GeneralizedProblem& problem, const ModalResult& modal) {
+                           const GeneralizedProblem& problem, const ModalResult& modal,
+                           ProgressReporter* progress) {
   DriveOutcome out;
   const DriveLocator locate(nodes, problem);
   out.load = locate.load(d);
@@ -228,7 +233,7 @@ DriveOutcome compute_drive(const DriveSpec& d, const NodeModel& nodes,
         out.notes.push_back(*note);
   }
   if (d.range) {
-    out.frf = frequency_response(d, locate, out.load, solver, modal, problem.M);
+    out.frf = frequency_response(d, locate, out.load, solver, modal, problem.M, progress);
     if (out.method == "modal")
       if (auto note = loose_bound_note(*out.frf)) out.notes.push_back(*note);
     if (out.method == "modal" && !modal.modes.empty() &&

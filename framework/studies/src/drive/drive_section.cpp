@@ -67,8 +67,9 @@ void read_frequency_range(YamlReader& r, const YAML::Node& v, DriveSpec& d) {
     r.error(v, "drive.frequency_range", "needs 'from', 'to' (Hz) and 'count'");
     return;
   }
-  if (*from < 0 || *to <= *from || *count < 2 || *count > 1000000) {
-    r.error(v, "drive.frequency_range", "needs 0 <= from < to and 2 <= count <= 1000000");
+  if (*from < 0 || *to <= *from || *count < 2 || *count > kMaxFrfFrequencies) {
+    r.error(v, "drive.frequency_range",
+            fmt::format("needs 0 <= from < to and 2 <= count <= {}", kMaxFrfFrequencies));
     return;
   }
   d.range = FrequencyRange{*from, *to, static_cast<int>(*count)};

@@ -1,10 +1,13 @@
 #include "chladni/drive_study.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "chladni/drive_outputs.hpp"
 #include "chladni/frequency_band.hpp"
 #include "chladni/prepared_model.hpp"
+#include "chladni/resource_guard.hpp"
 #include "chladni/run_pipeline.hpp"
 #include "chladni/scenario_request.hpp"
 #include "chladni/study_sections.hpp"
@@ -29,6 +32,23 @@ void merge_when(DriveSpec& d, const DriveOverrides& o) {
   d.range = o.range;
 }
 
+// A frequency response keeps its whole table (each point's complex response and the truncation
+// bounds) and writes frf.csv: refused before anything is solved when that cannot fit.
+void check_frequency_response_size(const DriveSpec& d) {
+  if (!d.range) return;
+  const double frequencies = d.range->count;
+  const double points = 1.0 + static_cast<double>(d.probes.size());
+  constexpr double kCsvBytesPerValue = 25;  // %.17g and a comma
+  const double bytes = frequencies * (24 + 16 * points + kCsvBytesPerValue * (1 + 3 * points));
+  const std::optional<double> available = available_memory_bytes();
+  if (!available || bytes <= 0.8 * *available) return;
+  throw InputError(SourceMark{"<command line>", 0, 0}, "--frequency-range",
+                   fmt::format("a frequency response of {} frequencies at {} point(s) needs about "
+                               "{:.3g} GB (its table and frf.csv), more than the {:.3g} GB "
+                               "available; ask for fewer frequencies",
+                               d.range->count, points, bytes / 1e9, *available / 1e9));
+}
+
 }  // namespace
 
 DriveSpec merge_drive(const Scenario& scenario, const DriveOverrides& o) {
@@ -49,6 +69,7 @@ DriveStudyOutcome run_drive(Scenario scenario, const Registry& registry,
                             const DriveRequest& request, std::ostream& log) {
   DriveStudyOutcome result;
   result.drive = merge_drive(scenario, request.overrides);
+  check_frequency_response_size(result.drive);
   const DriveWriters writers = make_drive_writers(scenario, registry);
   auto backend = registry.backend(scenario.solver.backend).factory();
   // The response is computed on the whole pencil, so every row is assembled here.
@@ -60,7 +81,8 @@ DriveStudyOutcome run_drive(Scenario scenario, const Registry& registry,
   if (result.drive.mode)
     scenario.solver.request.modes = std::max(scenario.solver.request.modes, *result.drive.mode);
   const ModalResult modal = solve_system(model, system, scenario, *backend, request.progress);
-  result.outcome = compute_drive(result.drive, model.nodes, system.problem, modal);
+  result.outcome =
+      compute_drive(result.drive, model.nodes, system.problem, modal, request.progress);
   result.out_dir = result_dir(request.out_dir, scenario.name, "_drive");
   write_drive_outputs({scenario, model, system, modal, result.drive, result.outcome, &writers},
                       result.out_dir);

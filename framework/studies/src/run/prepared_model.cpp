@@ -38,6 +38,9 @@ PreparedModel prepare_model(const Scenario& scenario, const Registry& registry,
                          }(),
                          {}};
   guard(model_size(prepared.model), scenario, registry, backend, memory);
+  check_backend_limits(model_size(prepared.model),
+                       {backend, scenario.solver.backend, scenario.solver.request}, scenario,
+                       registry);
   prepared.build_seconds = since(start);
   const auto assembly_start = Clock::now();
   RowOwnership rows;

@@ -265,7 +265,10 @@ void require_modes_fit(const Scenario& scenario, long long unknowns) {
   const int modes = scenario.solver.request.modes;
   if (modes > unknowns)
     throw InputError(
-        SourceMark{scenario.file, 0, 0}, "solver.modes",
+        scenario.solver.modes_mark.line > 0 || scenario.solver.modes_key == "--modes"
+            ? scenario.solver.modes_mark
+            : SourceMark{scenario.file, 0, 0},
+        scenario.solver.modes_key,
         fmt::format("{} modes asked, but the problem has only {} unknowns", modes, unknowns));
 }
 

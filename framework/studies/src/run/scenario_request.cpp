@@ -1,5 +1,8 @@
 #include "chladni/scenario_request.hpp"
 
+#include <fmt/format.h>
+
+#include "chladni/scenario_name.hpp"
 #include "chladni/study_sections.hpp"
 
 namespace chladni {
@@ -67,7 +70,19 @@ Scenario read_scenario(Registry& registry, PluginLoader& plugins, const Scenario
 
 std::string result_dir(const std::string& chosen, const std::string& scenario_name,
                        const std::string& suffix) {
-  return chosen.empty() ? "out/" + scenario_name + suffix : chosen;
+  if (!chosen.empty()) return chosen;
+  std::string folder = folder_for_name(scenario_name);
+  if (folder.empty()) folder = "scenario";  // a file stem of punctuation only; names are checked
+  return "out/" + folder + suffix;
+}
+
+std::optional<std::string> result_dir_note(const std::string& chosen,
+                                           const std::string& scenario_name,
+                                           const std::string& suffix) {
+  if (!chosen.empty() || folder_for_name(scenario_name) == scenario_name) return std::nullopt;
+  return fmt::format(
+      "the name '{}' is a label, not a path: the results go to {} (--out chooses another folder)",
+      scenario_name, result_dir(chosen, scenario_name, suffix));
 }
 
 }  // namespace chladni

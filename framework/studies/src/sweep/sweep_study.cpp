@@ -100,7 +100,9 @@ SweepStudyOutcome run_sweep(Registry& registry, PluginLoader& plugins,
   s.out_dir = result_dir(request.out_dir, s.plan.scenario_name, "_sweep");
   SweepRunOptions options;
   options.out_dir = s.out_dir;
-  options.figures = make_figure_maker();
+  // Each point's gallery (points/point_NNNN/index.html) links back to the sweep's.
+  options.figures = make_figure_maker(
+      {{}, std::pair<std::string, std::string>{"the sweep's gallery", "../../index.html"}});
   const BackendEntry& backend = registry.backend(s.plan.points.front().scenario.solver.backend);
   options.jobs = sweep_jobs(backend, request.jobs, request.group, request.notes);
   options.reuse = request.reuse;

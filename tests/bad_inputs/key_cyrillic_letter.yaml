@@ -1,0 +1,5 @@
+nodes:
+  sheet: {type: lattice, nx: 10, ny: 10}
+components:
+  - type: membrane_patch
+    оn: sheet
