@@ -26,16 +26,35 @@ End parse_end(const std::string& s) {
   return End::Free;
 }
 
+// EI, or E·I when the modulus and the second moment are given apart.
+double bending_stiffness(const ParamSet& p) {
+  const bool e = p.given("E"), i = p.given("I");
+  if (e != i) p.fail(e ? "E" : "I", "give E [Pa] and I [m⁴] together (EI = E·I), or EI alone");
+  if (!e) return p.real("EI");
+  if (p.given("EI")) p.fail("EI", "give EI or E and I, not both");
+  return p.real("E") * p.real("I");
+}
+
+// The spacing h, or length / (the intervals from support to support): a clamped or pinned end's
+// support lies one spacing beyond its end node, a free end is the tip itself (docs/physics.md),
+// so a cantilever of n nodes has h = L/n, a beam held at both ends h = L/(n+1).
+double spacing(const ParamSet& p, long long n, End left, End right) {
+  if (!p.given("length")) return p.real("h");
+  if (p.given("h")) p.fail("h", "give h (the node spacing) or length, not both");
+  const long long intervals = (n - 1) + (left != End::Free) + (right != End::Free);
+  return p.real("length") / static_cast<double>(intervals);
+}
+
 class BeamSegment final : public Component {
  public:
   explicit BeamSegment(const ParamSet& p)
       : name_(p.owner()),
         n_(p.integer("n")),
-        ei_(p.real("EI")),
+        ei_(bending_stiffness(p)),
         mu_(p.real("mu")),
-        h_(p.real("h")),
         left_(parse_end(p.string("left"))),
-        right_(parse_end(p.string("right"))) {}
+        right_(parse_end(p.string("right"))),
+        h_(spacing(p, n_, left_, right_)) {}
 
   void declare_nodes(NodeModel& model) override { model.add_chain(name_, n_, h_); }
 
@@ -75,8 +94,9 @@ class BeamSegment final : public Component {
 
   std::string name_;
   long long n_;
-  double ei_, mu_, h_;
+  double ei_, mu_;
   End left_, right_;
+  double h_;
 };
 
 ParamSchema beam_schema() {
@@ -84,8 +104,15 @@ ParamSchema beam_schema() {
   s.integer("n", "number of nodes; node 1 lies one spacing from a clamped or pinned support")
       .at_least(3);
   s.real("EI", "bending stiffness E·I [N m²]").positive().otherwise(1.0);
+  s.real("E", "elastic modulus [Pa], with I instead of EI").positive().optional();
+  s.real("I", "second moment of area [m⁴], with E instead of EI").positive().optional();
   s.real("mu", "mass per unit length μ [kg/m]").positive().otherwise(1.0);
   s.real("h", "node spacing h [m] (seed: h = L/n for a cantilever)").positive().otherwise(1.0);
+  s.real("length",
+         "beam length L [m] from support to support (or tip), instead of h: h = L/n for a "
+         "cantilever, L/(n+1) held at both ends, L/(n-1) free at both")
+      .positive()
+      .optional();
   s.choice("left", {"clamped", "pinned", "free"}, "left end condition")
       .otherwise(std::string("clamped"));
   s.choice("right", {"clamped", "pinned", "free"}, "right end condition")

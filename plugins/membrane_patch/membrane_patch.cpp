@@ -39,6 +39,7 @@ class MembranePatch final : public Component {
       params_.fail("on", unknown_name_message("lattice", lattice_, lattices));
     }
     spacing_ = params_.has("d") ? params_.real("d") : g->spacing;
+    fabric_parameters();
     // An external boundary leaves the canvas only its interior nodes; without any, the sheet
     // would be nothing but massless boundary nodes.
     if (boundary_external_ && (g->nx < 3 || g->ny < 3))
@@ -46,6 +47,20 @@ class MembranePatch final : public Component {
                    fmt::format("boundary_nodes: external needs interior nodes, but lattice '{}' "
                                "is {}x{}; it must be at least 3x3",
                                lattice_, g->nx, g->ny));
+  }
+
+  // A fabric's tension T [N/m] and areal density ρ [kg/m²] stand for the per-node Fs and m:
+  // each spring carries the tension of a strip one spacing wide, Fs = T·d, and each node the
+  // mass of its cell, m = ρ·d², so that Fs/(m d) = T/(ρ d²), the 5-point form of ρ z_tt = T ∇²z.
+  void fabric_parameters() {
+    if (params_.given("T")) {
+      if (params_.given("Fs")) params_.fail("T", "give Fs (per spring) or T (per metre), not both");
+      fs_ = params_.real("T") * spacing_;
+    }
+    if (params_.given("rho")) {
+      if (params_.given("m")) params_.fail("rho", "give m (per node) or rho (per m²), not both");
+      mass_ = params_.real("rho") * spacing_ * spacing_;
+    }
   }
 
   void assemble(const NodeModel& model, AssemblySink& sink) const override {
@@ -125,6 +140,8 @@ ParamSchema membrane_schema() {
       .otherwise(1.0);
   s.real("m", "mass of each node [kg]").positive().otherwise(1.0);
   s.real("d", "spring length d [m]; default: the lattice spacing").positive().optional();
+  s.real("T", "fabric tension [N/m], instead of Fs: Fs = T·d").positive().optional();
+  s.real("rho", "fabric areal density [kg/m²], instead of m: m = rho·d²").positive().optional();
   for (const char* side : {"left", "right", "bottom", "top"})
     s.choice(side, {"fixed", "free"},
              fmt::format("{} edge: tied to fixed points beyond it, or free", side))

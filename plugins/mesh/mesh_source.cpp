@@ -67,11 +67,16 @@ int build_mesh(NodeModel& nodes, const std::string& name, const ParamSet& p) {
 }  // namespace
 
 NodeSourceEntry mesh_source_entry() {
-  return {"mesh",
-          "an outline with holes meshed into linear triangles by gmsh (run-time module, GPL); "
-          "sets all, boundary, interior, outline, a rectangle's left/right/bottom/top, a "
-          "polygon's edge<k>, each hole's hole<k> or name",
-          mesh_schema(), estimated_nodes, build_mesh};
+  NodeSourceEntry e{
+      "mesh",
+      "an outline with holes meshed into linear triangles by gmsh (run-time module, GPL); "
+      "sets all, boundary, interior, outline, a rectangle's left/right/bottom/top, a "
+      "polygon's edge<k>, each hole's hole<k> or name",
+      mesh_schema(), estimated_nodes, build_mesh};
+  e.layout =
+      "nodes 1..N in gmsh's order (not a grid): unknowns.npy and modes.vtu give each one's x, y; "
+      "drive a point with --at X,Y in metres";
+  return e;
 }
 
 }  // namespace chladni::mesh

@@ -245,10 +245,62 @@ def explore_mesh(driver, scenario):
     check(r < 0.9, f"mesh: the figure changes across {freqs[k]:.5g} Hz (correlation {r:.3f} < 0.9)")
 
 
+def frequency_field(driver, run_dir):
+    """The frequency field refuses what is not a positive number with a point, says why next to
+    the field, and keeps the last valid frequency; a valid entry is taken."""
+    open_page(driver, os.path.join(run_dir, "explore.html"))
+    f0 = js(driver, "chladni.state().f")
+    field = driver.find_element("id", "freqNum")
+    for text, why in (("", "enter a frequency"), ("abc", "is not a number"),
+                      ("-0.01", "above 0 Hz"), ("0,0165", "as a point: 0.0165")):
+        field.clear()
+        field.send_keys(text)
+        driver.execute_script("document.getElementById('freqNum').dispatchEvent(new Event('change'))")
+        message = js(driver, "document.getElementById('freqError').textContent")
+        check(why in message and js(driver, "chladni.state().f") == f0,
+              f"frequency field: {text!r} is refused ({message!r}), the frequency stays {f0:g} Hz")
+    field.clear()
+    field.send_keys("0.0165")
+    driver.execute_script("document.getElementById('freqNum').dispatchEvent(new Event('change'))")
+    check(abs(js(driver, "chladni.state().f") - 0.0165) < 1e-15 and
+          js(driver, "document.getElementById('freqError').textContent") == "",
+          "frequency field: 0.0165 is taken and the message goes")
+
+
+def first_view(driver, scenario, label):
+    """The page as it opens (no query): at a resonance the drive point excites, with a neutral
+    note on the truncation where the figure is faithful, and the sand on the nodal lines."""
+    run_dir = os.path.join(WORK, label + "_first")
+    done = subprocess.run([CHLADNI, "run", scenario, "--out", run_dir, "--quiet"],
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if done.returncode != 0 and "node source 'mesh'" in done.stdout:
+        print(f"skip {label}: the mesh module is not built", flush=True)
+        return run_dir
+    freqs = eigenfrequencies(run_dir)
+    open_page(driver, os.path.join(run_dir, "explore.html"))
+    state = js(driver, "chladni.state()")
+    check(min(abs(state["f"] - f) for f in freqs) < 1e-9 * state["f"],
+          f"{label}: the first view sits at an eigenfrequency ({state['f']:.6g} Hz)")
+    note = js(driver, "document.getElementById('truncation').textContent")
+    check("Bound on what they miss" not in note and
+          ("faithful" in note or "Warning" in note or "not lumped" in note),
+          f"{label}: the truncation note is plain ({note[:80]!r}...)")
+    ratio, steps, fps = settle(driver)
+    check(ratio < 0.2, f"{label}: the first view's sand settles on the lines (sandStats() = "
+                       f"{ratio:.3f} < 0.2)")
+    shot(driver, f"{label}_first_view")
+    return run_dir
+
+
 def timed(what, step, *args, **kwargs):
+    timed_value(what, step, *args, **kwargs)
+
+
+def timed_value(what, step, *args, **kwargs):
     start = time.time()
-    step(*args, **kwargs)
+    value = step(*args, **kwargs)
     print(f"     {what}: {time.time() - start:.1f} s", flush=True)
+    return value
 
 
 def main():
@@ -267,6 +319,11 @@ def main():
               os.path.join(seed, "membrane_fixed_corners_50.yaml"), [], "corners50")
         timed("sweep", sweep, driver, os.path.join(seed, "fabric_reinforced.yaml"))
         timed("mesh", explore_mesh, driver, os.path.join(SCENARIOS, "mesh", "annulus.yaml"))
+        first = timed_value("first view, sheet", first_view, driver,
+                            os.path.join(seed, "membrane_fixed_corners_50.yaml"), "corners50")
+        timed("first view, drum", first_view, driver, os.path.join(SCENARIOS, "drum_disc.yaml"),
+              "drum")
+        timed("frequency field", frequency_field, driver, first)
     finally:
         driver.quit()
     print(f"{len(FAILURES)} failure(s) in {time.time() - start:.1f} s; screenshots in {SHOTS}")

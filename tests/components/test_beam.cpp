@@ -141,3 +141,48 @@ TEST_CASE("beam: every end combination is symmetric and positive semi-definite",
   for (int k = 0; k < 5; ++k)
     CHECK(a.modes[k].eigenvalue == Approx(c.modes[k].eigenvalue).epsilon(1e-12));
 }
+
+TEST_CASE("beam: length and E, I stand for h and EI", "[beam]") {
+  // A cantilever of n nodes spans n spacings (its support is one beyond node 1), a beam held at
+  // both ends n + 1, a free-free one n - 1: the same K and M as the spacing written out.
+  const struct {
+    const char *left, *right;
+    int intervals;
+  } cases[] = {{"clamped", "free", 20}, {"pinned", "clamped", 21}, {"free", "free", 19}};
+  for (const auto& c : cases) {
+    INFO(c.left << " - " << c.right);
+    const Built by_h = build_text(fmt::format(R"(
+components:
+  - {{type: beam_segment, name: beam, n: 20, EI: 2000, mu: 0.5, h: {}, left: {}, right: {}}}
+)",
+                                              2.0 / c.intervals, c.left, c.right));
+    const Built by_length = build_text(fmt::format(R"(
+components:
+  - {{type: beam_segment, name: beam, n: 20, E: 2e11, I: 1e-8, mu: 0.5, length: 2, left: {}, right: {}}}
+)",
+                                                   c.left, c.right));
+    CHECK((dense(by_h.system.problem.K) - dense(by_length.system.problem.K)).norm() <=
+          1e-12 * dense(by_h.system.problem.K).norm());
+    CHECK((dense(by_h.system.problem.M) - dense(by_length.system.problem.M)).norm() <=
+          1e-15 * dense(by_h.system.problem.M).norm());
+  }
+  // In Hz: a 2 m steel cantilever's first frequency, 1.8751²/(2π L²)·√(EI/μ), at second order.
+  const Built fine = build_text(R"(
+components:
+  - {type: beam_segment, name: beam, n: 200, E: 2e11, I: 1e-8, mu: 0.5, length: 2}
+solver: {modes: 1}
+)");
+  const double f1 =
+      1.8751040687 * 1.8751040687 / (2 * std::numbers::pi * 4) * std::sqrt(2000 / 0.5);
+  CHECK(solve(fine).modes[0].frequency_hz == Approx(f1).epsilon(2e-3));
+}
+
+TEST_CASE("beam: E without I, or h with length, is refused", "[beam]") {
+  CHECK_THROWS_WITH(build_text("components:\n  - {type: beam_segment, n: 5, E: 2e11}\n"),
+                    Catch::Contains("give E [Pa] and I [m⁴] together"));
+  CHECK_THROWS_WITH(
+      build_text("components:\n  - {type: beam_segment, n: 5, EI: 3, E: 2e11, I: 1e-8}\n"),
+      Catch::Contains("give EI or E and I, not both"));
+  CHECK_THROWS_WITH(build_text("components:\n  - {type: beam_segment, n: 5, h: 1, length: 3}\n"),
+                    Catch::Contains("give h (the node spacing) or length, not both"));
+}

@@ -208,3 +208,35 @@ TEST_CASE("set overrides a named parameter: c = Fs/(m d) scales every eigenvalue
     CHECK(relative_error(scaled.modal.modes[k].eigenvalue, 2.5 * base.modal.modes[k].eigenvalue) <
           1e-10);
 }
+
+TEST_CASE("membrane_patch: fabric tension T and areal density rho give audible Hz", "[membrane]") {
+  // T = 100 N/m, ρ = 0.25 kg/m² on a 20 x 20 lattice of 1 cm: ω² = T/(ρd²)·(4 − 2cos(iπ/21) −
+  // 2cos(jπ/21)), the lattice's closed form; a 21 cm square of such fabric, f11 ≈ 67 Hz.
+  const std::string sheet = R"(
+nodes:
+  sheet: {type: lattice, nx: 20, ny: 20, spacing: 0.01}
+components:
+  - {type: membrane_patch, on: sheet, FABRIC}
+solver: {modes: 6}
+)";
+  const auto with = [&](const std::string& fabric) {
+    std::string text = sheet;
+    text.replace(text.find("FABRIC"), 6, fabric);
+    return solve_text(text);
+  };
+  const Solved fabric = with("T: 100, rho: 0.25");
+  const Solved per_node = with("Fs: 1, m: 2.5e-5");  // Fs = T·d, m = ρ·d²
+  const std::vector<double> shape = sum_spectrum(fixed_fixed(20), fixed_fixed(20));
+  const double c = 100 / (0.25 * 0.01 * 0.01);
+  REQUIRE(fabric.modal.modes.size() >= 6);
+  for (int k = 0; k < 6; ++k) {
+    const double hz = std::sqrt(c * shape[k]) / (2 * pi);
+    INFO("mode " << k + 1);
+    CHECK(relative_error(fabric.modal.modes[k].frequency_hz, hz) <= 1e-9);
+    CHECK(relative_error(fabric.modal.modes[k].eigenvalue, per_node.modal.modes[k].eigenvalue) <=
+          1e-12);
+  }
+  CHECK(fabric.modal.modes[0].frequency_hz == Approx(67.2).epsilon(0.01));  // audible, not mHz
+  CHECK_THROWS_WITH(with("T: 100, Fs: 2"), Catch::Contains("give Fs (per spring) or T"));
+  CHECK_THROWS_WITH(with("rho: 0.25, m: 1"), Catch::Contains("give m (per node) or rho"));
+}

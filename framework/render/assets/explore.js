@@ -260,28 +260,69 @@
     fs.sort((a, b) => a - b);
     frfCurve = fs.map((f) => [f, driveResponse(f)]);
   }
+  // Round steps for axis ticks: 1, 2 or 5 times a power of ten, about `count` of them.
+  function niceTicks(lo, hi, count) {
+    const raw = (hi - lo) / Math.max(count, 1), p = 10 ** Math.floor(Math.log10(raw || 1));
+    const step = [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw) || raw;
+    const out = [];
+    for (let v = Math.ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step) out.push(v);
+    return out;
+  }
+  const tickText = (v) => Math.abs(v) >= 1e4 || (Math.abs(v) < 1e-3 && v !== 0)
+    ? v.toExponential(0).replace("e+", "e") : Number(v.toPrecision(3)).toString();
   function drawFrf() {
-    const w = frfCanvas.width, h = frfCanvas.height, l = 46, b = 20;
+    const w = frfCanvas.width, h = frfCanvas.height, l = 58, b = 30, top = 18;
     const ys = frfCurve.map(([, a]) => Math.log10(Math.max(a, 1e-300)));
-    const lo = Math.min(...ys), hi = Math.max(...ys) + 0.1;
-    const X = (f) => l + ((f - F_MIN) / (F_MAX - F_MIN)) * (w - l - 6);
-    const Y = (y) => h - b - ((y - lo) / (hi - lo || 1)) * (h - b - 6);
+    const lo = Math.floor(Math.min(...ys)), hi = Math.ceil(Math.max(...ys) + 0.05);
+    const X = (f) => l + ((f - F_MIN) / (F_MAX - F_MIN)) * (w - l - 8);
+    const Y = (y) => h - b - ((y - lo) / (hi - lo || 1)) * (h - b - top);
     fctx.clearRect(0, 0, w, h);
     fctx.fillStyle = "#fff"; fctx.fillRect(0, 0, w, h);
+    fctx.font = "10px sans-serif"; fctx.fillStyle = "#333"; fctx.strokeStyle = "#e4e4e4";
+    // amplitude axis: decades, labelled with their values in metres
+    const every = Math.max(1, Math.ceil((hi - lo) / 5));
+    fctx.textAlign = "right";
+    for (let d = lo; d <= hi; d += every) {
+      fctx.beginPath(); fctx.moveTo(l, Y(d)); fctx.lineTo(w - 8, Y(d)); fctx.stroke();
+      fctx.fillText(tickText(10 ** d), l - 4, Y(d) + 3);
+    }
+    // frequency axis: round ticks in Hz
+    fctx.textAlign = "center";
+    for (const f of niceTicks(F_MIN, F_MAX, 6)) {
+      fctx.beginPath(); fctx.moveTo(X(f), h - b); fctx.lineTo(X(f), h - b + 4); fctx.strokeStyle = "#333"; fctx.stroke();
+      fctx.fillText(tickText(f), X(f), h - b + 14);
+    }
     fctx.strokeStyle = "#f0b0b0";
-    for (const m of positive) { fctx.beginPath(); fctx.moveTo(X(m.frequency_hz), 6); fctx.lineTo(X(m.frequency_hz), h - b); fctx.stroke(); }
+    for (const m of positive) { fctx.beginPath(); fctx.moveTo(X(m.frequency_hz), top); fctx.lineTo(X(m.frequency_hz), h - b); fctx.stroke(); }
     fctx.strokeStyle = "#1f5fbf"; fctx.lineWidth = 1.5; fctx.beginPath();
     frfCurve.forEach(([f], k) => (k ? fctx.lineTo(X(f), Y(ys[k])) : fctx.moveTo(X(f), Y(ys[k]))));
     fctx.stroke(); fctx.lineWidth = 1;
-    fctx.strokeStyle = "#222"; fctx.beginPath(); fctx.moveTo(X(state.f), 4); fctx.lineTo(X(state.f), h - b); fctx.stroke();
-    fctx.fillStyle = "#333"; fctx.font = "11px sans-serif";
-    fctx.fillText(`10^${hi.toFixed(1)}`, 2, 14); fctx.fillText(`10^${lo.toFixed(1)}`, 2, h - b);
-    fctx.fillText(`${F_MIN.toPrecision(4)} Hz`, l, h - 5);
-    fctx.fillText(`${F_MAX.toPrecision(4)} Hz`, w - 70, h - 5);
-    fctx.fillText("|x| at the drive point (log)", l + 90, 14);
+    fctx.strokeStyle = "#333"; fctx.beginPath(); fctx.moveTo(l, top); fctx.lineTo(l, h - b); fctx.lineTo(w - 8, h - b); fctx.stroke();
+    fctx.strokeStyle = "#222"; fctx.beginPath(); fctx.moveTo(X(state.f), top); fctx.lineTo(X(state.f), h - b); fctx.stroke();
+    fctx.fillText("frequency [Hz]", (l + w) / 2, h - 3);
+    fctx.textAlign = "left";
+    fctx.fillText("|x| at the drive point [m], log scale; red: eigenfrequencies", l, 11);
   }
 
   // ---- controls ----
+  // A frequency typed in the field: a positive decimal number with a point. Anything else is
+  // refused with a message next to the field, and the last valid frequency stays in force
+  // (a browser's number field would read "0,0165" as 165 or "abc" as nothing).
+  const TRUNCATION_WARNING = 0.2;
+  function parseFrequency(text) {
+    const t = String(text).trim();
+    if (t === "") return { error: "enter a frequency in Hz" };
+    if (/^[+-]?\d+,\d+$/.test(t))
+      return { error: `write the decimal separator as a point: ${t.replace(",", ".")}` };
+    if (!/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(t)) return { error: `'${t}' is not a number` };
+    const hz = Number(t);
+    if (!(hz > 0) || !Number.isFinite(hz)) return { error: "the frequency must be above 0 Hz" };
+    return { hz };
+  }
+  function frequencyError(text) {
+    $("freqError").textContent = text ? `${text}; still ${fmt(state.f)} Hz` : "";
+    $("freqNum").classList.toggle("invalid", !!text);
+  }
   const fmt = (v) => Number(v).toPrecision(6).replace(/\.?0+$/, "");
   const sliderOf = (f) => Math.round(((f - F_MIN) / (F_MAX - F_MIN)) * 10000);
   function layoutTicks() {
@@ -330,20 +371,31 @@
     const top = MODES[MODES.length - 1];
     $("status").innerHTML = `|x| at the drive point: <b>${driveResponse(state.f).toPrecision(5)}</b> ` +
       `(force ${H.force} N). Superposes all ${MODES.length} computed modes (up to ${fmt(top.frequency_hz)} Hz); ` +
-      `the figure is truncated to them: the modes above are left out. ` + truncationText();
+      `modes above them are left out (see below).`;
+    truncationText();
     $("sandText").textContent = `${GRAINS} grains; sand ratio ${sandStats().toFixed(3)} ` +
       `(mean amplitude at the grains / over the sheet); ${fps.toFixed(0)} frames/s`;
   }
+  // A modal figure superposes the computed modes only. A point force also has a local field
+  // (the stiffness of the sheet right at the drive point) that lies in the modes left out: the
+  // bound measures it. It matters only where it is a sizeable part of the figure.
   function truncationText() {
     const t = truncation();
-    if (!t) return "(No truncation bound: the mass matrix is not lumped.)";
+    const el = $("truncation");
+    if (!t) {
+      el.className = ""; el.textContent = "(No truncation bound: the mass matrix is not lumped.)";
+      return;
+    }
     const pct = (100 * t.relative).toPrecision(2);
-    const text = `Bound on what they miss: ‖x_exact − x‖_M ≤ ${t.bound.toPrecision(3)}, ` +
-      `${t.exact_norm ? "" : "≈ "}${pct} % of ‖x‖_M.`;
-    return t.relative > 0.01
-      ? `<span style="color:#b00">${text} Above 1 %: near the drive point the figure may be off; ` +
-        `chladni drive (with its residual correction) or more modes (--modes) give the full answer.</span>`
-      : text;
+    const what = `What the ${MODES.length} modes leave out (a point force's local field, carried by ` +
+      `the modes above them): at most ${t.exact_norm ? "" : "about "}${pct} % of the response ` +
+      `(‖x_exact − x‖_M ≤ ${t.bound.toPrecision(3)}).`;
+    const off = t.relative > TRUNCATION_WARNING;
+    el.className = off ? "off" : "";
+    el.textContent = off
+      ? `Warning: this figure may be off here. ${what} Drive nearer a resonance, or run chladni drive ` +
+        `(its residual correction adds the missing part) or ask for more modes (--modes).`
+      : `${what} The figure is faithful.`;
   }
   function shareLink() {
     const [fx, fy] = fracOf(state.drive % SX, Math.floor(state.drive / SX));
@@ -377,7 +429,13 @@
   const api = {
     amplitudeAt(x, y) { const s = nearestFree(x, y); return s < 0 ? 0 : field.amp[s]; },
     setDrive(x, y) { const s = nearestFree(x, y); if (s >= 0) state.drive = s; state.mode = 0; refresh(true); },
-    setFrequency(hz) { state.f = Math.max(1e-9, Number(hz)); state.mode = 0; refresh(false); },
+    setFrequency(hz) {
+      const f = Number(hz);
+      if (!(Number.isFinite(f) && f > 0)) return false;
+      state.f = f; state.mode = 0; frequencyError(""); refresh(false); return true;
+    },
+    // The field's text as the page reads it: the frequency, or the reason it is refused.
+    parseFrequency(text) { return parseFrequency(text); },
     setZeta(z) { state.zeta = Math.max(1e-6, Number(z)); state.mode = 0; refresh(true); },
     showMode(n) { state.mode = Math.max(1, Math.min(MODES.length, n | 0)); refresh(false); },
     showAmplitude(on) { state.showAmp = !!on; $("showAmp").checked = state.showAmp; refresh(false); },
@@ -398,7 +456,10 @@
 
   // ---- wiring ----
   $("freq").oninput = () => api.setFrequency(F_MIN + ((F_MAX - F_MIN) * Number($("freq").value)) / 10000);
-  $("freqNum").onchange = () => api.setFrequency($("freqNum").value);
+  $("freqNum").onchange = () => {
+    const p = parseFrequency($("freqNum").value);
+    if (p.error) frequencyError(p.error); else api.setFrequency(p.hz);
+  };
   $("zeta").oninput = () => api.setZeta(10 ** Number($("zeta").value));
   $("zetaNum").onchange = () => api.setZeta($("zetaNum").value);
   $("showAmp").onchange = () => api.showAmplitude($("showAmp").checked);
@@ -409,13 +470,30 @@
     api.setDrive(Math.min(1, Math.max(0, (a * STRIDE) / (NX - 1))), Math.min(1, Math.max(0, (b * STRIDE) / (NY - 1))));
   };
 
+  // The first view sits at a resonance the drive point excites well, so that the sand traces
+  // that mode's nodal lines at once: among the modes of the middle of the spectrum, the one
+  // whose shape is largest at the drive point (relative to its own maximum); a point on a mode's
+  // nodal line would excite it hardly at all. Single modes are preferred to repeated ones.
+  function firstResonance(drive) {
+    if (!positive.length) return MODES[0].frequency_hz || 1;
+    const from = Math.floor(positive.length / 4), to = Math.max(from + 1, Math.ceil((3 * positive.length) / 4));
+    let best = positive[Math.floor((positive.length - 1) / 2)], score = -1;
+    for (const m of positive.slice(from, to)) {
+      const p = phi[m.mode - 1];
+      let max = 0;
+      for (let s = 0; s < CELLS; ++s) max = Math.max(max, Math.abs(p[s]));
+      // A single mode draws its own lines; a pair draws whichever combination the point excites.
+      const here = (max > 0 ? Math.abs(p[drive]) / max : 0) * (m.multiplicity > 1 ? 0.6 : 1);
+      if (here > score + 1e-9) { score = here; best = m; }
+    }
+    return best.frequency_hz;
+  }
   function initialState() {
     const at = (query.get("at") || "").split(",").map(Number);
     const start = H.drive.at || [0.3, 0.7];
     const [fx, fy] = at.length === 2 && at.every(Number.isFinite) ? at : start;
     state.drive = nearestFree(fx, fy);
-    const middle = positive[Math.floor((positive.length - 1) / 2)] || MODES[0];
-    state.f = Number(query.get("f")) || H.drive.frequency_hz || middle.frequency_hz;
+    state.f = Number(query.get("f")) || H.drive.frequency_hz || firstResonance(state.drive);
     state.zeta = Number(query.get("zeta")) || H.damping.zeta;
     const mode = Number(query.get("mode"));
     state.mode = mode >= 1 && mode <= MODES.length ? mode : 0;

@@ -43,7 +43,10 @@ void Canvas::clear(Rgb colour) const {
   cairo_restore(cr_);
 }
 
-void Canvas::write_png(const std::string& path) const { write_surface_png(surface_, path); }
+void Canvas::write_png(const std::string& path,
+                       const std::vector<std::pair<std::string, std::string>>& text) const {
+  write_surface_png(surface_, path, text);
+}
 
 double layout_scale(int width, int height) { return std::min(width, height) / 640.0; }
 

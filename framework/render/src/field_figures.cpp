@@ -201,8 +201,20 @@ void render_seed_gray(const LatticeField& field, const FigureOptions& options,
                         "|u| / max",
                         kInk};
   detail::draw_colour_bar(cr, bar, s);
-  canvas.write_png(png_path);
+  canvas.write_png(png_path, options.text);
 }
+
+namespace {
+
+bool has_sign_change(const LatticeField& field) {
+  double lo = 0, hi = 0;
+  for (double v : field.values)
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  const double scale = std::max(-lo, hi);
+  return scale > 0 && std::min(-lo, hi) > 1e-9 * scale;
+}
+
+}  // namespace
 
 void render_sand(const LatticeField& field, const FigureOptions& options,
                  const std::string& png_path) {
@@ -225,7 +237,12 @@ void render_sand(const LatticeField& field, const FigureOptions& options,
   draw_outline(cr, field, a, {0.62, 0.63, 0.66}, s);
   draw_markers(cr, field, a, s);
   detail::draw_title(cr, field.title, options.width / 2.0, a.y - 28 * s, 17 * s + 3, kSandText);
-  canvas.write_png(png_path);
+  // A mode without a sign change (a sheet bouncing on its springs) has no nodal line, and sand
+  // finds no still line to gather on: say so, rather than leave a blank plate.
+  if (!has_sign_change(field))
+    detail::draw_text(cr, "no nodal line: the whole sheet moves in phase", a.x + a.width / 2.0,
+                      a.y + a.height / 2.0, 13 * s + 2, 0.5, 0.5, kSandText);
+  canvas.write_png(png_path, options.text);
 }
 
 }  // namespace chladni::figures

@@ -13,7 +13,8 @@
 namespace chladni::figures::detail {
 
 /// Writes an opaque ARGB32 image surface as an RGB PNG (fast zlib level); throws with the path.
-void write_surface_png(cairo_surface_t* surface, const std::string& path);
+void write_surface_png(cairo_surface_t* surface, const std::string& path,
+                       const std::vector<std::pair<std::string, std::string>>& text = {});
 
 /// Owns an ARGB32 image surface and its drawing context.
 class Canvas {
@@ -31,7 +32,8 @@ class Canvas {
   /// Fills the whole canvas with one colour.
   void clear(Rgb colour) const;
   /// Writes the canvas as PNG; throws std::runtime_error naming the path on failure.
-  void write_png(const std::string& path) const;
+  void write_png(const std::string& path,
+                 const std::vector<std::pair<std::string, std::string>>& text = {}) const;
 
  private:
   int width_;

@@ -144,12 +144,39 @@ fig::LatticeField lattice_field(const RunData& run, const NodeGroup& g,
   return lattice_grid_field(run.model.nodes, g, field, springs);
 }
 
+// Where a figure came from, for its PNG's tEXt chunks: the scenario, its parameter values and
+// chladni's version, so that a figure copied out of its result still says what it shows. tEXt
+// holds Latin-1: other characters are written as '?'.
+std::string latin1(const std::string& text) {
+  std::string out;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const auto c = static_cast<unsigned char>(text[k]);
+    if (c < 0x80) {
+      out += static_cast<char>(c);
+    } else if ((c & 0xC0) != 0x80) {
+      out += '?';  // one mark per character, at its lead byte
+    }
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> provenance(const RunData& run) {
+  std::vector<std::string> values;
+  for (const auto& p : run.scenario.parameters)
+    values.push_back(fmt::format("{}={}", p.name, p.value));
+  return {{"Software", std::string("chladni ") + CHLADNI_VERSION},
+          {"Source", latin1(run.scenario.file)},
+          {"Description", latin1(run.scenario.name)},
+          {"Comment", latin1(fmt::format("parameters: {}; backend {}", fmt::join(values, ", "),
+                                         run.scenario.solver.backend))}};
+}
+
 class FigureWriter {
  public:
   FigureWriter(const RunData& run, const std::string& dir, const FigureRequest& request)
       : run_(run), dir_(dir), request_(request), springs_(spring_nodes(run)) {
     const int size = run.scenario.output.figure_size;
-    options_ = {size, size};
+    options_ = {size, size, provenance(run)};
     all_ = run.scenario.output.figures == "all";
     std::filesystem::create_directories(dir_ + "/figures");
   }
@@ -181,7 +208,8 @@ class FigureWriter {
     for (auto& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
     std::vector<std::pair<std::string, std::string>> links = overview_plots();
-    if (!request_.animate.empty()) links.push_back(superposition_animation());
+    if (!request_.animate.empty())
+      for (auto& link : superposition_figures()) links.push_back(std::move(link));
     if (write_explore_page(run_, ExploreStart{}, dir_))
       links.insert(
           links.begin(),
@@ -196,28 +224,30 @@ class FigureWriter {
   void draw_mode(const NodeGroup& g, int k, const std::vector<double>& field, ModeFigures& out) {
     const std::string stem =
         fmt::format("mode_{:03d}_{}", mode_number(run_, static_cast<std::size_t>(k)), g.name);
+    fig::FigureOptions options = options_;
+    options.text.emplace_back("Title", latin1(mode_title(run_, k) + ", " + g.name));
     if (drawn_as_sheet(g)) {
       fig::LatticeField f = lattice_field(run_, g, field, springs_);
       f.title = mode_title(run_, k);
       add(out, "Chladni figure (seed)", stem + "_gray.png",
-          [&](const std::string& p) { fig::render_seed_gray(f, options_, p); });
+          [&](const std::string& p) { fig::render_seed_gray(f, options, p); });
       add(out, "sand", stem + "_sand.png",
-          [&](const std::string& p) { fig::render_sand(f, options_, p); });
+          [&](const std::string& p) { fig::render_sand(f, options, p); });
       if (all_) {
         add(out, "surface", stem + "_surface.png",
-            [&](const std::string& p) { fig::render_surface(f, options_, p); });
+            [&](const std::string& p) { fig::render_surface(f, options, p); });
         add(out, "animation", stem + "_anim.gif",
             [&](const std::string& p) { fig::write_animation_gif(f, {}, p); });
       }
     } else if (g.kind == GroupKind::Ring) {
       fig::RingField r{values_of(g, field), marked_positions(g), mode_title(run_, k)};
       add(out, "ring", stem + "_ring.png",
-          [&](const std::string& p) { fig::render_ring(r, options_, p); });
+          [&](const std::string& p) { fig::render_ring(r, options, p); });
     } else {
       fig::LineFigure lf{
           mode_title(run_, k), "node", "displacement", {line_series(g, field, "")}, marked_x(g)};
       add(out, "shape", stem + "_line.png",
-          [&](const std::string& p) { fig::render_line_plot(lf, options_, p); });
+          [&](const std::string& p) { fig::render_line_plot(lf, options, p); });
     }
   }
 
@@ -274,8 +304,10 @@ class FigureWriter {
     return links;
   }
 
-  // x(t) = Σ x_k sin(ω_k t) drawn at the lowest mode's period; for one mode, x_k sin(ω t).
-  std::pair<std::string, std::string> superposition_animation() {
+  // x(t) = Σ x_k sin(ω_k t) drawn at the lowest mode's period; for one mode, x_k sin(ω t). A
+  // sheet is animated; a ring or chain gets the superposed shape as a still figure, so that
+  // every gallery link names a file that was written.
+  std::vector<std::pair<std::string, std::string>> superposition_figures() {
     Eigen::VectorXd sum = Eigen::VectorXd::Zero(run_.modal.vectors.rows());
     std::vector<std::string> names;
     for (int m : request_.animate) {
@@ -283,14 +315,30 @@ class FigureWriter {
       names.push_back(std::to_string(m));
     }
     const auto field = node_field(run_.system.problem, sum, run_.model.nodes.size());
-    const std::string name = file(fmt::format("animation_{}.gif", fmt::join(names, "+")));
+    const std::string modes = fmt::format("{}", fmt::join(names, " + "));
+    const std::string stem = fmt::format("{}", fmt::join(names, "+"));
+    for (const auto& g : run_.model.nodes.groups())
+      if (drawn_as_sheet(g)) {
+        const std::string name = file(fmt::format("animation_{}.gif", stem));
+        fig::write_animation_gif(lattice_field(run_, g, field, springs_), {}, path(name));
+        return {{fmt::format("animation of modes {}", modes), name}};
+      }
+    std::vector<std::pair<std::string, std::string>> links;
     for (const auto& g : run_.model.nodes.groups()) {
-      if (!drawn_as_sheet(g)) continue;
-      fig::LatticeField f = lattice_field(run_, g, field, springs_);
-      fig::write_animation_gif(f, {}, path(name));
-      break;
+      const std::string title = fmt::format("modes {} superposed, {}", modes, g.name);
+      if (g.kind == GroupKind::Ring) {
+        const std::string name = file(fmt::format("superposition_{}_{}_ring.png", stem, g.name));
+        fig::render_ring({values_of(g, field), marked_positions(g), title}, options_, path(name));
+        links.emplace_back(title, name);
+      } else {
+        const std::string name = file(fmt::format("superposition_{}_{}_line.png", stem, g.name));
+        fig::LineFigure lf{
+            title, "node", "displacement", {line_series(g, field, modes)}, marked_x(g)};
+        fig::render_line_plot(lf, options_, path(name));
+        links.emplace_back(title, name);
+      }
     }
-    return {fmt::format("animation of modes {}", fmt::join(names, " + ")), name};
+    return links;
   }
 
   void write_gallery(const std::vector<ModeFigures>& per_mode,
@@ -299,6 +347,7 @@ class FigureWriter {
     page.title = run_.scenario.name;
     page.subtitle = run_.scenario.description;
     page.links = links;
+    if (request_.back) page.back = *request_.back;
     page.links.insert(page.links.begin(),
                       {{"eigenvalues.csv", "eigenvalues.csv"}, {"summary.json", "summary.json"}});
     if (run_.scenario.output.vtk) page.links.emplace_back("modes.vtu (ParaView)", "modes.vtu");

@@ -53,8 +53,10 @@ th { background: #f0f1f4; font-weight: 600; position: sticky; top: 0; }
 td.num { font-variant-numeric: tabular-nums; text-align: right; white-space: nowrap; }
 tr:hover td { background: #f7f9fc; }
 figure { display: inline-block; margin: 0.2rem 0.4rem; text-align: center; }
-figure img { width: 140px; height: auto; border: 1px solid #ccc; display: block; }
-figcaption { font-size: 0.75rem; color: #555; margin-top: 0.15rem; }
+figure img { width: 260px; max-width: 40vw; height: auto; border: 1px solid #ccc;
+             display: block; }
+figcaption { font-size: 0.8rem; color: #333; margin-top: 0.15rem; max-width: 260px; }
+p.back { margin: 0 0 0.5rem 0; font-size: 0.9rem; }
 )css";
 
 void write_row(std::ostream& os, const GalleryMode& m) {
@@ -64,9 +66,13 @@ void write_row(std::ostream& os, const GalleryMode& m) {
      << "<td class=\"num\">" << m.cluster << "</td>"
      << "<td class=\"num\">" << m.multiplicity << "</td><td>";
   for (const auto& [caption, file] : m.images) {
-    const std::string f = escape(file), c = escape(caption);
-    os << "<figure><a href=\"" << f << "\"><img src=\"" << f << "\" alt=\"" << c
-       << "\" loading=\"lazy\"></a><figcaption>" << c << "</figcaption></figure>";
+    const std::string f = escape(file);
+    // The caption names the mode beside the figure's kind, so that it reads without the small
+    // title drawn inside the image.
+    const std::string title =
+        escape(fmt::format("mode {}, {:.4g} Hz: {}", m.mode, m.frequency_hz, caption));
+    os << "<figure><a href=\"" << f << "\"><img src=\"" << f << "\" alt=\"" << title
+       << "\" loading=\"lazy\"></a><figcaption>" << title << "</figcaption></figure>";
   }
   os << "</td></tr>\n";
 }
@@ -76,7 +82,11 @@ std::string render(const GalleryPage& page) {
   os << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
      << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
      << "<title>" << escape(page.title) << "</title>\n<style>" << kStyle << "</style>\n"
-     << "</head>\n<body>\n<h1>" << escape(page.title) << "</h1>\n";
+     << "</head>\n<body>\n";
+  if (!page.back.second.empty())
+    os << "<p class=\"back\"><a href=\"" << escape(page.back.second) << "\">&larr; "
+       << escape(page.back.first) << "</a></p>\n";
+  os << "<h1>" << escape(page.title) << "</h1>\n";
   if (!page.subtitle.empty()) os << "<p class=\"subtitle\">" << escape(page.subtitle) << "</p>\n";
   if (!page.links.empty()) {
     os << "<ul class=\"links\">\n";

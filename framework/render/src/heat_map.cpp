@@ -177,7 +177,7 @@ void render_heat_map(const HeatMap& map, const FigureOptions& options,
                         "",
                         kInk};
   detail::draw_colour_bar(cr, bar, s);
-  canvas.write_png(png_path);
+  canvas.write_png(png_path, options.text);
 }
 
 }  // namespace chladni::figures

@@ -295,7 +295,7 @@ void render_line_plot(const LineFigure& linear_or_log, const FigureOptions& opti
   draw_labels(cr, ax, figure, s);
   draw_legend(cr, ax, figure, s);
   detail::draw_title(cr, figure.title, options.width / 2.0, 28 * s, 17 * s + 3, kInk);
-  canvas.write_png(png_path);
+  canvas.write_png(png_path, options.text);
 }
 
 }  // namespace chladni::figures

@@ -37,7 +37,8 @@ std::vector<png_byte> rgb_row(const unsigned char* row, int width) {
 
 }  // namespace
 
-void write_surface_png(cairo_surface_t* surface, const std::string& path) {
+void write_surface_png(cairo_surface_t* surface, const std::string& path,
+                       const std::vector<std::pair<std::string, std::string>>& text) {
   cairo_surface_flush(surface);
   const int width = cairo_image_surface_get_width(surface);
   const int height = cairo_image_surface_get_height(surface);
@@ -59,6 +60,15 @@ void write_surface_png(cairo_surface_t* surface, const std::string& path) {
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
+  // Provenance as uncompressed tEXt chunks (`identify -verbose`, PIL's Image.text read them).
+  std::vector<png_text> chunks(text.size());
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    chunks[k].compression = PNG_TEXT_COMPRESSION_NONE;
+    chunks[k].key = const_cast<char*>(text[k].first.c_str());
+    chunks[k].text = const_cast<char*>(text[k].second.c_str());
+    chunks[k].text_length = text[k].second.size();
+  }
+  if (!chunks.empty()) png_set_text(png, info, chunks.data(), static_cast<int>(chunks.size()));
   png_set_compression_level(png, 3);
   png_set_filter(png, 0, PNG_FILTER_SUB);
   png_write_info(png, info);

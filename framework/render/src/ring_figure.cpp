@@ -162,7 +162,7 @@ void render_ring(const RingField& ring, const FigureOptions& options, const std:
   detail::draw_text(cr, "node 1", v.px(1.0, 0) + 8 * s, v.py(0.0, 0.0), 11 * s + 2, 0.0, 0.5, kInk);
   detail::draw_title(cr, ring.title, options.width / 2.0, 28 * s, 17 * s + 3, kInk);
   draw_legend(cr, options.width / 2.0, options.height - 30 * s, s);
-  canvas.write_png(png_path);
+  canvas.write_png(png_path, options.text);
 }
 
 }  // namespace chladni::figures

@@ -245,7 +245,7 @@ void render_surface(const LatticeField& field, const FigureOptions& options,
                         "u / max|u|",
                         kInk};
   detail::draw_colour_bar(cr, bar, s);
-  canvas.write_png(png_path);
+  canvas.write_png(png_path, options.text);
 }
 
 }  // namespace chladni::figures

@@ -15,8 +15,11 @@ namespace chladni {
 
 /// What the page starts with; a drive result passes its own drive.
 struct ExploreStart {
-  std::string kind = "run";                       ///< "run" or "drive": shown on the page
-  double zeta = 0.01;                             ///< structural damping ratio ζ
+  std::string kind = "run";  ///< "run" or "drive": shown on the page
+  /// Structural damping ratio ζ. A run's page starts at 0.001: at ζ = 0.01 a point force's local
+  /// field and the neighbouring modes blur the sand's lines (the drum at its 7+8 pair shows
+  /// fragments and a central blob), at 0.001 the resonant mode dominates and the lines are clean.
+  double zeta = 0.001;
   double force = 1.0;                             ///< force amplitude [N]
   std::optional<std::pair<double, double>> at;    ///< drive point, fractions of width, height
   std::vector<std::pair<double, double>> probes;  ///< probe points, fractions

@@ -1,6 +1,7 @@
 #pragma once
 // The figures of a run: Chladni figures (seed gray and sand) for lattices, line plots for
 // chains, ring views for rings, surfaces and animations with `figures: all`, and index.html.
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -13,6 +14,8 @@ namespace chladni {
 /// Modes to superpose in an extra animation (empty: none), e.g. {2, 3}.
 struct FigureRequest {
   std::vector<int> animate;
+  /// A link back from the gallery (text, relative URL): a sweep point's gallery to the sweep's.
+  std::optional<std::pair<std::string, std::string>> back = std::nullopt;
 };
 
 /// Whether a group is drawn as a sheet (Chladni figures): a lattice, or a group with a Surface.

@@ -17,6 +17,9 @@ namespace chladni::figures {
 struct FigureOptions {
   int width = 640;   ///< image width in pixels
   int height = 640;  ///< image height in pixels
+  /// Provenance written into each PNG as tEXt chunks (keyword, text): the scenario, its
+  /// parameters, chladni's version, the mode. Keywords of 1-79 Latin-1 characters.
+  std::vector<std::pair<std::string, std::string>> text = {};
 };
 
 /// A scalar field on an nx-by-ny lattice of nodes.
@@ -174,6 +177,8 @@ struct GalleryPage {
   std::vector<GalleryMode> modes;
   /// (text, relative or absolute URL) shown above the table, e.g. the run's JSON/CSV outputs.
   std::vector<std::pair<std::string, std::string>> links;
+  /// (text, URL) of the page this one belongs to, shown first ("← sweep"); none when empty.
+  std::pair<std::string, std::string> back = {};
 };
 
 /// Escapes text for HTML element content and for quoted attribute values.
