@@ -78,9 +78,10 @@ TEST_CASE("eigen backend: an ncv too small for the block method is refused", "[b
 }
 
 TEST_CASE("dense backend: max_unknowns refuses larger problems", "[backend_options]") {
-  const Solved s = sheet("max_unknowns: 99", 10, "dense");
-  CHECK(s.modal.solver.status == SolveStatus::Failed);
-  CHECK_THAT(s.modal.solver.message, Catch::Contains("limited to 99 unknowns"));
+  // Refused once the model is built, before assembly and solve, as `chladni check` does.
+  CHECK_THROWS_WITH(sheet("max_unknowns: 99", 10, "dense"),
+                    Catch::Contains("limited to 99 unknowns"));
+  CHECK(sheet("max_unknowns: 100", 10, "dense").modal.solver.status == SolveStatus::Converged);
 }
 
 #ifdef CHLADNI_HAVE_SLEPC

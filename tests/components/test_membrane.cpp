@@ -226,7 +226,7 @@ solver: {modes: 6}
   };
   const Solved fabric = with("T: 100, rho: 0.25");
   const Solved per_node = with("Fs: 1, m: 2.5e-5");  // Fs = T·d, m = ρ·d²
-  const std::vector<double> shape = sum_spectrum(fixed_fixed(20), fixed_fixed(20));
+  const std::vector<double> shape = lowest(sum_spectrum(fixed_fixed(20), fixed_fixed(20)), 6);
   const double c = 100 / (0.25 * 0.01 * 0.01);
   REQUIRE(fabric.modal.modes.size() >= 6);
   for (int k = 0; k < 6; ++k) {

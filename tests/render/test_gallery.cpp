@@ -138,7 +138,8 @@ std::vector<std::string> broken_links(const fs::path& root) {
     if (entry.path().extension() != ".html") continue;
     for (std::string ref : references(read_text(entry.path()))) {
       if (ref.find("://") != std::string::npos || ref.starts_with('#') || ref.starts_with('?') ||
-          ref.starts_with("javascript:") || ref.starts_with("data:"))
+          ref.starts_with("javascript:") || ref.starts_with("data:") ||
+          ref.find("${") != std::string::npos)  // a script's template, filled in the browser
         continue;
       ref = ref.substr(0, ref.find_first_of("?#"));
       if (!fs::exists(entry.path().parent_path() / ref))

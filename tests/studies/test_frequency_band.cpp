@@ -80,7 +80,11 @@ TEST_CASE("modes and a band contradict each other; the command line replaces the
   CHECK(solve_band("{modes: 10}", band).modes.size() == 3);
   LoadOptions count;
   count.modes = 2;
-  CHECK(solve_band("{max_frequency_hz: 1}", count).modes.size() == 2);
+  // --modes replaces the band; modes 2 and 3 of the square are a pair, reported whole.
+  const ModalResult two = solve_band("{max_frequency_hz: 1}", count);
+  REQUIRE(two.modes.size() == 3);
+  CHECK(two.modes[1].multiplicity == 2);
+  CHECK(two.modes[2].cluster == two.modes[1].cluster);
 }
 
 namespace {

@@ -1,5 +1,6 @@
 // The two flat renderings of a lattice field: the seed's |mode| gray map and the sand figure.
 #include <cairo.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -152,6 +153,52 @@ void stroke_nodal_lines(cairo_t* cr, const LatticeField& f, const PlotArea& a, d
   cairo_restore(cr);
 }
 
+// Round steps of 1, 2 or 5 times a power of ten, about `count` of them over [lo, hi].
+std::vector<double> round_ticks(double lo, double hi, int count) {
+  const double raw = (hi - lo) / count;
+  if (!(raw > 0)) return {lo};
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = 10 * p;
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * p >= raw) {
+      step = m * p;
+      break;
+    }
+  std::vector<double> out;
+  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step)
+    out.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
+  return out;
+}
+
+// Ticks in metres below and left of the field (x along the columns, y along the rows), so that
+// a figure shows the sheet's size; the unit follows the last label on each axis.
+void draw_metre_axes(cairo_t* cr, const LatticeField& field, const PlotArea& a, double s, Rgb ink) {
+  if (!(field.spacing > 0) || field.nx < 2 || field.ny < 2) return;
+  const double x1 = field.x0 + static_cast<double>(field.nx - 1) * field.spacing;
+  const double y1 = field.y0 + static_cast<double>(field.ny - 1) * field.spacing;
+  const double font = 9 * s + 1;
+  cairo_set_source_rgb(cr, ink.r, ink.g, ink.b);
+  cairo_set_line_width(cr, std::max(1.0, s));
+  const auto label = [](double v) { return fmt::format("{:g}", v); };
+  const std::vector<double> xs = round_ticks(field.x0, x1, 5), ys = round_ticks(field.y0, y1, 5);
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    const double px = a.x + (xs[k] - field.x0) / (x1 - field.x0) * a.width;
+    cairo_move_to(cr, px, a.y + a.height);
+    cairo_line_to(cr, px, a.y + a.height + 4 * s);
+    cairo_stroke(cr);
+    detail::draw_text(cr, label(xs[k]) + (k + 1 == xs.size() ? " m" : ""), px,
+                      a.y + a.height + 5 * s, font, 0.5, 0.0, ink);
+  }
+  for (std::size_t k = 0; k < ys.size(); ++k) {
+    const double py = a.y + a.height - (ys[k] - field.y0) / (y1 - field.y0) * a.height;
+    cairo_move_to(cr, a.x, py);
+    cairo_line_to(cr, a.x - 4 * s, py);
+    cairo_stroke(cr);
+    detail::draw_text(cr, label(ys[k]) + (k + 1 == ys.size() ? " m" : ""), a.x - 5 * s, py, font,
+                      1.0, 0.5, ink);
+  }
+}
+
 }  // namespace
 
 PlotArea field_plot_area(FieldStyle style, const FigureOptions& options, long long nx,
@@ -189,6 +236,7 @@ void render_seed_gray(const LatticeField& field, const FigureOptions& options,
   draw_frame(cr, a, kInk);
   draw_outline(cr, field, a, kInk, s);
   draw_markers(cr, field, a, s);
+  draw_metre_axes(cr, field, a, s, kInk);
   // The title follows the plot down when a wide lattice leaves room above it.
   detail::draw_title(cr, field.title, options.width / 2.0, a.y - 28 * s, 17 * s + 3, kInk);
   const double bar_h = std::min<double>(a.height, 420 * s);
@@ -236,6 +284,7 @@ void render_sand(const LatticeField& field, const FigureOptions& options,
   draw_frame(cr, a, {0.42, 0.43, 0.46});
   draw_outline(cr, field, a, {0.62, 0.63, 0.66}, s);
   draw_markers(cr, field, a, s);
+  draw_metre_axes(cr, field, a, s, kSandText);
   detail::draw_title(cr, field.title, options.width / 2.0, a.y - 28 * s, 17 * s + 3, kSandText);
   // A mode without a sign change (a sheet bouncing on its springs) has no nodal line, and sand
   // finds no still line to gather on: say so, rather than leave a blank plate.

@@ -87,6 +87,7 @@ figures::LatticeField surface_grid_field(const NodeModel& nodes, const NodeGroup
     if (marked.count(id))
       f.marked.emplace_back(std::llround(r.i_of(nodes.node(id).x)),
                             std::llround(r.j_of(nodes.node(id).y)));
+  f.x0 = r.x0, f.y0 = r.y0, f.spacing = r.step;
   return f;
 }
 
@@ -107,6 +108,13 @@ figures::LatticeField lattice_grid_field(const NodeModel& nodes, const NodeGroup
     }
   for (NodeId id : g.nodes)
     if (marked.count(id)) f.marked.emplace_back(nodes.node(id).i, nodes.node(id).j);
+  // Node (1, 1) of the grid: a lattice that lacks it (a circle's) still has its grid's origin.
+  if (!g.nodes.empty()) {
+    const Node& first = nodes.node(g.nodes.front());
+    f.spacing = g.spacing;
+    f.x0 = first.x - static_cast<double>(first.i - 1) * g.spacing;
+    f.y0 = first.y - static_cast<double>(first.j - 1) * g.spacing;
+  }
   return f;
 }
 
@@ -245,7 +253,12 @@ class FigureWriter {
           [&](const std::string& p) { fig::render_ring(r, options, p); });
     } else {
       fig::LineFigure lf{
-          mode_title(run_, k), "node", "displacement", {line_series(g, field, "")}, marked_x(g)};
+          mode_title(run_, k),
+          "node",
+          "displacement",
+          {line_series(g, field,
+                       fmt::format("mode {}", mode_number(run_, static_cast<std::size_t>(k))))},
+          marked_x(g)};
       add(out, "shape", stem + "_line.png",
           [&](const std::string& p) { fig::render_line_plot(lf, options, p); });
     }

@@ -34,6 +34,9 @@ struct LatticeField {
   std::string title;
   /// Lines drawn over the field in 1-based fractional (i, j): a mesh's outline and holes.
   std::vector<std::vector<std::pair<double, double>>> outline{};
+  /// Where column i and row j lie in metres, x = x0 + (i-1)·spacing, y = y0 + (j-1)·spacing,
+  /// for the axes' ticks; no axes when spacing is 0.
+  double x0 = 0, y0 = 0, spacing = 0;
 };
 
 /// Pixel rectangle (top-left origin, y down) where a figure draws its data. Node (1,1) of a
