@@ -36,7 +36,8 @@ TEST_CASE("a good scenario loads", "[errors]") { CHECK(errors_of(kGood) == "(no 
 TEST_CASE("a mistyped key is named with a did-you-mean", "[errors]") {
   CHECK(errors_of(kGood + "    Fss: 2\n") ==
         "bad.yaml:8:5: error: components[0].Fss: unknown parameter 'Fss'; did you mean 'Fs'? "
-        "(valid: type, name, on, Fs, m, d, left, right, bottom, top, corner_ties, boundary_nodes, "
+        "(valid: type, name, on, Fs, m, d, T, rho, left, right, bottom, top, corner_ties, "
+        "boundary_nodes, "
         "missing)\n");
   CHECK(errors_of(kGood + "solver: {tolerence: 1e-9}\n") ==
         "bad.yaml:8:10: error: solver.tolerence: unknown key 'tolerence'; did you mean "
@@ -98,7 +99,8 @@ TEST_CASE("every error of a file is reported at once, in file order", "[errors]"
       kGood + "    Fss: 2\n    m: -1\nsolver:\n  modes: many\n  tolerence: 1\n";
   CHECK(errors_of(text) ==
         "bad.yaml:8:5: error: components[0].Fss: unknown parameter 'Fss'; did you mean 'Fs'? "
-        "(valid: type, name, on, Fs, m, d, left, right, bottom, top, corner_ties, boundary_nodes, "
+        "(valid: type, name, on, Fs, m, d, T, rho, left, right, bottom, top, corner_ties, "
+        "boundary_nodes, "
         "missing)\n"
         "bad.yaml:9:8: error: components[0].m: must be > 0 (got -1)\n"
         "bad.yaml:11:10: error: solver.modes: expected a number, got 'many'\n"

@@ -195,11 +195,12 @@ ModalResult analyse_modes(const GeneralizedProblem& problem, SolverResult solved
   }
   // A cluster of repeated eigenvalues cut by the count asked for is reported whole from the
   // extra modes computed beyond `wanted` (solve_system asks for two): a pair's partner is never
-  // left out while its multiplicity says ×2. Only a cluster that reaches past every computed mode
-  // stays cut (cluster_cut, printed by the commands).
+  // left out while its multiplicity says ×2. A cluster that reaches past every computed mode is
+  // left at the count asked and flagged (cluster_cut, printed by the commands).
   const int asked = std::min(wanted, got);
-  int shown = asked;
-  while (shown > 0 && shown < got && clusters[shown] == clusters[shown - 1]) ++shown;
+  int end = asked;
+  while (end > 0 && end < got && clusters[end] == clusters[end - 1]) ++end;
+  const int shown = end < got ? end : asked;  // a cluster that reaches past them all stays cut
   out.vectors = solved.vectors.leftCols(shown);
   for (int i = 0; i < shown; ++i) {
     fix_sign(out.vectors.col(i));
