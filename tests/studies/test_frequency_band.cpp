@@ -80,7 +80,11 @@ TEST_CASE("modes and a band contradict each other, the command line replaces the
   CHECK(solve_band("{modes: 10}", band).modes.size() == 3);
   LoadOptions count;
   count.modes = 2;
-  CHECK(solve_band("{max_frequency_hz: 1}", count).modes.size() == 2);
+  // --modes replaces the band; modes 2 and 3 of the square are a pair, reported whole.
+  const ModalResult two = solve_band("{max_frequency_hz: 1}", count);
+  REQUIRE(two.modes.size() == 3);
+  CHECK(two.modes[1].multiplicity == 2);
+  CHECK(two.modes[2].cluster == two.modes[1].cluster);
 }
 
 namespace {
@@ -109,7 +113,8 @@ TEST_CASE("a band from F1 up to F2: exactly its modes, numbered in the whole spe
   CHECK(m.completeness.count_below_shift == static_cast<long long>(end));
 }
 
-TEST_CASE("the option --min-frequency-hz gives the band's lower end on the command line", "[band]") {
+TEST_CASE("the option --min-frequency-hz gives the band's lower end on the command line",
+          "[band]") {
   const auto exact = band_closed_form();
   std::size_t first = 40, end = 60;
   LoadOptions opts;

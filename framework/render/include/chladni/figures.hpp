@@ -17,6 +17,9 @@ namespace chladni::figures {
 struct FigureOptions {
   int width = 640;   ///< image width in pixels
   int height = 640;  ///< image height in pixels
+  /// Provenance written into each PNG as tEXt chunks (keyword, text): the scenario, its
+  /// parameters, chladni's version, the mode. Keywords of 1-79 Latin-1 characters.
+  std::vector<std::pair<std::string, std::string>> text = {};
 };
 
 /// A scalar field on an nx-by-ny lattice of nodes.
@@ -31,6 +34,9 @@ struct LatticeField {
   std::string title;
   /// Lines drawn over the field in 1-based fractional (i, j): a mesh's outline and holes.
   std::vector<std::vector<std::pair<double, double>>> outline{};
+  /// Where column i and row j lie in metres, x = x0 + (i-1)·spacing, y = y0 + (j-1)·spacing,
+  /// for the axes' ticks; no axes when spacing is 0.
+  double x0 = 0, y0 = 0, spacing = 0;
 };
 
 /// Pixel rectangle (top-left origin, y down) where a figure draws its data. Node (1,1) of a
@@ -174,6 +180,8 @@ struct GalleryPage {
   std::vector<GalleryMode> modes;
   /// (text, relative or absolute URL) shown above the table, e.g. the run's JSON/CSV outputs.
   std::vector<std::pair<std::string, std::string>> links;
+  /// (text, URL) of the page this one belongs to, shown first ("← sweep"); none when empty.
+  std::pair<std::string, std::string> back = {};
 };
 
 /// Escapes text for HTML element content and for quoted attribute values.

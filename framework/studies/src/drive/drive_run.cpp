@@ -174,7 +174,8 @@ struct FrfScale {
 
 FrfTable frequency_response(const DriveSpec& d, const DriveLocator& locate, const DriveLoad& load,
                             const FrfScale& scale, Solver& solver, const ModalResult& modal,
-                            const SparseMatrix& M) {
+                            const SparseMatrix& M, ProgressReporter* progress) {
+  const ProgressPhase phase(progress, "frequency response");
   FrfTable t;
   t.frequencies_hz = range_frequencies(*d.range);
   t.points = {"drive"};
@@ -189,6 +190,8 @@ FrfTable frequency_response(const DriveSpec& d, const DriveLocator& locate, cons
   t.values.resize(static_cast<Eigen::Index>(t.frequencies_hz.size()),
                   static_cast<Eigen::Index>(t.points.size()));
   for (std::size_t k = 0; k < t.frequencies_hz.size(); ++k) {
+    if (phase && k % 64 == 0)
+      phase.status(fmt::format("{} of {} frequencies", k, t.frequencies_hz.size()));
     const double omega = kTwoPi * t.frequencies_hz[k];
     const Eigen::VectorXcd x = solver.at(omega, 0);
     t.truncation_bounds.push_back(solver.bound(omega));
@@ -267,7 +270,7 @@ void base_notes(const BaseCoupling& base, const GeneralizedProblem& p, DriveOutc
 
 DriveOutcome compute_drive(const DriveSpec& d, const NodeModel& nodes,
                            const GeneralizedProblem& problem, const ModalResult& modal,
-                           const BaseCoupling* base) {
+                           const BaseCoupling* base, ProgressReporter* progress) {
   DriveOutcome out;
   if (d.base && !base)
     throw std::logic_error("compute_drive: a base excitation needs its coupling (couple_base)");
@@ -302,7 +305,7 @@ DriveOutcome compute_drive(const DriveSpec& d, const NodeModel& nodes,
         out.notes.push_back(*note);
   }
   if (d.range) {
-    out.frf = frequency_response(d, locate, out.load, scale, solver, modal, problem.M);
+    out.frf = frequency_response(d, locate, out.load, scale, solver, modal, problem.M, progress);
     if (out.method == "modal")
       if (auto note = loose_bound_note(*out.frf)) out.notes.push_back(*note);
     if (out.method == "modal" && !modal.modes.empty() &&
