@@ -10,6 +10,7 @@ set(CHLADNI_BUILTIN_PLUGINS
   node_sources
   membrane_patch
   membrane_triangles
+  plate
   anchor_spring
   string
   beam_segment

@@ -13,6 +13,7 @@
 #include "membrane_patch/membrane_patch.hpp"
 #include "membrane_triangles/membrane_triangles.hpp"
 #include "node_sources/node_sources.hpp"
+#include "plate/plate.hpp"
 #include "string/string.hpp"
 
 namespace chladni {
@@ -27,6 +28,7 @@ void register_builtin(Registry& registry) {
   registry.add_component(beam_segment_entry());
   registry.add_component(closed_wire_entry());
   registry.add_component(membrane_triangles_entry());
+  registry.add_component(plate_entry());
   registry.add_backend(cholmod_lanczos_backend_entry());
   registry.add_backend(dense_backend_entry());
 }

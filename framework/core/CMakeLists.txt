@@ -7,6 +7,7 @@ add_library(chladni_core SHARED
   src/suggest.cpp
   src/content_hash.cpp
   src/parameter.cpp
+  src/expression.cpp
   src/node_model.cpp
   src/assembly_sink.cpp
   src/registry.cpp

@@ -1,7 +1,6 @@
 # The YAML scenario reader. yaml-cpp is on its interface because a study's section reader
 # (scenario_sections.hpp) reads YAML nodes with yaml_values.hpp; core has no YAML.
 add_library(chladni_scenario STATIC
-  src/expression.cpp
   src/yaml_values.cpp
   src/scenario_sections.cpp
   src/scenario_loader.cpp

@@ -80,6 +80,9 @@ int add_loop(const Loop& loop, double size, std::map<Xy, int>& points, CurveTags
   return gmsh::model::geo::addCurveLoop(tags, -1, true);
 }
 
+using EdgeKey = std::pair<NodeId, NodeId>;
+EdgeKey edge_key(NodeId a, NodeId b) { return {std::min(a, b), std::max(a, b)}; }
+
 // The mesh gmsh made: points used by triangles, in gmsh's node order; the triangles of every
 // surface; the line elements of each tagged curve as boundary parts.
 TriangleMesh extract(const CurveTags& curves) {
@@ -179,6 +182,39 @@ TriangleMesh mesh_file(const Shape& shape) {
 }
 
 }  // namespace
+
+TriangleMesh quadratic_mesh(const TriangleMesh& linear) {
+  TriangleMesh out;
+  out.points = linear.points;
+  std::map<EdgeKey, NodeId> middle;
+  const auto mid = [&](NodeId a, NodeId b) {
+    auto [it, fresh] = middle.emplace(edge_key(a, b), static_cast<NodeId>(out.points.size()));
+    if (fresh) {
+      const auto& p = linear.points[static_cast<std::size_t>(a)];
+      const auto& q = linear.points[static_cast<std::size_t>(b)];
+      out.points.push_back({0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])});
+    }
+    return it->second;
+  };
+  for (const auto& t : linear.triangles) {
+    const NodeId m01 = mid(t[0], t[1]), m12 = mid(t[1], t[2]), m20 = mid(t[2], t[0]);
+    out.quadratic.push_back({t[0], t[1], t[2], m01, m12, m20});
+    out.triangles.push_back({t[0], m01, m20});
+    out.triangles.push_back({m01, t[1], m12});
+    out.triangles.push_back({m20, m12, t[2]});
+    out.triangles.push_back({m01, m12, m20});
+  }
+  for (const auto& part : linear.boundary) {
+    BoundaryPart half{part.name, part.loop, {}};
+    for (const auto& [a, b] : part.edges) {
+      const NodeId m = middle.at(edge_key(a, b));
+      half.edges.push_back({a, m});
+      half.edges.push_back({m, b});
+    }
+    out.boundary.push_back(std::move(half));
+  }
+  return out;
+}
 
 TriangleMesh mesh_shape(const Shape& shape) {
   std::lock_guard lock(gmsh_lock());

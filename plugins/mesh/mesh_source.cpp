@@ -32,6 +32,11 @@ ParamSchema mesh_schema() {
          "extent")
       .positive()
       .optional();
+  s.integer("order",
+            "1: linear triangles; 2: six-node triangles (a node at each edge's midpoint), which "
+            "the `plate` needs")
+      .between(1, 2)
+      .otherwise(1LL);
   return s;
 }
 
@@ -42,7 +47,9 @@ double estimated_nodes(const ParamSet& p) {
   try {
     const Shape shape = read_shape(p);
     if (!shape.file.empty()) return 0;
-    return 1.1547 * shape.area_estimate / (shape.size * shape.size);
+    // Order 2 adds a node per edge, about three per vertex: four times the nodes.
+    const double per_vertex = p.integer("order") == 2 ? 4.0 : 1.0;
+    return per_vertex * 1.1547 * shape.area_estimate / (shape.size * shape.size);
   } catch (const std::exception&) {
     return 0;
   }
@@ -61,7 +68,8 @@ int build_mesh(NodeModel& nodes, const std::string& name, const ParamSet& p) {
   }
   nodes.record_time(
       "meshing", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  return nodes.add_surface(name, kMesh, mesh.points, mesh.triangles, mesh.boundary);
+  if (p.integer("order") == 2) mesh = quadratic_mesh(mesh);
+  return nodes.add_surface(name, kMesh, mesh.points, mesh.triangles, mesh.boundary, mesh.quadratic);
 }
 
 }  // namespace

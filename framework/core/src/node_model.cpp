@@ -157,7 +157,8 @@ std::vector<NodeId> part_nodes(const BoundaryPart& part) {
 int NodeModel::add_surface(const std::string& name, const GroupKind& kind,
                            const std::vector<std::array<double, 2>>& points,
                            const std::vector<std::array<NodeId, 3>>& triangles,
-                           const std::vector<BoundaryPart>& boundary) {
+                           const std::vector<BoundaryPart>& boundary,
+                           const std::vector<std::array<NodeId, 6>>& quadratic) {
   admit(static_cast<double>(points.size()));
   const int gi = static_cast<int>(groups_.size());
   const auto first = static_cast<NodeId>(nodes_.size());
@@ -177,6 +178,11 @@ int NodeModel::add_surface(const std::string& name, const GroupKind& kind,
   auto surface = std::make_shared<Surface>();
   for (const auto& t : triangles)
     surface->triangles.push_back({global(t[0]), global(t[1]), global(t[2])});
+  for (const auto& q : quadratic) {
+    std::array<NodeId, 6> g6{};
+    for (std::size_t k = 0; k < 6; ++k) g6[k] = global(q[k]);
+    surface->quadratic.push_back(g6);
+  }
   std::set<NodeId> on_boundary;
   std::map<std::string, BoundaryPart> loops;  // each loop as one part made of its parts' edges
   for (const auto& part : boundary) {

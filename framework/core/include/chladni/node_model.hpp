@@ -48,9 +48,15 @@ struct BoundaryPart {
 /// The geometry of a group that covers a 2-D region with linear triangles (a mesh): writers put
 /// the triangles into modes.vtu, figures rasterise the field from them and draw the boundary.
 /// Node ids are global; every boundary edge belongs to exactly one part.
+///
+/// A quadratic mesh (`order: 2`) also keeps its six-node triangles in `quadratic` (corners
+/// counter-clockwise, then the midpoints of edges 01, 12, 20); `triangles` then holds the four
+/// linear sub-triangles of each, and the boundary parts their half edges, so that writers,
+/// figures and linear components (the membrane) see an ordinary linear mesh.
 struct Surface {
   std::vector<std::array<NodeId, 3>> triangles;  ///< counter-clockwise
   std::vector<BoundaryPart> boundary;            ///< named parts, in the source's order
+  std::vector<std::array<NodeId, 6>> quadratic;  ///< six-node triangles; empty for a linear mesh
 };
 
 /// One node: its position, its group, and its place in the group.
@@ -128,10 +134,12 @@ class NodeModel {
   /// the given order), triangles and boundary parts in the group's own 0-based point indices.
   /// Sets: all, boundary (every boundary node), interior, one set per boundary part, named
   /// after it, with its nodes in the order the part runs, and one per loop (all its parts).
+  /// `quadratic`: the six-node triangles of a quadratic mesh (Surface::quadratic), or empty.
   int add_surface(const std::string& name, const GroupKind& kind,
                   const std::vector<std::array<double, 2>>& points,
                   const std::vector<std::array<NodeId, 3>>& triangles,
-                  const std::vector<BoundaryPart>& boundary);
+                  const std::vector<BoundaryPart>& boundary,
+                  const std::vector<std::array<NodeId, 6>>& quadratic = {});
 
   /// Records a line along existing nodes (NodePath); it adds no node and no set.
   void add_path(NodePath path) { paths_.push_back(std::move(path)); }

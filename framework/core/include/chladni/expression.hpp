@@ -1,5 +1,6 @@
 #pragma once
-// Arithmetic over named scenario parameters: "$Fc / 0.05", "$0.25/(n^2 - 4*n)".
+// Arithmetic over named values: a scenario's "$Fc / 0.05", "$0.25/(n^2 - 4*n)", and a plate's
+// thickness in x and y. In core (not scenario) so that a component can evaluate it per point.
 #include <functional>
 #include <optional>
 #include <string>

@@ -1,0 +1,207 @@
+#include "plate/plate_material.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+#include "chladni/expression.hpp"
+
+namespace chladni::plate {
+namespace {
+
+double require(const ParamSet& p, const char* key, const char* why) {
+  if (!p.given(key)) p.fail(key, fmt::format("is required: {}", why));
+  return p.real(key);
+}
+
+Material read_orthotropic(const ParamSet& p) {
+  Material m;
+  m.isotropic = false;
+  const char* why = "an orthotropic plate gives Ex, Ey, Gxy and nuxy";
+  m.Ex = require(p, "Ex", why);
+  m.Ey = require(p, "Ey", why);
+  m.Gxy = require(p, "Gxy", why);
+  m.nuxy = require(p, "nuxy", why);
+  const double nuyx = m.nuxy * m.Ey / m.Ex;
+  if (m.nuxy * nuyx >= 1)
+    p.fail("nuxy", fmt::format("νxy νyx = {} · {} = {} must be below 1 (a positive stiffness)",
+                               m.nuxy, nuyx, m.nuxy * nuyx));
+  return m;
+}
+
+Material read_isotropic(const ParamSet& p) {
+  Material m;
+  const char* why = "an isotropic plate gives E and nu (or Ex, Ey, Gxy, nuxy for wood)";
+  m.Ex = m.Ey = require(p, "E", why);
+  m.nuxy = require(p, "nu", why);
+  if (!(m.nuxy > -1 && m.nuxy < 0.5))
+    p.fail("nu", fmt::format("must be in (-1, 0.5) (got {})", m.nuxy));
+  m.Gxy = m.Ex / (2 * (1 + m.nuxy));
+  return m;
+}
+
+// Curvatures in the material axes from the plate's: κ' = Q κ, κ = (w_xx, w_yy, 2w_xy), for
+// material axes e1 = (c, s), e2 = (−s, c); K' = Rᵀ K R of the curvature tensor K.
+Matrix3 rotation(double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {{{c * c, s * s, c * s}, {s * s, c * c, -c * s}, {-2 * c * s, 2 * c * s, c * c - s * s}}};
+}
+
+// Thickness on a regular grid, bilinear in each cell.
+class GridTable {
+ public:
+  GridTable(const ParamTree& where, const std::string& file) : file_(file) {
+    std::ifstream in(file);
+    if (!in) where.fail(fmt::format("cannot read thickness table '{}'", file));
+    std::string line;
+    std::getline(in, line);
+    if (strip(line) != "x,y,h")
+      where.fail(fmt::format("'{}': the first line must be the header x,y,h (got '{}')", file,
+                             strip(line)));
+    std::map<std::pair<double, double>, double> values;
+    for (int row = 2; std::getline(in, line); ++row) {
+      if (strip(line).empty()) continue;
+      std::replace(line.begin(), line.end(), ',', ' ');
+      std::istringstream s(line);
+      double x = 0, y = 0, h = 0;
+      if (!(s >> x >> y >> h))
+        where.fail(fmt::format("'{}':{}: expected three numbers x,y,h", file, row));
+      if (!(h > 0)) where.fail(fmt::format("'{}':{}: thickness {} must be > 0", file, row, h));
+      values[{x, y}] = h;
+      xs_.push_back(x), ys_.push_back(y);
+    }
+    unique(xs_), unique(ys_);
+    if (xs_.size() < 2 || ys_.size() < 2 || values.size() != xs_.size() * ys_.size())
+      where.fail(
+          fmt::format("'{}': the rows must fill a regular grid ({} x values by {} y "
+                      "values need {} rows, got {} distinct points)",
+                      file, xs_.size(), ys_.size(), xs_.size() * ys_.size(), values.size()));
+    for (double y : ys_)
+      for (double x : xs_) {
+        const auto it = values.find({x, y});
+        if (it == values.end())
+          where.fail(fmt::format("'{}': the grid has no row for x = {}, y = {}", file, x, y));
+        h_.push_back(it->second);
+      }
+  }
+
+  double operator()(double x, double y) const {
+    const auto [i, tx] = cell(xs_, x, "x", x, y);
+    const auto [j, ty] = cell(ys_, y, "y", x, y);
+    const auto at = [&](std::size_t a, std::size_t b) { return h_[b * xs_.size() + a]; };
+    return (1 - tx) * (1 - ty) * at(i, j) + tx * (1 - ty) * at(i + 1, j) +
+           (1 - tx) * ty * at(i, j + 1) + tx * ty * at(i + 1, j + 1);
+  }
+
+ private:
+  static std::string strip(std::string s) {
+    s.erase(std::remove_if(s.begin(), s.end(), [](char c) { return std::isspace(c) != 0; }),
+            s.end());
+    return s;
+  }
+  static void unique(std::vector<double>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+  // The cell of a sorted axis holding v and the fraction across it; a point outside the grid
+  // (beyond a thousandth of its extent) is refused rather than extrapolated.
+  std::pair<std::size_t, double> cell(const std::vector<double>& axis, double v, const char* name,
+                                      double x, double y) const {
+    const double slack = 1e-3 * (axis.back() - axis.front());
+    if (v < axis.front() - slack || v > axis.back() + slack)
+      throw std::runtime_error(fmt::format(
+          "thickness table '{}' covers {} in [{}, {}], but the plate has a point at ({}, {})",
+          file_, name, axis.front(), axis.back(), x, y));
+    v = std::clamp(v, axis.front(), axis.back());
+    const auto hi = std::upper_bound(axis.begin(), axis.end(), v);
+    std::size_t i = static_cast<std::size_t>(hi - axis.begin());
+    i = std::clamp<std::size_t>(i, 1, axis.size() - 1) - 1;
+    return {i, (v - axis[i]) / (axis[i + 1] - axis[i])};
+  }
+
+  std::string file_;
+  std::vector<double> xs_, ys_, h_;
+};
+
+Thickness expression_thickness(const ParamTree& t) {
+  if (!t.is_scalar() || t.text.empty())
+    t.fail("expected an expression in x and y [m], e.g. \"0.003 - 0.01 * x^2\"");
+  const std::string text = t.text;
+  const auto eval = [text](double x, double y) {
+    return evaluate_expression(text, [x, y](std::string_view name) -> std::optional<double> {
+      if (name == "x") return x;
+      if (name == "y") return y;
+      return std::nullopt;
+    });
+  };
+  try {
+    (void)eval(0, 0);  // a syntax error or an unknown name, at once
+  } catch (const std::exception& e) {
+    t.fail(fmt::format("{} (the expression may use x, y [m], numbers and functions)", e.what()));
+  }
+  return eval;
+}
+
+}  // namespace
+
+Matrix3 Material::bending(double h) const {
+  const double nuyx = nuxy * Ey / Ex;
+  const double f = h * h * h / (12 * (1 - nuxy * nuyx));
+  const Matrix3 d = {
+      {{Ex * f, nuxy * Ey * f, 0}, {nuxy * Ey * f, Ey * f, 0}, {0, 0, Gxy * h * h * h / 12}}};
+  if (grain == 0) return d;
+  const Matrix3 q = rotation(grain);
+  Matrix3 out{};  // Qᵀ D Q
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) out[i][j] += q[k][i] * d[k][l] * q[l][j];
+  return out;
+}
+
+Material read_material(const ParamSet& p) {
+  const bool iso = p.given("E") || p.given("nu");
+  const bool ortho = p.given("Ex") || p.given("Ey") || p.given("Gxy") || p.given("nuxy");
+  if (iso && ortho)
+    p.fail(p.given("E") ? "E" : "nu",
+           "give either E and nu (isotropic) or Ex, Ey, Gxy and nuxy (orthotropic), not both");
+  if (!iso && !ortho)
+    p.fail("E", "is required: give E and nu (isotropic) or Ex, Ey, Gxy and nuxy (orthotropic)");
+  Material m = ortho ? read_orthotropic(p) : read_isotropic(p);
+  if (p.given("grain_angle") && !ortho)
+    p.fail("grain_angle", "an isotropic plate has no grain; give Ex, Ey, Gxy and nuxy");
+  m.grain = p.real("grain_angle") * std::numbers::pi / 180;
+  m.density = p.real("density");
+  return m;
+}
+
+Thickness read_thickness(const ParamSet& p) {
+  const ParamTree& t = p.tree("thickness");
+  if (t.is_scalar()) {
+    const double h = t.number();
+    if (!(h > 0)) t.fail(fmt::format("must be > 0 [m] (got {})", h));
+    return [h](double, double) { return h; };
+  }
+  t.expect_keys({"expression", "table"});
+  if (t.keys.size() != 1) t.fail("give one of {expression: ...} or {table: file.csv}");
+  if (const ParamTree* e = t.find("expression")) return expression_thickness(*e);
+  const ParamTree& file = t.at("table");
+  if (!file.is_scalar() || file.text.empty()) file.fail("expected a CSV file name");
+  const std::filesystem::path written(file.text);
+  const std::string path = written.is_absolute()
+                               ? written.string()
+                               : (std::filesystem::path(file.mark.file).parent_path() / written)
+                                     .lexically_normal()
+                                     .string();
+  auto table = std::make_shared<GridTable>(file, path);
+  return [table](double x, double y) { return (*table)(x, y); };
+}
+
+}  // namespace chladni::plate

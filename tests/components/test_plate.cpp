@@ -1,0 +1,284 @@
+// The plate (C⁰ interior penalty, P2 triangles) against published tables and closed forms
+// (docs/validation.md, docs/plates.md): the free square against Leissa, the clamped and the
+// simply supported disc against their Bessel frequency equations (the reference roots are found
+// here by bisection, never typed in), an orthotropic simply supported rectangle against Navier,
+// the grain and the thickness keys against their equivalents, and the observed order of
+// convergence from three sizes. Units: D = 1, ρh = 1, side or radius 1, so √λ is the frequency
+// parameter ω a² √(ρh/D).
+#ifdef CHLADNI_HAVE_GMSH
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "support.hpp"
+
+using namespace chladni;
+using chladni::test::module_registry;
+using chladni::test::relative_error;
+using chladni::test::solve_text;
+
+namespace {
+
+// E = 12 (1 − ν²) with h = 1 gives D = 1; density 1 gives ρh = 1.
+std::string plate_iso(const std::string& extra, const std::string& thickness = "1") {
+  const double nu = 0.3;
+  return fmt::format("{{type: plate, on: plate, E: {}, nu: {}, density: 1, thickness: {}{}}}",
+                     12 * (1 - nu * nu), nu, thickness, extra);
+}
+
+struct PlateRun {
+  std::vector<double> lambda;  // √eigenvalue (0 for a zero mode)
+  int zero_modes = 0;
+  long long unknowns = 0;
+};
+
+PlateRun plate_solve(const std::string& nodes, const std::string& plate, int modes) {
+  const std::string text = fmt::format(
+      "nodes:\n  plate: {}\ncomponents:\n  - {}\nsolver: {{modes: {}}}\n", nodes, plate, modes);
+  const auto s = solve_text(text, {}, module_registry());
+  PlateRun r;
+  for (const auto& m : s.modal.modes) r.lambda.push_back(std::sqrt(std::max(m.eigenvalue, 0.0)));
+  r.zero_modes = s.modal.zero_modes;
+  r.unknowns = static_cast<long long>(s.system.problem.dof_node.size());
+  return r;
+}
+
+std::string plate_square(double size, double w = 1, double h = 1) {
+  return fmt::format(
+      "{{type: mesh, outline: {{rectangle: {{width: {}, height: {}}}}}, size: {}, order: 2}}", w, h,
+      size);
+}
+std::string plate_disc(double size) {
+  return fmt::format("{{type: mesh, outline: {{circle: {{radius: 1}}}}, size: {}, order: 2}}",
+                     size);
+}
+
+// Roots of f on (from, to] by a scan and bisection.
+std::vector<double> plate_roots(const std::function<double(double)>& f, double from, double to) {
+  std::vector<double> out;
+  const double step = 0.005;
+  for (double a = from; a < to; a += step) {
+    double lo = a, hi = a + step, flo = f(lo);
+    if (!(flo * f(hi) < 0)) continue;
+    for (int k = 0; k < 100; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      if ((f(mid) > 0) == (flo > 0))
+        lo = mid, flo = f(mid);
+      else
+        hi = mid;
+    }
+    out.push_back(0.5 * (lo + hi));
+  }
+  return out;
+}
+
+double dJ(int n, double x) {
+  return n == 0 ? -std::cyl_bessel_j(1, x)
+                : 0.5 * (std::cyl_bessel_j(n - 1, x) - std::cyl_bessel_j(n + 1, x));
+}
+double dI(int n, double x) {
+  return n == 0 ? std::cyl_bessel_i(1, x)
+                : 0.5 * (std::cyl_bessel_i(n - 1, x) + std::cyl_bessel_i(n + 1, x));
+}
+
+// The disc's frequency parameters λ² (w = A J_n(λr) + B I_n(λr) on r ≤ 1), each n > 0 twice.
+// Clamped: w = w_r = 0 at r = 1. Simply supported: w = 0 and M_r ∝ w_rr + ν(w_r − n² w) = 0,
+// with J'' and I'' from Bessel's equations.
+std::vector<double> plate_disc_reference(bool clamped, double nu, std::size_t count) {
+  std::vector<double> out;
+  for (int n = 0; n <= 8; ++n) {
+    const double nn = n * n;
+    const auto f = [&](double x) {
+      const double J = std::cyl_bessel_j(n, x), I = std::cyl_bessel_i(n, x);
+      const double Jp = dJ(n, x), Ip = dI(n, x);
+      if (clamped) return J * Ip - I * Jp;
+      const double Jpp = -Jp / x - (1 - nn / (x * x)) * J;
+      const double Ipp = -Ip / x + (1 + nn / (x * x)) * I;
+      const double mJ = x * x * Jpp + nu * (x * Jp - nn * J);
+      const double mI = x * x * Ipp + nu * (x * Ip - nn * I);
+      return J * mI - I * mJ;
+    };
+    for (double x : plate_roots(f, 0.5, 12))
+      for (int copy = 0; copy < (n == 0 ? 1 : 2); ++copy) out.push_back(x * x);
+  }
+  std::sort(out.begin(), out.end());
+  out.resize(count);
+  return out;
+}
+
+double plate_worst(const PlateRun& r, const std::vector<double>& want, std::size_t from) {
+  double worst = 0;
+  for (std::size_t k = 0; k < want.size(); ++k)
+    worst = std::max(worst, relative_error(r.lambda.at(from + k), want[k]));
+  return worst;
+}
+
+// Mean relative error at three sizes and the slope of log(error) against log(size).
+double plate_order(const std::function<std::string(double)>& nodes, const std::string& plate,
+                   const std::vector<double>& want, std::size_t from,
+                   const std::vector<double>& sizes) {
+  std::vector<double> error;
+  for (double size : sizes) {
+    const PlateRun r = plate_solve(nodes(size), plate, static_cast<int>(from + want.size()));
+    double sum = 0;
+    for (std::size_t k = 0; k < want.size(); ++k)
+      sum += relative_error(r.lambda[from + k], want[k]);
+    error.push_back(sum / static_cast<double>(want.size()));
+  }
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    const double x = std::log(sizes[k]), y = std::log(error[k]);
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  const double n = static_cast<double>(sizes.size());
+  const double p = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  UNSCOPED_INFO(
+      fmt::format("sizes {} {} {}: mean errors {:.3e} {:.3e} {:.3e}, observed order {:.2f}",
+                  sizes[0], sizes[1], sizes[2], error[0], error[1], error[2], p));
+  return p;
+}
+
+// Leissa (1973) / Gorman: the free square, ν = 0.3, after its three zero modes.
+const std::vector<double> kLeissaFree{13.468, 19.596, 24.270, 34.801, 34.801, 61.093, 61.093};
+
+}  // namespace
+
+TEST_CASE("plate: a free square has three zero modes, then Leissa's values within 0.5 %",
+          "[plate][validation]") {
+  const PlateRun r = plate_solve(plate_square(0.04), plate_iso(""), 10);
+  CHECK(r.zero_modes == 3);
+  for (int k = 0; k < 3; ++k) CHECK(r.lambda[k] < 1e-3);
+  const double worst = plate_worst(r, kLeissaFree, 3);
+  INFO(fmt::format("{} unknowns, worst relative error {:.3e}", r.unknowns, worst));
+  CHECK(worst < 5e-3);
+}
+
+TEST_CASE("plate: the free square converges with order at least 1.8", "[plate][validation]") {
+  CHECK(plate_order(plate_square, plate_iso(""), kLeissaFree, 3, {0.1, 0.07, 0.05}) >= 1.8);
+}
+
+TEST_CASE("plate: a clamped disc against J_n I_n' - I_n J_n' = 0, within 0.5 %, order >= 1.8",
+          "[plate][validation]") {
+  const auto exact = plate_disc_reference(true, 0.3, 6);
+  // The roots themselves, against the published λ² (Leissa 1969): the reference is the equation.
+  CHECK(exact[0] == Approx(10.2158).epsilon(1e-4));
+  CHECK(exact[1] == Approx(21.260).epsilon(1e-4));
+  CHECK(exact[3] == Approx(34.877).epsilon(1e-4));
+  CHECK(exact[5] == Approx(39.771).epsilon(1e-4));
+  const std::string clamped = plate_iso(", edges: {outline: clamped}");
+  const PlateRun r = plate_solve(plate_disc(0.05), clamped, 6);
+  CHECK(r.zero_modes == 0);
+  const double worst = plate_worst(r, exact, 0);
+  INFO(fmt::format("{} unknowns, worst relative error {:.3e}", r.unknowns, worst));
+  CHECK(worst < 5e-3);
+  CHECK(plate_order(plate_disc, clamped, exact, 0, {0.1, 0.07, 0.05}) >= 1.8);
+}
+
+// The Babuška paradox: a simply supported disc meshed by inscribed polygons. A method that holds
+// the slope at the polygon's corners converges to the plate with w = Δw = 0 (λ² → j₀₁² = 5.783
+// for the fundamental); this one must converge to the true simply supported disc (λ² = 4.935
+// for ν = 0.3). It does so at first order, so the test checks the errors halve with the size and
+// the extrapolation λ(h) − (λ(2h) − λ(h)) lands within 0.3 %.
+TEST_CASE("plate: a simply supported disc converges to the true plate, not the polygon's limit",
+          "[plate][validation]") {
+  const auto exact = plate_disc_reference(false, 0.3, 6);
+  CHECK(exact[0] == Approx(4.9351).epsilon(1e-4));
+  const double navier = std::pow(2.404825557695773, 2);  // the wrong limit, w = Δw = 0
+  const std::string simple = plate_iso(", edges: {outline: simply_supported}");
+  const PlateRun coarse = plate_solve(plate_disc(0.06), simple, 6);
+  const PlateRun fine = plate_solve(plate_disc(0.03), simple, 6);
+  for (std::size_t k = 0; k < exact.size(); ++k) {
+    const double e1 = coarse.lambda[k] - exact[k], e2 = fine.lambda[k] - exact[k];
+    const double extrapolated = 2 * fine.lambda[k] - coarse.lambda[k];
+    INFO(fmt::format("mode {}: λ² {:.4f} → {:.4f}, extrapolated {:.4f}, exact {:.4f}", k + 1,
+                     coarse.lambda[k], fine.lambda[k], extrapolated, exact[k]));
+    CHECK(e2 > 0);
+    CHECK(e1 / e2 == Approx(2).margin(0.4));  // first order
+    CHECK(relative_error(extrapolated, exact[k]) < 3e-3);
+  }
+  CHECK(fine.lambda[0] < 0.5 * (exact[0] + navier));  // far from the polygon's limit
+}
+
+// Navier: ω_mn = π² √[(D₁₁(m/a)⁴ + 2(D₁₂ + 2D₆₆)(m/a)²(n/b)² + D₂₂(n/b)⁴)/(ρh)] on a 1 × 0.8
+// rectangle, Ex = 10, Ey = 4, Gxy = 2, νxy = 0.3, h = ρ = 1: (1,2) and (2,1) lie 0.8 % apart.
+TEST_CASE("plate: a simply supported orthotropic rectangle against Navier, within 0.5 %",
+          "[plate][validation]") {
+  const double a = 1, b = 0.8, Ex = 10, Ey = 4, G = 2, nu = 0.3;
+  const double f = 1 / (12 * (1 - nu * nu * Ey / Ex));
+  const double D11 = Ex * f, D22 = Ey * f, D12 = nu * D22, D66 = G / 12;
+  std::vector<double> exact;
+  for (int m = 1; m <= 5; ++m)
+    for (int n = 1; n <= 5; ++n) {
+      const double p = m / a, q = n / b;
+      exact.push_back(std::numbers::pi * std::numbers::pi *
+                      std::sqrt(D11 * std::pow(p, 4) + 2 * (D12 + 2 * D66) * p * p * q * q +
+                                D22 * std::pow(q, 4)));
+    }
+  std::sort(exact.begin(), exact.end());
+  exact.resize(6);
+  const std::string plate =
+      "{type: plate, on: plate, Ex: 10, Ey: 4, Gxy: 2, nuxy: 0.3, density: 1, thickness: 1, "
+      "edges: {outline: simply_supported}}";
+  const auto rect = [&](double size) { return plate_square(size, a, b); };
+  const PlateRun r = plate_solve(rect(0.04), plate, 6);
+  const double worst = plate_worst(r, exact, 0);
+  INFO(fmt::format("{} unknowns, worst relative error {:.3e}", r.unknowns, worst));
+  CHECK(worst < 5e-3);
+  CHECK(r.lambda[2] < r.lambda[3]);  // the near-crossing pair, in Navier's order
+  CHECK(plate_order(rect, plate, exact, 0, {0.1, 0.07, 0.05}) >= 1.8);
+}
+
+TEST_CASE(
+    "plate: grain_angle 90 equals swapping Ex and Ey; a uniform expression equals the "
+    "constant",
+    "[plate][validation]") {
+  const std::string nodes = plate_square(0.08, 1, 0.8);
+  const std::string edges = ", edges: {left: clamped}";
+  const PlateRun turned = plate_solve(
+      nodes,
+      "{type: plate, on: plate, Ex: 10, Ey: 4, Gxy: 2, nuxy: 0.3, grain_angle: 90, density: 1, "
+      "thickness: 1" +
+          edges + "}",
+      8);
+  // Swapped: Ex ↔ Ey and νxy → νyx = νxy Ey/Ex, which keeps D₁₂.
+  const PlateRun swapped = plate_solve(
+      nodes,
+      "{type: plate, on: plate, Ex: 4, Ey: 10, Gxy: 2, nuxy: 0.12, density: 1, thickness: 1" +
+          edges + "}",
+      8);
+  const PlateRun unturned = plate_solve(
+      nodes,
+      "{type: plate, on: plate, Ex: 10, Ey: 4, Gxy: 2, nuxy: 0.3, density: 1, thickness: 1" +
+          edges + "}",
+      8);
+  for (std::size_t k = 0; k < 8; ++k) {
+    CHECK(relative_error(turned.lambda[k], swapped.lambda[k]) < 1e-9);
+    CHECK(relative_error(turned.lambda[k], unturned.lambda[k]) > 1e-3);  // the grain matters
+  }
+  const PlateRun constant = plate_solve(nodes, plate_iso(edges, "0.002"), 8);
+  const PlateRun expression =
+      plate_solve(nodes, plate_iso(edges, "{expression: \"0.002 + 0 * x * y\"}"), 8);
+  for (std::size_t k = 0; k < 8; ++k)
+    CHECK(relative_error(expression.lambda[k], constant.lambda[k]) < 1e-12);
+}
+
+TEST_CASE("plate: a linear mesh is refused with what to write", "[plate][bad_input]") {
+  const std::string text =
+      "nodes:\n  plate: {type: mesh, outline: {circle: {radius: 1}}, size: 0.2}\n"
+      "components:\n  - " +
+      plate_iso("") + "\n";
+  try {
+    (void)solve_text(text, {}, module_registry());
+    FAIL("a plate on a linear mesh was solved");
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.find("test.yaml:4") != std::string::npos);
+    CHECK(what.find("order: 2") != std::string::npos);
+  }
+}
+#endif
