@@ -112,7 +112,11 @@ TEST_CASE("every scenario has a golden table and every table a scenario", "[gold
                                      "string_fixed",
                                      "string_free_end",
                                      "wire_four_springs",
-                                     "wire_free"};
+                                     "wire_free",
+                                     "steel_square_post",
+                                     "steel_disc_post",
+                                     "violin_top",
+                                     "guitar_top"};
   CHECK(scenarios == tested);
 }
 
@@ -135,3 +139,9 @@ CHLADNI_GOLDEN(string_fixed)
 CHLADNI_GOLDEN(string_free_end)
 CHLADNI_GOLDEN(wire_four_springs)
 CHLADNI_GOLDEN(wire_free)
+#ifdef CHLADNI_HAVE_GMSH
+CHLADNI_GOLDEN(steel_square_post)
+CHLADNI_GOLDEN(steel_disc_post)
+CHLADNI_GOLDEN(violin_top)
+CHLADNI_GOLDEN(guitar_top)
+#endif
