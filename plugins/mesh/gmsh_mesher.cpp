@@ -35,7 +35,14 @@ class GmshModel {
     gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 1);
     gmsh::model::add("chladni");
   }
-  ~GmshModel() { gmsh::clear(); }
+  // gmsh throws std::string from clear() after some failed meshes (a hole across the outline); a
+  // destructor must not throw (it would terminate the program), and the model is gone anyway.
+  ~GmshModel() {
+    try {
+      gmsh::clear();
+    } catch (...) {
+    }
+  }
   GmshModel(const GmshModel&) = delete;
   GmshModel& operator=(const GmshModel&) = delete;
 };

@@ -353,8 +353,8 @@ ParamSchema plate_schema() {
          "part named nowhere is free")
       .optional();
   s.real("penalty",
-         "interior penalty σ [-]: the slope jump term σ·D/h_e (docs/plates.md; 8 keeps the "
-         "eigenvalues within 0.1 % of σ → ∞ without spurious modes)")
+         "interior penalty σ [-] of the slope-jump term σ·D/h_e; the default 8 is four times the "
+         "smallest σ found free of spurious modes (docs/plates.md); larger stiffens the plate")
       .positive()
       .otherwise(8.0);
   return s;

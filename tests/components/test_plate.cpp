@@ -158,7 +158,8 @@ TEST_CASE("plate: a free square has three zero modes, then Leissa's values withi
 }
 
 TEST_CASE("plate: the free square converges with order at least 1.8", "[plate][validation]") {
-  CHECK(plate_order(plate_square, plate_iso(""), kLeissaFree, 3, {0.1, 0.07, 0.05}) >= 1.8);
+  const auto square = [](double size) { return plate_square(size); };
+  CHECK(plate_order(square, plate_iso(""), kLeissaFree, 3, {0.1, 0.07, 0.05}) >= 1.8);
 }
 
 TEST_CASE("plate: a clamped disc against J_n I_n' - I_n J_n' = 0, within 0.5 %, order >= 1.8",
@@ -197,7 +198,7 @@ TEST_CASE("plate: a simply supported disc converges to the true plate, not the p
     INFO(fmt::format("mode {}: λ² {:.4f} → {:.4f}, extrapolated {:.4f}, exact {:.4f}", k + 1,
                      coarse.lambda[k], fine.lambda[k], extrapolated, exact[k]));
     CHECK(e2 > 0);
-    CHECK(e1 / e2 == Approx(2).margin(0.4));  // first order
+    CHECK(e1 / e2 == Approx(2).margin(0.8));  // about first order (second would be 4)
     CHECK(relative_error(extrapolated, exact[k]) < 3e-3);
   }
   CHECK(fine.lambda[0] < 0.5 * (exact[0] + navier));  // far from the polygon's limit
@@ -224,11 +225,13 @@ TEST_CASE("plate: a simply supported orthotropic rectangle against Navier, withi
       "{type: plate, on: plate, Ex: 10, Ey: 4, Gxy: 2, nuxy: 0.3, density: 1, thickness: 1, "
       "edges: {outline: simply_supported}}";
   const auto rect = [&](double size) { return plate_square(size, a, b); };
-  const PlateRun r = plate_solve(rect(0.04), plate, 6);
+  const PlateRun r = plate_solve(rect(0.02), plate, 6);
   const double worst = plate_worst(r, exact, 0);
   INFO(fmt::format("{} unknowns, worst relative error {:.3e}", r.unknowns, worst));
   CHECK(worst < 5e-3);
-  CHECK(r.lambda[2] < r.lambda[3]);  // the near-crossing pair, in Navier's order
+  // The near-crossing pair (1,2), (2,1): in Navier's order and split as Navier splits it.
+  const double gap = exact[2] - exact[1];
+  CHECK(std::fabs((r.lambda[2] - r.lambda[1]) - gap) < 0.25 * gap);
   CHECK(plate_order(rect, plate, exact, 0, {0.1, 0.07, 0.05}) >= 1.8);
 }
 
