@@ -17,7 +17,7 @@ namespace chladni::plate {
 namespace {
 
 double require(const ParamSet& p, const char* key, const char* why) {
-  if (!p.given(key)) p.fail(key, fmt::format("is required: {}", why));
+  if (!p.given(key)) p.fail(key, fmt::format("'{}' is required: {}", key, why));
   return p.real(key);
 }
 
@@ -173,7 +173,9 @@ Material read_material(const ParamSet& p) {
     p.fail(p.given("E") ? "E" : "nu",
            "give either E and nu (isotropic) or Ex, Ey, Gxy and nuxy (orthotropic), not both");
   if (!iso && !ortho)
-    p.fail("E", "is required: give E and nu (isotropic) or Ex, Ey, Gxy and nuxy (orthotropic)");
+    p.fail("E",
+           "the material is missing: give E and nu (isotropic) or Ex, Ey, Gxy and nuxy "
+           "(orthotropic)");
   Material m = ortho ? read_orthotropic(p) : read_isotropic(p);
   if (p.given("grain_angle") && !ortho)
     p.fail("grain_angle", "an isotropic plate has no grain; give Ex, Ey, Gxy and nuxy");

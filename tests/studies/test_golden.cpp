@@ -61,10 +61,12 @@ std::string golden_scenario_file(const std::string& scenario) {
   return "";
 }
 
-void check_golden(const std::string& scenario) {
+// `registry`: the built-ins, or with the run-time modules opened for a scenario on a gmsh mesh.
+void check_golden(const std::string& scenario,
+                  const chladni::Registry& registry = chladni::test::builtin_registry()) {
   const auto rows = read_golden(scenario);
   REQUIRE(rows.size() >= 3);
-  const auto solved = chladni::test::solve_file(golden_scenario_file(scenario));
+  const auto solved = chladni::test::solve_file(golden_scenario_file(scenario), {}, registry);
   const auto& modes = solved.modal.modes;
   REQUIRE(modes.size() >= rows.size());
   double largest = 0;
@@ -140,8 +142,12 @@ CHLADNI_GOLDEN(string_free_end)
 CHLADNI_GOLDEN(wire_four_springs)
 CHLADNI_GOLDEN(wire_free)
 #ifdef CHLADNI_HAVE_GMSH
-CHLADNI_GOLDEN(steel_square_post)
-CHLADNI_GOLDEN(steel_disc_post)
-CHLADNI_GOLDEN(violin_top)
-CHLADNI_GOLDEN(guitar_top)
+#define CHLADNI_GOLDEN_MESH(name)                              \
+  TEST_CASE("golden frequencies: " #name, "[golden][plate]") { \
+    check_golden(#name, chladni::test::module_registry());     \
+  }
+CHLADNI_GOLDEN_MESH(steel_square_post)
+CHLADNI_GOLDEN_MESH(steel_disc_post)
+CHLADNI_GOLDEN_MESH(violin_top)
+CHLADNI_GOLDEN_MESH(guitar_top)
 #endif
