@@ -32,3 +32,6 @@ components:
     thickness: {table: guitar_top_thickness.csv}
 solver:
   modes: 12
+  # The top modes' Ritz vectors converge last; a tighter tolerance keeps every mode's angle bound
+  # below 1e-6 (tests/cli/test_all_scenarios.cpp).
+  tolerance: 1e-13

@@ -9,11 +9,12 @@ nodes:
     type: mesh
     outline: {circle: {radius: 0.12}}
     holes: [{circle: {radius: 0.005}, name: post}]
-    size: 0.008
+    size: 0.007
     order: 2
 components:
   - {type: plate, on: plate, E: 200e9, nu: 0.29, density: 7850, thickness: 0.0008,
      edges: {post: clamped}}
 solver:
   modes: 20
+  # Each (cos nθ, sin nθ) pair splits on the mesh by up to 2e-4 of its eigenvalue; one cluster.
   cluster_tolerance: 1e-3

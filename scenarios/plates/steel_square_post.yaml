@@ -18,5 +18,5 @@ components:
 solver:
   modes: 20
   # The mesh is not exactly symmetric, so each pair of a square's degenerate modes splits by
-  # about 1e-4 of its eigenvalue; a tolerance above that reports each pair as one cluster.
-  cluster_tolerance: 1e-3
+  # up to 1e-3 of its eigenvalue; a tolerance above that reports each pair as one cluster.
+  cluster_tolerance: 3e-3

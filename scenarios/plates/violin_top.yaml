@@ -33,3 +33,5 @@ components:
     thickness: {expression: "0.0030 - 0.0006 * ((x / 0.104)^2 + (y / 0.178)^2)"}
 solver:
   modes: 12
+  # A tighter tolerance keeps every mode's angle bound below 1e-6 (tests/cli/test_all_scenarios.cpp).
+  tolerance: 1e-13
