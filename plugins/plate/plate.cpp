@@ -80,7 +80,7 @@ struct Element {
 };
 
 // One side of an edge: the element and its local edge (corners e, e+1).
-struct Side {
+struct EdgeSide {
   std::size_t element = 0;
   int edge = 0;
 };
@@ -229,7 +229,7 @@ class Plate final : public Component {
   void add_edges(const NodeModel& model, const NodeGroup& g, const std::vector<Element>& elements,
                  AssemblySink& sink) const {
     // Each P2 edge by its corners, with the sides that share it.
-    std::map<std::pair<NodeId, NodeId>, std::vector<Side>> sides;
+    std::map<std::pair<NodeId, NodeId>, std::vector<EdgeSide>> sides;
     for (std::size_t t = 0; t < elements.size(); ++t)
       for (int e = 0; e < 3; ++e) {
         const NodeId a = elements[t].nodes[e], b = elements[t].nodes[(e + 1) % 3];
@@ -259,7 +259,7 @@ class Plate final : public Component {
 
   // The edge terms on one edge (two sides: interior; one side: a clamped boundary edge), over the
   // union of the sides' nodes.
-  void add_edge(const std::vector<Element>& elements, const std::vector<Side>& sides,
+  void add_edge(const std::vector<Element>& elements, const std::vector<EdgeSide>& sides,
                 AssemblySink& sink) const {
     std::vector<NodeId> nodes;
     const auto local = [&](NodeId n) {
@@ -278,7 +278,7 @@ class Plate final : public Component {
       return Vec2{(q[1] - p[1]) / length, -(q[0] - p[0]) / length};
     };
     double stiffness_scale = 0;
-    for (const Side& s : sides) {
+    for (const EdgeSide& s : sides) {
       const Matrix3& d = elements[s.element].d;
       stiffness_scale = std::max({stiffness_scale, d[0][0], d[1][1]});
     }

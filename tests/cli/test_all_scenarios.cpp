@@ -53,7 +53,16 @@ TEST_CASE("every file in scenarios/ runs", "[scenarios]") {
       const double split = high > 0 ? (high - low) / high : 0;
       CHECK(m.residual < 1e-9 + split);
       CHECK(m.angle_bound >= 0);
-      CHECK(m.angle_bound < 1e-6 + 20 * split);  // ρ/gap with ρ from the split, gap to the next
+      // The angle bound is ρ over a lower bound on the gap to the neighbouring clusters (their
+      // values less their own bounds, at most a few times below the gap seen here); the last
+      // cluster's upper neighbour was not computed, so only the others are held to it.
+      const auto next = range.find(m.cluster + 1);
+      if (next == range.end()) continue;
+      double gap = (next->second.first - high) / high;
+      if (const auto prev = range.find(m.cluster - 1); prev != range.end() && low > 0)
+        gap = std::min(gap, (low - prev->second.second) / low);
+      CAPTURE(f.string(), m.cluster, split, gap);
+      CHECK(m.angle_bound < 1e-6 + 4 * (1e-9 + split) / gap);
     }
   }
 }

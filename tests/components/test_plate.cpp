@@ -236,7 +236,7 @@ TEST_CASE("plate: a simply supported orthotropic rectangle against Navier, withi
 }
 
 TEST_CASE(
-    "plate: grain_angle 90 equals swapping Ex and Ey; a uniform expression equals the "
+    "plate: grain_angle 90 equals swapping Ex and Ey, a uniform expression equals the "
     "constant",
     "[plate][validation]") {
   const std::string nodes = plate_square(0.08, 1, 0.8);

@@ -172,6 +172,38 @@ VERIFIED = {
 TOLERANCE = {"closed": 1e-9, "built": 1e-8}
 
 
+def annulus_membrane(a, b, wave_speed, inner_free):
+    """The continuum annulus a < r < b under tension, clamped at r = b, and at r = a clamped or
+    free: w = J_n(kr) + c Y_n(kr), the roots k of the 2 x 2 determinant, each n > 0 twice."""
+    from scipy.optimize import brentq
+    from scipy.special import jv, jvp, yv, yvp
+
+    def det(n, k):
+        if inner_free:
+            return jv(n, k * b) * yvp(n, k * a) - jvp(n, k * a) * yv(n, k * b)
+        return jv(n, k * b) * yv(n, k * a) - jv(n, k * a) * yv(n, k * b)
+
+    freqs = []
+    ks = np.linspace(1e-3, 40 / (b - a), 20000)
+    for n in range(12):
+        values = [det(n, k) for k in ks]
+        for i in range(len(ks) - 1):
+            if np.sign(values[i]) != np.sign(values[i + 1]):
+                k = brentq(lambda x: det(n, x), ks[i], ks[i + 1], xtol=1e-14)
+                freqs += [k * wave_speed / (2 * math.pi)] * (1 if n == 0 else 2)
+    return sorted(freqs)[:MODES]
+
+
+# Mesh scenarios against the continuum: the tolerance is the mesh's discretisation error (P1
+# triangles, second order), about three times what the scenario's mesh size gives.
+MESH_VERIFIED = {
+    "drum_disc": (lambda: annulus_membrane(0.02, 0.12, math.sqrt(2000 / 0.3), True),
+                  "continuum annulus, clamped rim, free hole: J_n(kb)Y_n'(ka) = J_n'(ka)Y_n(kb)", 1e-3),
+    "annulus": (lambda: annulus_membrane(0.08, 0.2, math.sqrt(1000 / 0.25), False),
+                "continuum annulus, both rims clamped: J_n(kb)Y_n(ka) = J_n(ka)Y_n(kb)", 3e-3),
+}
+
+
 def write(name, freqs, source, tolerance):
     with open(os.path.join(HERE, name + ".csv"), "w") as f:
         f.write(f"# {name}: the first {len(freqs)} frequencies [Hz], independently computed.\n")
@@ -192,6 +224,9 @@ def main():
         compute, source = VERIFIED[name]
         tol = TOLERANCE["closed" if source.startswith("closed") else "built"]
         write(name, hz(compute()), source, tol)
+        print(name, "written")
+    for name, (compute, source, tol) in MESH_VERIFIED.items():
+        write(name, compute(), source, tol)
         print(name, "written")
 
 

@@ -118,7 +118,10 @@ TEST_CASE("every scenario has a golden table and every table a scenario", "[gold
                                      "steel_square_post",
                                      "steel_disc_post",
                                      "violin_top",
-                                     "guitar_top"};
+                                     "guitar_top",
+                                     "drum_disc",
+                                     "annulus",
+                                     "polygon_hole"};
   CHECK(scenarios == tested);
 }
 
@@ -150,4 +153,7 @@ CHLADNI_GOLDEN_MESH(steel_square_post)
 CHLADNI_GOLDEN_MESH(steel_disc_post)
 CHLADNI_GOLDEN_MESH(violin_top)
 CHLADNI_GOLDEN_MESH(guitar_top)
+CHLADNI_GOLDEN_MESH(drum_disc)
+CHLADNI_GOLDEN_MESH(annulus)
+CHLADNI_GOLDEN_MESH(polygon_hole)
 #endif
