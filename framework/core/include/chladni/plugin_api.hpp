@@ -27,7 +27,8 @@ class Registry;
 ///   5: SolverRequest::progress (a backend reports its factorization and iteration).
 ///   6: open node groups: GroupKind is a name, NodeGroup::surface (triangles and boundary parts),
 ///      ParamType::Tree; Component::fixed_nodes; node-source modules.
-///   7: quadratic surfaces: Surface::quadratic and add_surface's `quadratic` (issue 27's plate).
+///   7: quadratic surfaces: Surface::quadratic and add_surface's `quadratic` (issue 27's plate);
+///      SolverBackend::refusal (a backend's limits, applied by `check`); NodeSourceEntry::layout.
 #define CHLADNI_PLUGIN_API_VERSION 7
 
 /// The name of the entry point the host looks up with dlsym().
