@@ -262,12 +262,12 @@ std::string unverified_note(const std::string& verify, Eigen::Index unknowns) {
 void require_modes_fit(const Scenario& scenario, long long unknowns) {
   const int modes = scenario.solver.request.modes;
   if (modes > unknowns)
-    throw InputError(
-        scenario.solver.modes_mark.line > 0 || scenario.solver.modes_key == "--modes"
-            ? scenario.solver.modes_mark
-            : SourceMark{scenario.file, 0, 0},
-        scenario.solver.modes_key,
-        fmt::format("{} modes asked, but the problem has only {} unknowns", modes, unknowns));
+    throw InputError(scenario.solver.modes_mark.line > 0 || scenario.solver.modes_key == "--modes"
+                         ? scenario.solver.modes_mark
+                         : SourceMark{scenario.file, 0, 0},
+                     scenario.solver.modes_key,
+                     fmt::format("{} modes asked, but the problem has only {} unknown{}", modes,
+                                 unknowns, unknowns == 1 ? "" : "s"));
 }
 
 CheckOutcome check_scenario(const Scenario& scenario, const Registry& registry) {
